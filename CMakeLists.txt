@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(fidseek VERSION 0.1.0 DESCRIPTION "Stochastic fiducial search for a moving mobile manipulator" LANGUAGES CXX)
+
+# The host builds everything; a cross build (toolchain/*.cmake) builds what runs on the onboard
+# computer: the algorithms, the drivers, the firmware with its console, and their unit tests.
+include(CTest)
+option(FIDSEEK_BUILD_SIMULATOR "Build fidseek-sim, emulators and host-only tests" ${PROJECT_IS_TOP_LEVEL})
+option(FIDSEEK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FIDSEEK_STATIC "Link the fidseek firmware fully static" ON)
+option(FIDSEEK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(CMAKE_CROSSCOMPILING)
+  set(FIDSEEK_BUILD_SIMULATOR OFF CACHE BOOL "" FORCE)
+  set(FIDSEEK_BUILD_BENCHMARKS OFF CACHE BOOL "" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/toolchain/cmake)
+include(FidseekWarnings)
+include(FidseekDependencies)
+
+add_subdirectory(algorithms)
+add_subdirectory(drivers)
+add_subdirectory(console)
+add_subdirectory(firmware)
+if(FIDSEEK_BUILD_SIMULATOR)
+  add_subdirectory(simulation)
+endif()
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

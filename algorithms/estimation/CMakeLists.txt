@@ -1,0 +1,1 @@
+# Sources of algorithms/estimation are added to fidseek_algorithms here.

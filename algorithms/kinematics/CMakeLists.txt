@@ -1,0 +1,1 @@
+# Sources of algorithms/kinematics are added to fidseek_algorithms here.

@@ -1,0 +1,1 @@
+# Sources of algorithms/mission are added to fidseek_algorithms here.

@@ -1,0 +1,1 @@
+# Sources of algorithms/search are added to fidseek_algorithms here.

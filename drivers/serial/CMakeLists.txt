@@ -1,0 +1,1 @@
+target_sources(fidseek_drivers PRIVATE serial_port.cpp)

@@ -1,0 +1,54 @@
+#pragma once
+// RAII serial transport over libserialport: open by name and baud (8N1, no flow control), read
+// with a timeout, write everything or fail. Errors are kept in a fixed buffer that names the port
+// and the system error, so reconnecting from the control loop never allocates.
+
+#include <cstddef>
+#include <cstdint>
+
+struct sp_port;
+
+namespace fidseek::drivers {
+
+class SerialPort {
+ public:
+  static constexpr std::size_t kMaxErrorLength = 192;
+
+  SerialPort() = default;
+  ~SerialPort();
+  SerialPort(const SerialPort&) = delete;
+  SerialPort& operator=(const SerialPort&) = delete;
+  SerialPort(SerialPort&& other) noexcept;
+  SerialPort& operator=(SerialPort&& other) noexcept;
+
+  // Opens `device` (e.g. "/dev/ttyUSB0" or a pseudo-terminal) at `baud` 8N1. Closes any port
+  // already open. Returns false and sets last_error() on failure.
+  [[nodiscard]] bool open(const char* device, int baud);
+  void close();
+  [[nodiscard]] bool is_open() const { return port_ != nullptr; }
+
+  // Changes the baud rate of the open port (HOSTBAUD-style renegotiation).
+  [[nodiscard]] bool set_baud(int baud);
+
+  // Waits up to timeout_ms for at least one byte, then returns what is available (at most n).
+  // Returns the byte count (0 on timeout) or -1 on error (port gone: see last_error()).
+  [[nodiscard]] long read_some(std::uint8_t* buffer, std::size_t n, unsigned timeout_ms);
+
+  // Writes all n bytes within timeout_ms, or fails (partial writes are an error, not a retry).
+  [[nodiscard]] bool write_all(const std::uint8_t* data, std::size_t n, unsigned timeout_ms);
+
+  // Drops bytes received but not yet read.
+  void discard_input();
+
+  [[nodiscard]] const char* device() const { return device_; }
+  [[nodiscard]] const char* last_error() const { return error_; }
+
+ private:
+  void set_error(const char* what);
+
+  sp_port* port_ = nullptr;
+  char device_[128] = {};
+  char error_[kMaxErrorLength] = {};
+};
+
+}  // namespace fidseek::drivers

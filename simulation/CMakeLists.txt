@@ -1,0 +1,5 @@
+# Host-side simulator: world model, experiments, device emulators. Links the same algorithm
+# sources as the firmware and only the drivers' codecs (never their transports).
+add_subdirectory(emulators)
+add_subdirectory(world)
+add_subdirectory(cli)

@@ -1,0 +1,1 @@
+# Tests of benchmarks are added here with fidseek_add_test().

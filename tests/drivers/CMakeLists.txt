@@ -1,0 +1,1 @@
+# Tests of drivers are added here with fidseek_add_test().

@@ -1,0 +1,12 @@
+# Warnings as errors for every fidseek target; third-party headers come in as SYSTEM includes.
+add_library(fidseek_warnings INTERFACE)
+target_compile_options(fidseek_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Werror
+  -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
+  -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wformat-truncation=1 -Wimplicit-fallthrough -Wmisleading-indentation)
+add_library(fidseek::warnings ALIAS fidseek_warnings)
+
+if(FIDSEEK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()

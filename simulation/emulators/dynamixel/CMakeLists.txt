@@ -1,0 +1,1 @@
+# simulation/emulators/dynamixel: sources added to fidseek_emulators

@@ -1,0 +1,1 @@
+# simulation/emulators/pioneer: sources added to fidseek_emulators

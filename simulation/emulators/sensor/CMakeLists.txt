@@ -1,0 +1,1 @@
+# simulation/emulators/sensor: sources added to fidseek_emulators

@@ -1,1 +1,1 @@
-# Sources of algorithms/estimation are added to fidseek_algorithms here.
+# algorithms/estimation: define its library with fidseek_add_algorithm_library(fidseek_estimation SOURCES ...).

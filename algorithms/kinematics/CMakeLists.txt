@@ -1,1 +1,1 @@
-# Sources of algorithms/kinematics are added to fidseek_algorithms here.
+# algorithms/kinematics: define its library with fidseek_add_algorithm_library(fidseek_kinematics SOURCES ...).

@@ -1,1 +1,1 @@
-# Sources of algorithms/mission are added to fidseek_algorithms here.
+# algorithms/mission: define its library with fidseek_add_algorithm_library(fidseek_mission SOURCES ...).

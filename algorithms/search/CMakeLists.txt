@@ -1,1 +1,1 @@
-# Sources of algorithms/search are added to fidseek_algorithms here.
+# algorithms/search: define its library with fidseek_add_algorithm_library(fidseek_search SOURCES ...).

@@ -1,1 +1,1 @@
-# Sources of drivers/cyton are added to fidseek_drivers here (target_sources(fidseek_drivers PRIVATE ...)).
+# drivers/cyton: fidseek_cyton_codec (pure) and fidseek_cyton (client); add the client to fidseek_drivers.

@@ -1,1 +1,1 @@
-# Sources of drivers/pioneer are added to fidseek_drivers here (target_sources(fidseek_drivers PRIVATE ...)).
+# drivers/pioneer: fidseek_pioneer_codec (pure) and fidseek_pioneer (client); add the client to fidseek_drivers.

@@ -1,1 +1,1 @@
-# Sources of drivers/sensor are added to fidseek_drivers here (target_sources(fidseek_drivers PRIVATE ...)).
+# drivers/sensor: fidseek_sensor_codec (pure) and fidseek_sensor (client); add the client to fidseek_drivers.

@@ -1,1 +1,4 @@
-# Tests of algorithms are added here with fidseek_add_test().
+add_subdirectory(estimation)
+add_subdirectory(search)
+add_subdirectory(kinematics)
+add_subdirectory(mission)

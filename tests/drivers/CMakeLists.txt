@@ -1,1 +1,3 @@
-# Tests of drivers are added here with fidseek_add_test().
+add_subdirectory(pioneer)
+add_subdirectory(cyton)
+add_subdirectory(sensor)

@@ -1,0 +1,1 @@
+# tests/algorithms/estimation: fidseek_add_test(NAME ... SOURCES ... LIBS ...)

@@ -1,0 +1,1 @@
+# tests/algorithms/kinematics: fidseek_add_test(NAME ... SOURCES ... LIBS ...)

@@ -1,0 +1,1 @@
+# tests/algorithms/mission: fidseek_add_test(NAME ... SOURCES ... LIBS ...)

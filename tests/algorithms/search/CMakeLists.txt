@@ -1,0 +1,1 @@
+# tests/algorithms/search: fidseek_add_test(NAME ... SOURCES ... LIBS ...)

@@ -1,0 +1,1 @@
+# tests/drivers/cyton: fidseek_add_test(NAME ... SOURCES ... LIBS ...)

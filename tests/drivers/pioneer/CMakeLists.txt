@@ -1,0 +1,1 @@
+# tests/drivers/pioneer: fidseek_add_test(NAME ... SOURCES ... LIBS ...)

@@ -1,0 +1,1 @@
+# tests/drivers/sensor: fidseek_add_test(NAME ... SOURCES ... LIBS ...)

@@ -1,1 +1,2 @@
-# algorithms/estimation: define its library with fidseek_add_algorithm_library(fidseek_estimation SOURCES ...).
+# The base's constant-velocity Kalman filter (paper eq. 2-5).
+fidseek_add_algorithm_library(fidseek_estimation SOURCES constant_velocity_filter.cpp)

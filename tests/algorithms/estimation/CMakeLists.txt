@@ -1,1 +1,2 @@
-# tests/algorithms/estimation: fidseek_add_test(NAME ... SOURCES ... LIBS ...)
+# The base's constant-velocity Kalman filter.
+fidseek_add_test(NAME estimation_tests SOURCES constant_velocity_filter_test.cpp LIBS fidseek::algorithms)

@@ -1,0 +1,125 @@
+#pragma once
+// Sample discretisation and probability ordering (paper sec. 2.1.3, made precise in DESIGN.md).
+//
+// Samples s drawn from N(mean, cov) are snapped to a square grid of pitch gamma anchored at the
+// mean, cell index i = round((s - mean) / gamma) per axis (halves away from zero), so the mean's
+// own cell is (0, 0) and neighbouring cell centres are exactly gamma apart. Samples in the same
+// cell merge into one cell with a count. Cells are ordered most likely first:
+//   1. sample count, descending;
+//   2. ties: Gaussian density at the cell centre, higher first, i.e. smaller Mahalanobis
+//      distance d^T cov^-1 d with d = centre - mean;
+//   3. ties again (cells mirrored through the mean): index (ix, iy) ascending, so the order is
+//      a total order and the same on every platform.
+// Sorting is std::sort on fixed arrays: O(n log n), no heap.
+
+#include "algorithms/common/fixed_vector.hpp"
+#include "algorithms/common/geometry.hpp"
+#include "algorithms/search/search_status.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+namespace fidseek::search {
+
+struct GridCell {
+  Vec2 centre = Vec2::Zero();        // mean + gamma (ix, iy), same frame as the samples
+  std::int32_t ix = 0;               // cell index along x
+  std::int32_t iy = 0;               // cell index along y
+  std::size_t count = 0;             // samples that fell in the cell
+  double mahalanobis_squared = 0.0;  // d^T cov^-1 d at the centre (ordering key 2)
+};
+
+// Cell index of one coordinate offset; kCellIndexLimit bounds |index| so it fits int32 with room.
+inline constexpr double kCellIndexLimit = 1073741824.0;  // 2^30
+
+namespace detail {
+
+struct CellKey {
+  std::int32_t ix;
+  std::int32_t iy;
+};
+
+inline bool index_less(std::int32_t ax, std::int32_t ay, std::int32_t bx, std::int32_t by) {
+  return ax < bx || (ax == bx && ay < by);
+}
+
+}  // namespace detail
+
+// Writes the ordered cells of `samples` into `cells` (cleared first). `cov` is the covariance
+// the samples were drawn with (for the density tie-break); `anchor` is its mean.
+template <std::size_t NSamples, std::size_t NCells>
+[[nodiscard]] SearchStatus discretise(const FixedVector<Vec2, NSamples>& samples,
+                                      const Vec2& anchor, const Mat2& cov, double pitch,
+                                      FixedVector<GridCell, NCells>& cells) {
+  static_assert(NCells >= NSamples, "every sample may fall in a cell of its own");
+  cells.clear();
+  if (!std::isfinite(pitch) || !(pitch > 0.0)) {
+    return SearchStatus::kInvalidParameters;
+  }
+  if (!anchor.allFinite() || !cov.allFinite()) {
+    return SearchStatus::kNotFinite;
+  }
+  const Eigen::LLT<Mat2> llt(cov);
+  if (llt.info() != Eigen::Success || !(llt.matrixL()(0, 0) > 0.0) ||
+      !(llt.matrixL()(1, 1) > 0.0)) {
+    return SearchStatus::kCovarianceNotPositive;
+  }
+
+  // sec. 2.1.3: index = round((s - mean) / gamma) per axis.
+  std::array<detail::CellKey, NSamples> keys;
+  const std::size_t n = samples.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!samples[k].allFinite()) {
+      return SearchStatus::kNotFinite;
+    }
+    const Vec2 scaled = (samples[k] - anchor) / pitch;
+    if (!(std::abs(scaled.x()) < kCellIndexLimit) || !(std::abs(scaled.y()) < kCellIndexLimit)) {
+      return SearchStatus::kCellIndexOutOfRange;
+    }
+    keys[k] = detail::CellKey{static_cast<std::int32_t>(std::round(scaled.x())),
+                              static_cast<std::int32_t>(std::round(scaled.y()))};
+  }
+
+  // Merge duplicates: sort by index, then one cell per run.
+  std::sort(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(n),
+            [](const detail::CellKey& a, const detail::CellKey& b) {
+              return detail::index_less(a.ix, a.iy, b.ix, b.iy);
+            });
+  SearchStatus status = SearchStatus::kOk;
+  for (std::size_t k = 0; k < n;) {
+    std::size_t end = k + 1;
+    while (end < n && keys[end].ix == keys[k].ix && keys[end].iy == keys[k].iy) {
+      ++end;
+    }
+    GridCell cell;
+    cell.ix = keys[k].ix;
+    cell.iy = keys[k].iy;
+    cell.count = end - k;
+    const Vec2 offset = pitch * Vec2(static_cast<double>(cell.ix), static_cast<double>(cell.iy));
+    cell.centre = anchor + offset;
+    cell.mahalanobis_squared = offset.dot(llt.solve(offset));
+    if (!cells.push_back(cell)) {
+      status = SearchStatus::kCapacityExceeded;
+      break;
+    }
+    k = end;
+  }
+
+  // Most likely first (count, then density, then index).
+  std::sort(cells.begin(), cells.end(), [](const GridCell& a, const GridCell& b) {
+    if (a.count != b.count) {
+      return a.count > b.count;
+    }
+    if (a.mahalanobis_squared != b.mahalanobis_squared) {
+      return a.mahalanobis_squared < b.mahalanobis_squared;
+    }
+    return detail::index_less(a.ix, a.iy, b.ix, b.iy);
+  });
+  return status;
+}
+
+}  // namespace fidseek::search

@@ -1,1 +1,9 @@
-# Tests of simulation are added here with fidseek_add_test().
+# The simulated world's physics and scenario files (host only).
+fidseek_add_test(NAME world_tests
+  SOURCES
+    arm_motion_test.cpp
+    base_motion_test.cpp
+    collimator_test.cpp
+    sensor_response_test.cpp
+    world_test.cpp
+  LIBS fidseek_world)

@@ -1,0 +1,123 @@
+#pragma once
+// The simulated world: true base motion, arm execution and collimator optics, advanced in fixed
+// physics steps, with the sensor's output edges timestamped exactly.
+//
+// Per physics substep of length h (<= physics_step):
+//   1. the base and the arm advance (base_motion.hpp, arm_motion.hpp);
+//   2. the true beam is computed: tool ray = FK(q + joint offsets) in B, placed at the true base
+//      pose in W;
+//   3. the optical condition (the beam reaches some fiducial's reflector, collimator.hpp) is
+//      evaluated at the end of the substep; if it differs from the start, the change is located
+//      by bisection on the beam interpolated linearly between the two ends (the tool moves at
+//      most ~0.5 mm per millisecond, so the chord is the path to well under a micrometre);
+//   4. the sensor's response time turns condition changes into output edges
+//      (sensor_response.hpp).
+// A condition that starts and ends inside one substep is not seen; with substeps no longer than
+// the response time such a pulse would not reach the sensor output anyway.
+//
+// Everything random comes from the run's seed, split into independent streams for the base's
+// per-run errors and jitter and the arm's joint offsets: one seed, one byte-identical run.
+// Nothing is allocated after construction.
+
+#include "algorithms/common/fixed_vector.hpp"
+#include "simulation/world/arm_motion.hpp"
+#include "simulation/world/base_motion.hpp"
+#include "simulation/world/collimator.hpp"
+#include "simulation/world/sensor_response.hpp"
+#include "simulation/world/tool_kinematics.hpp"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace fidseek::sim {
+
+constexpr std::size_t kMaxFiducials = 16;
+constexpr std::size_t kMaxEdgesPerStep = 16;
+
+struct WorldConfig {
+  FixedVector<Vec2, kMaxFiducials> fiducials;  // p_i in W (m)
+  CollimatorGeometry collimator;
+  BeamModel beam;
+  double response_time = 0.001;  // s, see sensor_response.hpp
+  BaseDynamics base;
+  BaseErrorModel base_errors;
+  BasePose nominal_start;  // where the robot believes it starts (W)
+  ArmDynamics arm;
+  // rad per joint: MX position resolution is 0.088 deg per count and a Cyton's zero ticks are
+  // set by hand against the URDF to about 2 counts, so sigma = 0.2 deg (0.0035 rad).
+  double joint_offset_sigma = 0.0035;
+  JointVector initial_joints = JointVector::Zero();
+  double physics_step = 0.001;  // s, the longest substep (1 kHz)
+};
+
+struct SensorEdge {
+  double time = 0.0;  // s, exact (output changes at this instant)
+  bool rising = false;
+  int fiducial = -1;  // the fiducial whose reflector was seen (ground truth, not for the mission)
+};
+
+enum class StepStatus {
+  kOk,
+  kBadDuration,   // dt not finite, not positive or over 1e6 substeps: nothing advanced
+  kEdgeOverflow,  // more edges than kMaxEdgesPerStep: the extra edges are missing from `edges`
+};
+
+struct StepResult {
+  StepStatus status = StepStatus::kOk;
+  FixedVector<SensorEdge, kMaxEdgesPerStep> edges;
+};
+
+class World {
+ public:
+  // `kinematics` must outlive the world. Throws std::invalid_argument on a nonsense
+  // configuration (edge of the simulator: start-up).
+  World(const WorldConfig& config, const ToolKinematics& kinematics, std::uint64_t seed);
+
+  // Mission commands; they hold until replaced.
+  void command_base(double speed, double heading);
+  void command_arm(const JointVector& goal, const JointVector& speed);
+
+  // Advances the world by dt seconds in ceil(dt / physics_step) equal substeps.
+  [[nodiscard]] StepResult step(double dt);
+
+  [[nodiscard]] double time() const { return time_; }
+  [[nodiscard]] const BasePose& true_base_pose() const { return base_.true_pose(); }
+  // What the robot knows of its base: dead-reckoned wheel odometry in W.
+  [[nodiscard]] const BasePose& odometry() const { return base_.odometry(); }
+  [[nodiscard]] double wheel_speed() const { return base_.wheel_speed(); }
+  [[nodiscard]] const Vec2& true_base_velocity() const { return base_.true_velocity(); }
+  // Joint angles as the servos report them (without the unknown offsets).
+  [[nodiscard]] const JointVector& joints() const { return arm_.position(); }
+  [[nodiscard]] const JointVector& joint_velocities() const { return arm_.velocity(); }
+  [[nodiscard]] bool arm_moving() const { return arm_.moving(); }
+  [[nodiscard]] const JointVector& joint_offsets() const { return joint_offsets_; }
+  [[nodiscard]] const BaseRunErrors& base_run_errors() const { return base_.run_errors(); }
+  // The true beam in W now.
+  [[nodiscard]] const Beam& beam() const { return beam_; }
+  [[nodiscard]] bool sensor_output() const { return sensor_.output(); }
+  [[nodiscard]] const WorldConfig& config() const { return config_; }
+  [[nodiscard]] const Collimator& collimator() const { return collimator_; }
+  // Index of the first fiducial whose reflector the beam reaches, or -1.
+  [[nodiscard]] int visible_fiducial(const Beam& beam) const;
+
+ private:
+  void substep(double h, StepResult& result);
+  void update_beam();
+  [[nodiscard]] double locate_change(const Beam& from, const Beam& to, bool from_visible) const;
+  static void push_edge(StepResult& result, const SensorEdge& edge);
+
+  WorldConfig config_;
+  const ToolKinematics& kinematics_;
+  Collimator collimator_;
+  BaseMotion base_;
+  ArmMotion arm_;
+  JointVector joint_offsets_ = JointVector::Zero();
+  SensorResponse sensor_;
+  double time_ = 0.0;
+  ToolRay tool_in_base_;
+  Beam beam_;
+  int visible_ = -1;             // fiducial seen by the optical condition now
+  int condition_fiducial_ = -1;  // fiducial of the last condition change to "seen"
+};
+
+}  // namespace fidseek::sim

@@ -1,0 +1,379 @@
+// The only translation unit that includes toml++ (it is slow to compile).
+#include "simulation/world/scenario.hpp"
+
+#include <toml++/toml.h>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <utility>
+
+namespace fidseek::sim {
+
+namespace {
+
+const char* type_name(toml::node_type type) {
+  switch (type) {
+    case toml::node_type::none:
+      return "nothing";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a floating-point number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+  }
+  return "an unknown value";
+}
+
+enum class Range { kAny, kNonNegative, kPositive };
+
+// Reads the keys of one table, remembering which were read so that the rest (typos, keys that do
+// not exist) can be reported.
+class TableReader {
+ public:
+  TableReader(std::string_view source, std::string prefix, const toml::table& table)
+      : source_(source), prefix_(std::move(prefix)), table_(table) {}
+
+  [[noreturn]] void fail(const toml::source_region& where, std::string_view key,
+                         const std::string& message) const {
+    std::ostringstream out;
+    out << source_ << ':' << where.begin.line << ':' << where.begin.column << ": key '" << prefix_
+        << key << "': " << message;
+    throw ScenarioError(out.str());
+  }
+
+  void number(std::string_view key, double& out, Range range) {
+    const toml::node* node = find(key);
+    if (node == nullptr) {
+      return;
+    }
+    out = checked_number(*node, key, range);
+  }
+
+  void integer(std::string_view key, int& out, std::int64_t minimum) {
+    const toml::node* node = find(key);
+    if (node == nullptr) {
+      return;
+    }
+    const std::optional<std::int64_t> value = node->value_exact<std::int64_t>();
+    if (!value) {
+      fail(node->source(), key,
+           std::string("expected an integer, found ") + type_name(node->type()));
+    }
+    if (*value < minimum || *value > 1000000000) {
+      fail(node->source(), key,
+           "expected an integer from " + std::to_string(minimum) + " to 1000000000, found " +
+               std::to_string(*value));
+    }
+    out = static_cast<int>(*value);
+  }
+
+  void seed(std::string_view key, std::uint64_t& out) {
+    const toml::node* node = find(key);
+    if (node == nullptr) {
+      return;
+    }
+    const std::optional<std::int64_t> value = node->value_exact<std::int64_t>();
+    if (!value || *value < 0) {
+      fail(node->source(), key, "expected a non-negative integer");
+    }
+    out = static_cast<std::uint64_t>(*value);
+  }
+
+  // An array of numbers with `expected_size` entries (0: any non-empty length).
+  std::vector<double> numbers(std::string_view key, std::size_t expected_size, Range range,
+                              const toml::source_region** where = nullptr) {
+    std::vector<double> values;
+    const toml::node* node = find(key);
+    if (node == nullptr) {
+      return values;
+    }
+    if (where != nullptr) {
+      *where = &node->source();
+    }
+    const toml::array* array = node->as_array();
+    if (array == nullptr) {
+      fail(node->source(), key,
+           std::string("expected an array of numbers, found ") + type_name(node->type()));
+    }
+    if (array->empty() || (expected_size != 0 && array->size() != expected_size)) {
+      fail(node->source(), key,
+           "expected an array of " +
+               (expected_size != 0 ? std::to_string(expected_size) : std::string("one or more")) +
+               " numbers, found " + std::to_string(array->size()));
+    }
+    for (const toml::node& element : *array) {
+      values.push_back(checked_number(element, key, range));
+    }
+    return values;
+  }
+
+  // A sub-table, or nullptr when absent.
+  const toml::table* table(std::string_view key) {
+    const toml::node* node = find(key);
+    if (node == nullptr) {
+      return nullptr;
+    }
+    const toml::table* sub = node->as_table();
+    if (sub == nullptr) {
+      fail(node->source(), key, std::string("expected a table, found ") + type_name(node->type()));
+    }
+    return sub;
+  }
+
+  // Every key not read is an error (a typo would otherwise silently keep a default).
+  void reject_unknown_keys() const {
+    for (const auto& [name, node] : table_) {
+      bool known = false;
+      for (const std::string& read : read_) {
+        known = known || read == name.str();
+      }
+      if (!known) {
+        std::string expected;
+        for (const std::string& read : offered_) {
+          expected += (expected.empty() ? "" : ", ") + read;
+        }
+        fail(name.source(), name.str(), "unknown key (expected one of: " + expected + ")");
+      }
+    }
+  }
+
+  [[nodiscard]] const std::string& prefix() const { return prefix_; }
+  // Where `key` is written, or the table itself when the key is absent.
+  [[nodiscard]] const toml::source_region& location(std::string_view key) const {
+    const toml::node* node = table_.get(key);
+    return node != nullptr ? node->source() : table_.source();
+  }
+
+ private:
+  const toml::node* find(std::string_view key) {
+    offered_.emplace_back(key);
+    const toml::node* node = table_.get(key);
+    if (node != nullptr) {
+      read_.emplace_back(key);
+    }
+    return node;
+  }
+
+  double checked_number(const toml::node& node, std::string_view key, Range range) const {
+    double value = 0.0;
+    if (const std::optional<double> f = node.value_exact<double>()) {
+      value = *f;
+    } else if (const std::optional<std::int64_t> i = node.value_exact<std::int64_t>()) {
+      value = static_cast<double>(*i);
+    } else {
+      fail(node.source(), key, std::string("expected a number, found ") + type_name(node.type()));
+    }
+    if (!std::isfinite(value)) {
+      fail(node.source(), key, "expected a finite number");
+    }
+    if (range == Range::kPositive && !(value > 0.0)) {
+      fail(node.source(), key, "expected a positive number, found " + format(value));
+    }
+    if (range == Range::kNonNegative && value < 0.0) {
+      fail(node.source(), key, "expected a number >= 0, found " + format(value));
+    }
+    return value;
+  }
+
+  static std::string format(double value) {
+    std::ostringstream out;
+    out << value;
+    return out.str();
+  }
+
+  std::string_view source_;
+  std::string prefix_;
+  const toml::table& table_;
+  std::vector<std::string> read_;
+  std::vector<std::string> offered_;
+};
+
+// Runs `read` on the sub-table `name` of `parent` if present, then rejects its unknown keys.
+template <typename Read>
+void section(std::string_view source, TableReader& parent, std::string_view name, Read&& read) {
+  const toml::table* table = parent.table(name);
+  if (table == nullptr) {
+    return;
+  }
+  TableReader reader(source, parent.prefix() + std::string(name) + ".", *table);
+  read(reader);
+  reader.reject_unknown_keys();
+}
+
+std::vector<double> speed_range(double minimum, double maximum, double step) {
+  // speeds = minimum + k step, k = 0 .. round((maximum - minimum) / step)
+  const auto count = static_cast<int>(std::lround((maximum - minimum) / step)) + 1;
+  std::vector<double> speeds;
+  for (int k = 0; k < count; ++k) {
+    speeds.push_back(minimum + k * step);
+  }
+  return speeds;
+}
+
+void read_scenario(std::string_view source, const toml::table& root, Scenario& s) {
+  TableReader top(source, "", root);
+
+  section(source, top, "fiducials", [&](TableReader& r) {
+    const toml::source_region* x_where = nullptr;
+    const toml::source_region* y_where = nullptr;
+    const std::vector<double> x = r.numbers("x_m", 0, Range::kAny, &x_where);
+    const std::vector<double> y = r.numbers("y_m", 0, Range::kAny, &y_where);
+    if (x.empty() != y.empty()) {
+      r.fail(x.empty() ? *y_where : *x_where, x.empty() ? "y_m" : "x_m",
+             "x_m and y_m must be given together");
+    }
+    if (x.empty()) {
+      return;
+    }
+    if (y.size() != x.size()) {
+      r.fail(*y_where, "y_m",
+             "expected " + std::to_string(x.size()) + " numbers (as many as x_m), found " +
+                 std::to_string(y.size()));
+    }
+    if (x.size() > kMaxFiducials) {
+      r.fail(*x_where, "x_m",
+             "expected at most " + std::to_string(kMaxFiducials) + " fiducials, found " +
+                 std::to_string(x.size()));
+    }
+    s.world.fiducials.clear();
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      (void)s.world.fiducials.push_back(Vec2(x[i], y[i]));
+    }
+  });
+
+  section(source, top, "collimator", [&](TableReader& r) {
+    r.number("inner_diameter_m", s.world.collimator.inner_diameter, Range::kPositive);
+    r.number("height_m", s.world.collimator.height, Range::kPositive);
+  });
+
+  section(source, top, "sensor", [&](TableReader& r) {
+    r.number("beam_radius_m", s.world.beam.radius, Range::kNonNegative);
+    r.number("max_range_m", s.world.beam.max_range, Range::kPositive);
+    r.number("response_time_s", s.world.response_time, Range::kNonNegative);
+  });
+
+  section(source, top, "base", [&](TableReader& r) {
+    BaseErrorModel& e = s.world.base_errors;
+    r.number("acceleration_m_s2", s.world.base.acceleration, Range::kPositive);
+    r.number("max_turn_rate_rad_s", s.world.base.max_turn_rate, Range::kPositive);
+    r.number("start_position_sigma_m", e.start_position_sigma, Range::kNonNegative);
+    r.number("heading_error_sigma_rad", e.heading_error_sigma, Range::kNonNegative);
+    r.number("speed_scale_sigma", e.speed_scale_sigma, Range::kNonNegative);
+    r.number("speed_jitter_sigma_m_s", e.speed_jitter_sigma, Range::kNonNegative);
+    r.number("speed_jitter_tau_s", e.speed_jitter_tau, Range::kPositive);
+    r.number("heading_jitter_sigma_rad", e.heading_jitter_sigma, Range::kNonNegative);
+    r.number("heading_jitter_tau_s", e.heading_jitter_tau, Range::kPositive);
+  });
+
+  section(source, top, "arm", [&](TableReader& r) {
+    r.number("joint_speed_rad_s", s.arm.joint_speed, Range::kPositive);
+    r.number("joint_acceleration_rad_s2", s.world.arm.acceleration, Range::kPositive);
+    r.number("settle_time_s", s.arm.settle_time, Range::kNonNegative);
+    r.number("joint_offset_sigma_rad", s.world.joint_offset_sigma, Range::kNonNegative);
+    r.number("search_height_m", s.arm.search_height, Range::kPositive);
+    const std::vector<double> mount = r.numbers("mount_m", 3, Range::kAny);
+    if (!mount.empty()) {
+      s.arm.mount = Vec3(mount[0], mount[1], mount[2]);
+    }
+    r.number("mount_yaw_rad", s.arm.mount_yaw, Range::kAny);
+  });
+
+  section(source, top, "search", [&](TableReader& r) {
+    r.integer("planning_iterations", s.search.planning_iterations, 1);
+    r.number("grid_pitch_m", s.search.grid_pitch, Range::kPositive);
+    const std::vector<double> ww = r.numbers("process_noise_diag", 4, Range::kPositive);
+    if (!ww.empty()) {
+      s.search.process_noise = Eigen::Vector4d(ww[0], ww[1], ww[2], ww[3]);
+    }
+    const std::vector<double> vv = r.numbers("observation_noise_diag", 2, Range::kPositive);
+    if (!vv.empty()) {
+      s.search.observation_noise = Vec2(vv[0], vv[1]);
+    }
+    r.number("spiral_radius_m", s.search.spiral_radius, Range::kPositive);
+    r.number("spiral_angle_step_rad", s.search.spiral_angle_step, Range::kPositive);
+    r.number("spiral_pitch_m", s.search.spiral_pitch, Range::kPositive);
+  });
+
+  section(source, top, "experiment", [&](TableReader& r) {
+    const std::vector<double>& current = s.experiment.speeds;
+    double minimum = current.front();
+    double maximum = current.back();
+    double step = current.size() > 1 ? current[1] - current[0] : 0.0025;
+    r.number("speed_min_m_s", minimum, Range::kPositive);
+    r.number("speed_max_m_s", maximum, Range::kPositive);
+    r.number("speed_step_m_s", step, Range::kPositive);
+    if (maximum < minimum) {
+      r.fail(r.location("speed_max_m_s"), "speed_max_m_s", "must not be below speed_min_m_s");
+    }
+    s.experiment.speeds = speed_range(minimum, maximum, step);
+    r.number("heading_rad", s.experiment.heading, Range::kAny);
+    r.integer("repetitions", s.experiment.repetitions, 1);
+    r.seed("seed", s.experiment.seed);
+  });
+
+  section(source, top, "simulation", [&](TableReader& r) {
+    r.number("physics_step_s", s.world.physics_step, Range::kPositive);
+  });
+
+  top.reject_unknown_keys();
+  s.world.nominal_start.heading = s.experiment.heading;
+}
+
+}  // namespace
+
+Scenario paper_scenario() {
+  Scenario s;
+  s.source = "paper defaults";
+  // Paper table 1.
+  const double x[] = {0.94, 1.14, 1.37, 1.57, 1.82, 2.00};
+  const double y[] = {0.34, 0.32, 0.37, 0.32, 0.34, 0.32};
+  for (std::size_t i = 0; i < 6; ++i) {
+    (void)s.world.fiducials.push_back(Vec2(x[i], y[i]));
+  }
+  s.experiment.speeds = speed_range(0.01, 0.03, 0.0025);
+  return s;
+}
+
+Scenario parse_scenario(std::string_view text, std::string_view source_name) {
+  Scenario s = paper_scenario();
+  s.source = std::string(source_name);
+  toml::table root;
+  try {
+    root = toml::parse(text, source_name);
+  } catch (const toml::parse_error& error) {
+    std::ostringstream out;
+    out << source_name << ':' << error.source().begin.line << ':' << error.source().begin.column
+        << ": " << error.description();
+    throw ScenarioError(out.str());
+  }
+  read_scenario(source_name, root, s);
+  return s;
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
+    throw ScenarioError(path + ": cannot open the scenario file");
+  }
+  std::ostringstream text;
+  text << file.rdbuf();
+  if (file.bad()) {
+    throw ScenarioError(path + ": cannot read the scenario file");
+  }
+  return parse_scenario(text.str(), path);
+}
+
+}  // namespace fidseek::sim

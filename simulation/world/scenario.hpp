@@ -1,0 +1,70 @@
+#pragma once
+// A scenario: the simulated world and the experiment run in it, read from a plain-text TOML file
+// (simulation/scenarios/paper.toml is the paper's set-up and documents every key). Values in the
+// file are SI (m, s, rad, m/s); each key's unit is in its name. A key left out keeps the paper
+// default below; an unknown key, a wrong type or a value out of range is an error that names the
+// file, the line and the key. Loading happens at start-up, so errors are exceptions.
+
+#include "simulation/world/world.hpp"
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fidseek::sim {
+
+// Paper sec. 3: speeds 1..3 cm/s in 0.25 cm/s steps, heading 0, 10 repetitions.
+struct ExperimentPlan {
+  std::vector<double> speeds;  // m/s, in order
+  double heading = 0.0;        // rad
+  int repetitions = 10;
+  std::uint64_t seed = 1;  // the base seed; runs derive theirs from it
+};
+
+// Paper sec. 3 and DESIGN.md "The paper, made precise".
+struct SearchParameters {
+  int planning_iterations = 5;     // n_i (alg. 2)
+  double grid_pitch = 0.014;       // gamma (m), sec. 2.1.3
+  Eigen::Vector4d process_noise =  // diag of Sigma_ww (SI), eq. 3
+      Eigen::Vector4d(3e-4, 2e-4, 3e-4, 2e-4);
+  Vec2 observation_noise = Vec2(1.8e-4, 1.8e-4);   // diag of Sigma_vv (SI), eq. 5
+  double spiral_radius = 0.04;                     // R (m), eq. 1
+  double spiral_angle_step = 0.62831853071795865;  // dphi = pi / 5 (rad)
+  double spiral_pitch = 0.012;                     // m per turn
+};
+
+// What the mission's planner needs of the arm (the world's servo model is WorldConfig::arm).
+// Defaults follow algorithms/kinematics/arm_config.hpp.
+struct ArmPlanning {
+  double joint_speed = 1.0;            // rad/s (MoveIt's Cyton configs)
+  double settle_time = 0.05;           // s
+  double search_height = 0.10;         // m, tool point above the ground while searching
+  Vec3 mount = Vec3(0.0, 0.10, 0.24);  // arm frame A origin in B (m): x, y, plate height
+  double mount_yaw = 0.0;              // rad
+};
+
+struct Scenario {
+  std::string source;  // file name (or the name given to parse_scenario)
+  WorldConfig world;
+  ArmPlanning arm;
+  SearchParameters search;
+  ExperimentPlan experiment;
+};
+
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The paper's set-up without reading a file (the same values as simulation/scenarios/paper.toml).
+[[nodiscard]] Scenario paper_scenario();
+
+// Parses TOML text; `source_name` is used in error messages. Throws ScenarioError.
+[[nodiscard]] Scenario parse_scenario(std::string_view text, std::string_view source_name);
+// Reads and parses a file. Throws ScenarioError (also when the file cannot be read).
+[[nodiscard]] Scenario load_scenario(const std::string& path);
+
+}  // namespace fidseek::sim

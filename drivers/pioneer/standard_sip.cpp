@@ -1,0 +1,177 @@
+#include "drivers/pioneer/standard_sip.hpp"
+
+#include <array>
+
+#include "drivers/pioneer/arcos_protocol.hpp"
+
+namespace fidseek::drivers::arcos {
+
+namespace {
+
+// Little-endian reader over one body; every read checks the remaining length first.
+class Reader {
+ public:
+  Reader(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
+  [[nodiscard]] std::size_t remaining() const { return size_ - at_; }
+  [[nodiscard]] std::uint8_t u8() { return data_[at_++]; }
+  [[nodiscard]] std::uint16_t u16() {
+    const auto v = static_cast<std::uint16_t>(data_[at_] | (data_[at_ + 1] << 8));
+    at_ += 2;
+    return v;
+  }
+  [[nodiscard]] std::int16_t s16() { return static_cast<std::int16_t>(u16()); }
+
+ private:
+  const std::uint8_t* data_;
+  std::size_t size_;
+  std::size_t at_ = 0;
+};
+
+class Writer {
+ public:
+  explicit Writer(std::array<std::uint8_t, kMaxBodySize>& body) : body_(body) {}
+  void u8(std::uint8_t v) {
+    if (at_ < body_.size()) {
+      body_[at_] = v;
+    }
+    ++at_;
+  }
+  void u16(std::uint16_t v) {
+    u8(static_cast<std::uint8_t>(v & 0xFFu));
+    u8(static_cast<std::uint8_t>(v >> 8));
+  }
+  void s16(std::int16_t v) { u16(static_cast<std::uint16_t>(v)); }
+  [[nodiscard]] std::size_t size() const { return at_; }
+
+ private:
+  std::array<std::uint8_t, kMaxBodySize>& body_;
+  std::size_t at_ = 0;
+};
+
+// Bytes from TYPE through COMPASS, then the sonar count.
+constexpr std::size_t kFixedHeadSize = 20;
+constexpr std::size_t kTailSize = 5;  // GRIP, ANPORT, ANALOG, DIGIN, DIGOUT
+
+}  // namespace
+
+const char* to_string(SipDecodeStatus status) {
+  switch (status) {
+    case SipDecodeStatus::kOk:
+      return "ok";
+    case SipDecodeStatus::kNotAStandardSip:
+      return "not a standard SIP";
+    case SipDecodeStatus::kTruncated:
+      return "SIP truncated";
+    case SipDecodeStatus::kTooManySonars:
+      return "SIP sonar count above capacity";
+  }
+  return "unknown SIP status";
+}
+
+SipDecodeStatus decode_standard_sip(const Packet& packet, StandardSip& out) {
+  out = StandardSip{};
+  if (packet.size == 0 || !is_standard_sip_type(packet.body[0])) {
+    return SipDecodeStatus::kNotAStandardSip;
+  }
+  Reader r(packet.body.data(), packet.size);
+  if (r.remaining() < kFixedHeadSize) {
+    return SipDecodeStatus::kTruncated;
+  }
+  out.type = r.u8();
+  out.xpos = r.u16();
+  out.ypos = r.u16();
+  out.thpos = r.s16();
+  out.left_vel = r.s16();
+  out.right_vel = r.s16();
+  out.battery = r.u8();
+  out.stall_bump = r.u16();
+  out.control = r.s16();
+  out.flags = r.u16();
+  out.compass = r.u8();
+  const std::size_t sonar_count = r.u8();
+  if (sonar_count > kMaxSonarReadings) {
+    return SipDecodeStatus::kTooManySonars;
+  }
+  if (r.remaining() < sonar_count * 3 + kTailSize) {
+    return SipDecodeStatus::kTruncated;
+  }
+  for (std::size_t i = 0; i < sonar_count; ++i) {
+    SonarReading reading;
+    reading.number = r.u8();
+    reading.range_mm = r.u16();
+    // Cannot overflow: sonar_count <= capacity was checked above.
+    static_cast<void>(out.sonars.push_back(reading));
+  }
+  out.grip = r.u8();
+  out.anport = r.u8();
+  out.analog = r.u8();
+  out.digin = r.u8();
+  out.digout = r.u8();
+  if (r.remaining() >= 2) {
+    out.has_battery_x10 = true;
+    out.battery_x10 = r.u16();
+  }
+  if (out.has_battery_x10 && r.remaining() >= 1) {
+    out.has_charge_state = true;
+    out.charge_state = r.u8();
+  }
+  if (out.has_charge_state && r.remaining() >= 2) {
+    out.has_rot_vel = true;
+    out.rot_vel = r.s16();
+  }
+  if (out.has_rot_vel && r.remaining() >= 2) {
+    out.has_fault_flags = true;
+    out.fault_flags = r.u16();
+  }
+  out.unparsed_trailing_bytes = r.remaining();
+  return SipDecodeStatus::kOk;
+}
+
+EncodeStatus encode_standard_sip(const StandardSip& sip, Frame& out) {
+  std::array<std::uint8_t, kMaxBodySize> body{};
+  Writer w(body);
+  w.u8(sip.type);
+  w.u16(sip.xpos);
+  w.u16(sip.ypos);
+  w.s16(sip.thpos);
+  w.s16(sip.left_vel);
+  w.s16(sip.right_vel);
+  w.u8(sip.battery);
+  w.u16(sip.stall_bump);
+  w.s16(sip.control);
+  w.u16(sip.flags);
+  w.u8(sip.compass);
+  w.u8(static_cast<std::uint8_t>(sip.sonars.size()));
+  for (const SonarReading& s : sip.sonars) {
+    w.u8(s.number);
+    w.u16(s.range_mm);
+  }
+  w.u8(sip.grip);
+  w.u8(sip.anport);
+  w.u8(sip.analog);
+  w.u8(sip.digin);
+  w.u8(sip.digout);
+  const bool fault = sip.has_fault_flags;
+  const bool rot = fault || sip.has_rot_vel;
+  const bool charge = rot || sip.has_charge_state;
+  const bool battery = charge || sip.has_battery_x10;
+  if (battery) {
+    w.u16(sip.has_battery_x10 ? sip.battery_x10 : 0);
+  }
+  if (charge) {
+    w.u8(sip.has_charge_state ? sip.charge_state : 0);
+  }
+  if (rot) {
+    w.s16(sip.has_rot_vel ? sip.rot_vel : 0);
+  }
+  if (fault) {
+    w.u16(sip.fault_flags);
+  }
+  if (w.size() > kMaxBodySize) {
+    out.size = 0;
+    return EncodeStatus::kBodyTooLong;
+  }
+  return frame_body(body.data(), w.size(), out);
+}
+
+}  // namespace fidseek::drivers::arcos

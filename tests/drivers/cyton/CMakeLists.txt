@@ -1,1 +1,7 @@
-# tests/drivers/cyton: fidseek_add_test(NAME ... SOURCES ... LIBS ...)
+# Codec tests run everywhere (host and the cross builds under qemu); the client tests talk to the
+# bus emulator over a pseudo-terminal and are host-only.
+fidseek_add_test(NAME cyton_codec_tests
+  SOURCES protocol1_codec_test.cpp protocol1_decoder_test.cpp protocol2_test.cpp
+          units_and_errors_test.cpp
+  LIBS fidseek_cyton_codec)
+

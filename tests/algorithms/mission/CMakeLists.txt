@@ -1,1 +1,1 @@
-# tests/algorithms/mission: fidseek_add_test(NAME ... SOURCES ... LIBS ...)
+fidseek_add_test(NAME mission_tests SOURCES mission_test.cpp LIBS fidseek::algorithms)

@@ -1,0 +1,445 @@
+#include "algorithms/mission/fiducial_search_mission.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "algorithms/kinematics/forward_kinematics.hpp"
+
+namespace fidseek::mission {
+
+namespace {
+
+// A servo's moving speed of 0 means "no limit" on the MX series: never command it for a joint
+// that is meant to move slowly. Joints that do not move get this floor, which is harmless.
+constexpr double kMinJointSpeed = 0.01;  // rad/s
+// After a plan that found no reachable point, wait this long before planning again.
+constexpr double kReplanBackoff = 0.1;  // s
+
+kinematics::ReachLimits checked_reach(const MissionConfig& config) {
+  const kinematics::ToolDownIk ik(config.arm, config.planner.ik);
+  kinematics::ReachOptions options = config.reach;
+  options.tool_height = config.planner.search_height;
+  const kinematics::ReachLimits reach = kinematics::compute_reach(ik, options);
+  if (!reach.valid) {
+    throw std::invalid_argument(
+        "mission: the arm cannot reach the search height with the tool pointing down in the "
+        "configured bearing sector (check arm mount, planner.search_height and reach sector)");
+  }
+  return reach;
+}
+
+void check_config(const MissionConfig& config) {
+  if (config.fiducials.empty()) {
+    throw std::invalid_argument("mission: no fiducials configured");
+  }
+  if (!std::isfinite(config.base_speed) || !std::isfinite(config.base_heading)) {
+    throw std::invalid_argument("mission: base speed and heading must be finite");
+  }
+  if (config.sample_count == 0 || config.sample_count > kMaxPlanPoints) {
+    throw std::invalid_argument("mission: sample_count must be 1 .. 256");
+  }
+  if (!(config.grid_pitch > 0.0) || !(config.start_position_sigma >= 0.0) ||
+      !(config.start_velocity_sigma >= 0.0) || !(config.sensor_stuck_after > 0.0)) {
+    throw std::invalid_argument(
+        "mission: grid_pitch and sensor_stuck_after must be positive, sigmas non-negative");
+  }
+  if (search::spiral_point_count(config.spiral) == 0 ||
+      search::spiral_point_count(config.spiral) > search::kDefaultSpiralCapacity) {
+    throw std::invalid_argument("mission: the spiral parameters give no points or more than 64");
+  }
+}
+
+// Where a beam along the tool axis meets the ground, in B.
+Vec2 tool_ground_point(const kinematics::ToolPose& tool) {
+  const Vec3 axis = tool.rotation.col(2);
+  if (axis.z() < -0.5) {
+    const double reach_ground = -tool.position.z() / axis.z();
+    const Vec3 ground = tool.position + reach_ground * axis;
+    return Vec2(ground.x(), ground.y());
+  }
+  return Vec2(tool.position.x(), tool.position.y());
+}
+
+}  // namespace
+
+FiducialSearchMission::FiducialSearchMission(const MissionConfig& config)
+    : FiducialSearchMission(config, (check_config(config), checked_reach(config))) {}
+
+FiducialSearchMission::FiducialSearchMission(const MissionConfig& config,
+                                             const kinematics::ReachLimits& reach)
+    : config_(config),
+      reach_(reach),
+      planner_(config.arm, config.planner),
+      filter_(estimation::Vec4::Zero(), estimation::Mat4::Identity(), config.filter),
+      rng_(config.seed) {
+  check_config(config);
+  if (!reach_.valid) {
+    throw std::invalid_argument("mission: the reach limits given are not valid");
+  }
+}
+
+std::size_t FiducialSearchMission::intercepted_count() const {
+  return static_cast<std::size_t>(std::count_if(
+      records_.begin(), records_.end(),
+      [](const FiducialRecord& r) { return r.state == FiducialState::kIntercepted; }));
+}
+
+double FiducialSearchMission::believed_heading(const MissionInputs& in) const {
+  return in.base.valid ? in.base.heading : config_.base_heading;
+}
+
+Vec2 FiducialSearchMission::believed_base_position(double t, const MissionInputs& in) const {
+  if (config_.method == SearchMethod::kStochastic) {
+    // The filter's constant-velocity prediction of the mean (eq. 3 without the noise term).
+    return filter_.position() + filter_.velocity() * (t - filter_time_);
+  }
+  if (in.base.valid) {
+    // Odometry at the step time, moved back or forward to t along the heading.
+    const Vec2 direction(std::cos(in.base.heading), std::sin(in.base.heading));
+    return in.base.position + direction * (in.base.speed * (t - in.time));
+  }
+  const Vec2 direction(std::cos(config_.base_heading), std::sin(config_.base_heading));
+  return config_.start_position + direction * (config_.base_speed * (t - start_time_));
+}
+
+Vec2 FiducialSearchMission::fiducial_in_base(std::size_t i, double t,
+                                             const MissionInputs& in) const {
+  return rotate(-believed_heading(in), config_.fiducials[i] - believed_base_position(t, in));
+}
+
+bool FiducialSearchMission::in_reach(std::size_t i, double t, const MissionInputs& in) const {
+  return kinematics::within_reach(reach_, config_.arm.mount, fiducial_in_base(i, t, in));
+}
+
+bool FiducialSearchMission::passed(std::size_t i, double t, const MissionInputs& in) const {
+  const Vec2 from_mount =
+      fiducial_in_base(i, t, in) - kinematics::mount_axis_in_base(config_.arm.mount);
+  const double along = config_.base_speed >= 0.0 ? from_mount.x() : -from_mount.x();
+  return along < 0.0 && !in_reach(i, t, in);
+}
+
+Vec2 FiducialSearchMission::base_velocity_in_base(const MissionInputs& in) const {
+  if (!config_.compensate_base_motion) {
+    return Vec2::Zero();
+  }
+  if (config_.method == SearchMethod::kStochastic) {
+    return rotate(-believed_heading(in), filter_.velocity());
+  }
+  return Vec2(config_.base_speed, 0.0);
+}
+
+void FiducialSearchMission::emit(MissionOutputs& out, EventKind kind, double t, int point, int code,
+                                 const Vec2& position) {
+  MissionEvent event;
+  event.kind = kind;
+  event.time = t;
+  event.fiducial = current_ < records_.size() ? static_cast<int>(current_) : -1;
+  event.point = point;
+  event.code = code;
+  event.position = position;
+  if (!out.events.push_back(event)) {
+    out.events_overflowed = true;
+  }
+}
+
+void FiducialSearchMission::start(const MissionInputs& in, MissionOutputs& out) {
+  records_.clear();
+  for (std::size_t i = 0; i < config_.fiducials.size(); ++i) {
+    static_cast<void>(records_.push_back(FiducialRecord{}));  // same capacity as fiducials
+  }
+  const double c = std::cos(config_.base_heading);
+  const double s = std::sin(config_.base_heading);
+  estimation::Vec4 x0;
+  x0 << config_.start_position.x(), config_.base_speed * c, config_.start_position.y(),
+      config_.base_speed * s;
+  const double var_p = config_.start_position_sigma * config_.start_position_sigma;
+  const double var_v = config_.start_velocity_sigma * config_.start_velocity_sigma;
+  const estimation::Mat4 p0 = estimation::Vec4(var_p, var_v, var_p, var_v).asDiagonal();
+  filter_ = estimation::ConstantVelocityFilter(x0, p0, config_.filter);
+  filter_time_ = in.time;
+  start_time_ = in.time;
+  previous_time_ = in.time;
+  previous_joints_ = in.arm.joints;
+  current_ = 0;
+  stage_ = Stage::kWaitForReach;
+  waypoints_.clear();
+  phase_ = MissionPhase::kRunning;
+  emit(out, EventKind::kRunStarted, in.time);
+}
+
+void FiducialSearchMission::stop(MissionPhase phase, EventKind why, double t, MissionOutputs& out) {
+  phase_ = phase;
+  waypoints_.clear();
+  next_waypoint_ = 0;
+  reached_waypoints_ = 0;
+  emit(out, why, t);
+}
+
+void FiducialSearchMission::step(const MissionInputs& in, MissionOutputs& out) {
+  out.events.clear();
+  out.events_overflowed = false;
+  out.arm.send = false;
+  if (phase_ == MissionPhase::kIdle) {
+    start(in, out);
+  }
+  if (phase_ == MissionPhase::kRunning) {
+    if (in.request == OperatorRequest::kAbort) {
+      stop(MissionPhase::kAborted, EventKind::kRunAborted, in.time, out);
+    } else {
+      // A sensor that stays on is not an endless series of hits: it is a fault.
+      if (in.sensor_level) {
+        if (sensor_on_since_ < 0.0) {
+          sensor_on_since_ = in.edges.empty() ? in.time : in.edges.back().time;
+        } else if (in.time - sensor_on_since_ > config_.sensor_stuck_after) {
+          stop(MissionPhase::kFaulted, EventKind::kSensorStuck, in.time, out);
+        }
+      } else {
+        sensor_on_since_ = -1.0;
+      }
+    }
+  }
+  if (phase_ == MissionPhase::kRunning && !handle_edges(in, out)) {
+    if (stage_ == Stage::kWaitForReach) {
+      wait_for_reach(in, out);
+    } else {
+      follow_plan(in, out);
+    }
+  }
+  out.base.drive = phase_ == MissionPhase::kRunning;
+  out.base.speed = out.base.drive ? config_.base_speed : 0.0;
+  out.base.heading = config_.base_heading;
+  previous_time_ = in.time;
+  if (in.arm.valid) {
+    previous_joints_ = in.arm.joints;
+  }
+}
+
+bool FiducialSearchMission::handle_edges(const MissionInputs& in, MissionOutputs& out) {
+  if (stage_ == Stage::kWaitForReach) {
+    return false;  // the arm is holding after the previous fiducial: not a search
+  }
+  for (const SensorEdge& edge : in.edges) {
+    if (edge.rising && edge.time >= records_[current_].approach_time) {
+      intercept(edge.time, in, out);
+      return true;
+    }
+  }
+  return false;
+}
+
+void FiducialSearchMission::intercept(double edge_time, const MissionInputs& in,
+                                      MissionOutputs& out) {
+  // The arm is sampled once per step: interpolate its joints to the edge's own timestamp.
+  JointVector q = in.arm.joints;
+  const double span = in.time - previous_time_;
+  if (span > 0.0 && edge_time < in.time) {
+    const double w = std::clamp((edge_time - previous_time_) / span, 0.0, 1.0);
+    q = previous_joints_ + w * (in.arm.joints - previous_joints_);
+  }
+  const Vec2 ground = tool_ground_point(kinematics::tool_pose_in_base(config_.arm, q));
+  const double heading = believed_heading(in);
+  const Vec2 tool_world = believed_base_position(edge_time, in) + rotate(heading, ground);
+
+  FiducialRecord& record = records_[current_];
+  record.state = FiducialState::kIntercepted;
+  record.intercept_time = edge_time;
+  record.search_time =
+      record.arrival_time < 0.0 ? 0.0 : std::max(0.0, edge_time - record.arrival_time);
+  record.position_error = (tool_world - config_.fiducials[current_]).norm();
+  record.believed_tool_point = tool_world;
+
+  if (config_.method == SearchMethod::kStochastic) {
+    // DESIGN.md "Observation": the hit says where the base was, z = p_i - R(theta) g.
+    const Vec2 z = config_.fiducials[current_] - rotate(heading, ground);
+    if (filter_.predict(edge_time - filter_time_) == estimation::FilterStatus::kOk) {
+      filter_time_ = edge_time;
+      static_cast<void>(filter_.update(z));  // a rejected update keeps the prediction
+    }
+  }
+  emit(out, EventKind::kIntercepted, edge_time, static_cast<int>(next_waypoint_), 0, tool_world);
+  next_fiducial(edge_time, out);
+}
+
+void FiducialSearchMission::miss(double t, MissionOutputs& out) {
+  records_[current_].state = FiducialState::kMissed;
+  emit(out, EventKind::kMissed, t);
+  next_fiducial(t, out);
+}
+
+void FiducialSearchMission::next_fiducial(double t, MissionOutputs& out) {
+  ++current_;
+  stage_ = Stage::kWaitForReach;
+  waypoints_.clear();
+  next_waypoint_ = 0;
+  reached_waypoints_ = 0;
+  retry_after_ = 0.0;
+  if (current_ >= records_.size()) {
+    stop(MissionPhase::kFinished, EventKind::kRunFinished, t, out);
+  }
+}
+
+void FiducialSearchMission::wait_for_reach(const MissionInputs& in, MissionOutputs& out) {
+  const double t = in.time;
+  if (!in.arm.valid || t < retry_after_) {
+    return;
+  }
+  if (in_reach(current_, t, in)) {
+    if (plan_approach(in)) {
+      FiducialRecord& record = records_[current_];
+      record.state = FiducialState::kApproaching;
+      record.approach_time = t;
+      stage_ = Stage::kApproach;
+      emit(out, EventKind::kApproach, t);
+      follow_plan(in, out);
+    } else {
+      retry_after_ = t + kReplanBackoff;
+    }
+  } else if (passed(current_, t, in)) {
+    miss(t, out);
+  }
+}
+
+bool FiducialSearchMission::plan_approach(const MissionInputs& in) {
+  const double t = in.time;
+  approach_point_.clear();
+  static_cast<void>(approach_point_.push_back(fiducial_in_base(current_, t, in)));
+  planner_.set_start(in.arm.joints);
+  const search::SearchStatus status = search::retime(approach_point_, base_velocity_in_base(in),
+                                                     planner_, config_.retiming, approach_plan_);
+  if (status != search::SearchStatus::kOk) {
+    return false;
+  }
+  load_waypoints(approach_plan_, approach_point_, t, believed_base_position(t, in), in);
+  return !waypoints_.empty();
+}
+
+search::SearchStatus FiducialSearchMission::plan_search(const MissionInputs& in) {
+  const double t = in.time;
+  planner_.set_start(in.arm.joints);
+  if (config_.method == SearchMethod::kStochastic) {
+    estimation::ConstantVelocityFilter predicted = filter_;
+    if (predicted.predict(t - filter_time_) != estimation::FilterStatus::kOk) {
+      return search::SearchStatus::kNotFinite;
+    }
+    const estimation::PositionMarginal marginal = predicted.position_marginal();
+    search::StochasticSearchRequest request;
+    request.base_mean = marginal.mean;
+    request.base_covariance = marginal.covariance;
+    request.base_heading = believed_heading(in);
+    request.fiducial = config_.fiducials[current_];
+    request.base_velocity = base_velocity_in_base(in);
+    search::StochasticSearchParams params;
+    params.sample_count = config_.sample_count;
+    params.grid_pitch = config_.grid_pitch;
+    params.retiming = config_.retiming;
+    const search::SearchStatus status =
+        search::plan_stochastic_search(request, params, rng_, planner_, stochastic_plan_);
+    if (status == search::SearchStatus::kOk) {
+      load_waypoints(stochastic_plan_.retimed, stochastic_plan_.search_points, t, marginal.mean,
+                     in);
+    }
+    return status;
+  }
+  const search::SearchStatus status =
+      search::plan_spiral_search(fiducial_in_base(current_, t, in), base_velocity_in_base(in),
+                                 config_.spiral, config_.retiming, planner_, spiral_plan_);
+  if (status == search::SearchStatus::kOk) {
+    load_waypoints(spiral_plan_.retimed, spiral_plan_.search_points, t,
+                   believed_base_position(t, in), in);
+  }
+  return status;
+}
+
+template <std::size_t N>
+void FiducialSearchMission::load_waypoints(const search::RetimedPlan<N>& retimed,
+                                           const FixedVector<Vec2, N>& planned, double t0,
+                                           const Vec2& base_at_t0, const MissionInputs& in) {
+  waypoints_.clear();
+  next_waypoint_ = 0;
+  reached_waypoints_ = 0;
+  const double heading = believed_heading(in);
+  // Replay the planner over the final points: the same warm-started IK chain the last retiming
+  // pass timed, now keeping each configuration and the synchronised move into it.
+  planner_.begin();
+  for (std::size_t k = 0; k < retimed.points.size(); ++k) {
+    const MoveTime move = planner_.next(retimed.points[k]);
+    if (!move.reachable) {
+      continue;  // cannot happen for points the last pass kept; skip rather than guess
+    }
+    Waypoint w;
+    w.target_base = retimed.points[k];
+    w.planned_world = base_at_t0 + rotate(heading, planned[retimed.source_index[k]]);
+    w.joints = planner_.joints();
+    w.speed = planner_.last_move().cruise_speed().cwiseMax(kMinJointSpeed);
+    w.start = t0 + (k == 0 ? 0.0 : retimed.arrival_times[k - 1]);
+    w.arrive = w.start + planner_.last_move().duration();
+    w.settled = t0 + retimed.arrival_times[k];
+    if (!waypoints_.push_back(w)) {
+      break;  // same capacity as the plan: cannot overflow
+    }
+  }
+}
+
+void FiducialSearchMission::follow_plan(const MissionInputs& in, MissionOutputs& out) {
+  const double t = in.time;
+  FiducialRecord& record = records_[current_];
+  while (next_waypoint_ < waypoints_.size() && t >= waypoints_[next_waypoint_].start) {
+    const Waypoint& w = waypoints_[next_waypoint_];
+    out.arm.send = true;
+    out.arm.goal = w.joints;
+    out.arm.speed = w.speed;
+    ++next_waypoint_;
+  }
+  while (reached_waypoints_ < next_waypoint_ && t >= waypoints_[reached_waypoints_].arrive) {
+    const Waypoint& w = waypoints_[reached_waypoints_];
+    if (stage_ == Stage::kApproach) {
+      record.arrival_time = w.arrive;
+    } else {
+      ++record.points_tried;
+      emit(out, EventKind::kPointReached, w.arrive, static_cast<int>(reached_waypoints_), 0,
+           w.planned_world);
+    }
+    ++reached_waypoints_;
+  }
+  if (!in_reach(current_, t, in)) {
+    miss(t, out);
+    return;
+  }
+  const bool plan_done = waypoints_.empty() || t >= waypoints_.back().settled;
+  if (!plan_done || t < retry_after_) {
+    return;
+  }
+  const bool first = stage_ == Stage::kApproach;
+  const search::SearchStatus status = plan_search(in);
+  if (status != search::SearchStatus::kOk) {
+    emit(out, EventKind::kPlanFailed, t, -1, static_cast<int>(status));
+    waypoints_.clear();
+    retry_after_ = t + kReplanBackoff;
+    return;
+  }
+  stage_ = Stage::kSearch;
+  record.state = FiducialState::kSearching;
+  ++record.plans;
+  emit(out, first ? EventKind::kSearchStarted : EventKind::kReplanned, t,
+       static_cast<int>(waypoints_.size()));
+  follow_plan(in, out);
+}
+
+const char* to_string(MissionPhase phase) {
+  switch (phase) {
+    case MissionPhase::kIdle:
+      return "idle";
+    case MissionPhase::kRunning:
+      return "running";
+    case MissionPhase::kFinished:
+      return "finished";
+    case MissionPhase::kAborted:
+      return "aborted";
+    case MissionPhase::kFaulted:
+      return "faulted";
+  }
+  return "?";
+}
+
+}  // namespace fidseek::mission

@@ -1,0 +1,147 @@
+#pragma once
+// Algorithm 1 of the paper as a time-stepped state machine: the code the firmware runs on the
+// robot and the simulator runs on the host.
+//
+//   FiducialSearchMission mission(config);      // start-up: computes the reach, may throw
+//   loop: mission.step(inputs, outputs);        // no heap; inputs/outputs per mission_io.hpp
+//
+// Per fiducial i, in order (alg. 1):
+//   pending      the base drives; once p_i is in reach (kinematic reach about the arm's mount
+//                axis, reach.hpp) the arm moves to its expected position: a one-point plan,
+//                compensated for the base's motion and retimed like any search (alg. 2).
+//   approaching  a rising sensor edge means intercepted with t_i = 0. Once the arm has
+//                arrived and settled without a hit, a search is planned.
+//   searching    stochastic: the filter predicted to now, 256 samples of the base position
+//                (eq. 6), discretised and ordered (sec. 2.1.3); spiral: eq. 1 about the
+//                dead-reckoned expected position. Both compensated and retimed (eq. 7, alg. 2)
+//                and executed point by point on the plan's timeline. A rising edge at any time
+//                in the motion is an interception (detection along the continuous motion). A
+//                plan used up while p_i is still in reach is replaced by a new one.
+//   intercepted  e_i and t_i recorded; stochastic: the filter is updated with the base position
+//                the hit implies, z = p_i - R(theta) g, g the tool's ground point in B from the
+//                arm's joints at the edge time (DESIGN.md "Observation").
+//   missed       p_i left reach (or was passed) without a hit.
+// After the last fiducial the base stops. An abort request stops the base and holds the arm; a
+// sensor on for longer than sensor_stuck_after is a fault that does the same.
+//
+// "What the robot believes" of its base at time t: stochastic, the filter's constant-velocity
+// prediction; spiral, odometry (the deterministic baseline uses no filter).
+
+#include <cstddef>
+
+#include "algorithms/common/fixed_vector.hpp"
+#include "algorithms/common/random.hpp"
+#include "algorithms/estimation/constant_velocity_filter.hpp"
+#include "algorithms/kinematics/kinematic_motion_planner.hpp"
+#include "algorithms/kinematics/reach.hpp"
+#include "algorithms/mission/fiducial_record.hpp"
+#include "algorithms/mission/mission_config.hpp"
+#include "algorithms/mission/mission_io.hpp"
+#include "algorithms/search/search_plan.hpp"
+
+namespace fidseek::mission {
+
+enum class MissionPhase : std::uint8_t {
+  kIdle,      // before the first step
+  kRunning,   // driving, approaching or searching
+  kFinished,  // every fiducial intercepted or missed
+  kAborted,   // operator abort
+  kFaulted,   // the mission stopped itself (sensor stuck)
+};
+
+const char* to_string(MissionPhase phase);
+
+inline constexpr std::size_t kMaxPlanPoints = search::kDefaultSampleCapacity;
+
+// One arm move of the plan being executed, on the mission clock.
+struct Waypoint {
+  Vec2 target_base = Vec2::Zero();    // compensated ground point, B at arrival
+  Vec2 planned_world = Vec2::Zero();  // the uncompensated search point in W (what is searched)
+  JointVector joints = JointVector::Zero();
+  JointVector speed = JointVector::Zero();
+  double start = 0.0;    // move starts
+  double arrive = 0.0;   // move ends
+  double settled = 0.0;  // settle time over: the next move may start
+};
+
+class FiducialSearchMission {
+ public:
+  // Computes the reach from the kinematics (a few thousand IK solves). Throws
+  // std::invalid_argument naming what is wrong with the configuration.
+  explicit FiducialSearchMission(const MissionConfig& config);
+  // Same with a reach computed beforehand for this arm (sweeps share one).
+  FiducialSearchMission(const MissionConfig& config, const kinematics::ReachLimits& reach);
+
+  void step(const MissionInputs& inputs, MissionOutputs& outputs);
+
+  [[nodiscard]] MissionPhase phase() const { return phase_; }
+  [[nodiscard]] bool done() const {
+    return phase_ != MissionPhase::kIdle && phase_ != MissionPhase::kRunning;
+  }
+  [[nodiscard]] std::size_t current_fiducial() const { return current_; }
+  [[nodiscard]] const FixedVector<FiducialRecord, kMaxFiducials>& records() const {
+    return records_;
+  }
+  [[nodiscard]] std::size_t intercepted_count() const;
+  [[nodiscard]] const kinematics::ReachLimits& reach() const { return reach_; }
+  [[nodiscard]] const MissionConfig& config() const { return config_; }
+  // The plan being executed (approach or search), and how many of its moves have started.
+  [[nodiscard]] const FixedVector<Waypoint, kMaxPlanPoints>& plan() const { return waypoints_; }
+  [[nodiscard]] std::size_t plan_progress() const { return next_waypoint_; }
+  // The believed base position in W at time t (see the top of this file).
+  [[nodiscard]] Vec2 believed_base_position(double t, const MissionInputs& in) const;
+  [[nodiscard]] double believed_heading(const MissionInputs& in) const;
+  [[nodiscard]] const estimation::ConstantVelocityFilter& filter() const { return filter_; }
+
+ private:
+  enum class Stage : std::uint8_t { kWaitForReach, kApproach, kSearch };
+
+  void start(const MissionInputs& in, MissionOutputs& out);
+  void stop(MissionPhase phase, EventKind why, double t, MissionOutputs& out);
+  void emit(MissionOutputs& out, EventKind kind, double t, int point = -1, int code = 0,
+            const Vec2& position = Vec2::Zero());
+  [[nodiscard]] bool handle_edges(const MissionInputs& in, MissionOutputs& out);
+  void intercept(double edge_time, const MissionInputs& in, MissionOutputs& out);
+  void wait_for_reach(const MissionInputs& in, MissionOutputs& out);
+  void follow_plan(const MissionInputs& in, MissionOutputs& out);
+  void miss(double t, MissionOutputs& out);
+  void next_fiducial(double t, MissionOutputs& out);
+
+  [[nodiscard]] Vec2 fiducial_in_base(std::size_t i, double t, const MissionInputs& in) const;
+  [[nodiscard]] bool in_reach(std::size_t i, double t, const MissionInputs& in) const;
+  [[nodiscard]] bool passed(std::size_t i, double t, const MissionInputs& in) const;
+  [[nodiscard]] Vec2 base_velocity_in_base(const MissionInputs& in) const;
+  [[nodiscard]] bool plan_approach(const MissionInputs& in);
+  [[nodiscard]] search::SearchStatus plan_search(const MissionInputs& in);
+  template <std::size_t N>
+  void load_waypoints(const search::RetimedPlan<N>& retimed, const FixedVector<Vec2, N>& planned,
+                      double t0, const Vec2& base_at_t0, const MissionInputs& in);
+
+  MissionConfig config_;
+  kinematics::ReachLimits reach_;
+  kinematics::KinematicMotionPlanner planner_;
+  estimation::ConstantVelocityFilter filter_;
+  double filter_time_ = 0.0;
+  double start_time_ = 0.0;
+  Xoshiro256StarStar rng_;
+
+  MissionPhase phase_ = MissionPhase::kIdle;
+  Stage stage_ = Stage::kWaitForReach;
+  std::size_t current_ = 0;
+  FixedVector<FiducialRecord, kMaxFiducials> records_;
+
+  search::StochasticPlan<kMaxPlanPoints> stochastic_plan_;
+  search::SpiralPlan<search::kDefaultSpiralCapacity> spiral_plan_;
+  FixedVector<Vec2, 1> approach_point_;
+  search::RetimedPlan<1> approach_plan_;
+  FixedVector<Waypoint, kMaxPlanPoints> waypoints_;
+  std::size_t next_waypoint_ = 0;
+  std::size_t reached_waypoints_ = 0;
+  double retry_after_ = 0.0;
+
+  double sensor_on_since_ = -1.0;
+  double previous_time_ = 0.0;
+  JointVector previous_joints_ = JointVector::Zero();
+};
+
+}  // namespace fidseek::mission

@@ -1,0 +1,257 @@
+// Algorithm 1 driven by scripted inputs (scripted_world.hpp): the outcomes a user of the search
+// expects, each derived from the set-up rather than from the mission's own output.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "algorithms/mission/fiducial_search_mission.hpp"
+#include "tests/algorithms/mission/scripted_world.hpp"
+#include "tests/support/allocation_counter.hpp"
+
+using fidseek::Vec2;
+using fidseek::mission::EventKind;
+using fidseek::mission::FiducialSearchMission;
+using fidseek::mission::FiducialState;
+using fidseek::mission::MissionConfig;
+using fidseek::mission::MissionInputs;
+using fidseek::mission::MissionOutputs;
+using fidseek::mission::MissionPhase;
+using fidseek::mission::SearchMethod;
+using fidseek::test::ScriptedWorld;
+
+namespace {
+
+constexpr double kStep = 0.01;  // s, the mission's step in these scripts
+
+struct EventTally {
+  int approaches = 0;
+  int searches = 0;
+  int replans = 0;
+  int points = 0;
+  int intercepts = 0;
+  int misses = 0;
+  double last_miss_time = -1.0;
+};
+
+MissionConfig one_fiducial(SearchMethod method, const Vec2& believed, double speed) {
+  MissionConfig config;
+  config.method = method;
+  static_cast<void>(config.fiducials.push_back(believed));
+  config.base_speed = speed;
+  config.start_velocity_sigma = 1e-4;
+  return config;
+}
+
+// Runs until the mission ends or max_time passes; returns the tally of its events.
+EventTally run(FiducialSearchMission& mission, ScriptedWorld& world, double max_time) {
+  EventTally tally;
+  MissionInputs in;
+  MissionOutputs out;
+  world.advance(0.0, in);
+  while (!mission.done() && world.time < max_time) {
+    mission.step(in, out);
+    world.apply(out);
+    for (const auto& e : out.events) {
+      tally.approaches += e.kind == EventKind::kApproach;
+      tally.searches += e.kind == EventKind::kSearchStarted;
+      tally.replans += e.kind == EventKind::kReplanned;
+      tally.points += e.kind == EventKind::kPointReached;
+      tally.intercepts += e.kind == EventKind::kIntercepted;
+      if (e.kind == EventKind::kMissed) {
+        ++tally.misses;
+        tally.last_miss_time = e.time;
+      }
+    }
+    world.advance(kStep, in);
+  }
+  return tally;
+}
+
+ScriptedWorld world_for(const MissionConfig& config, const Vec2& true_fiducial) {
+  ScriptedWorld world;
+  world.arm = config.arm;
+  world.base_speed = config.base_speed;
+  world.true_fiducials = {true_fiducial};
+  // Start from the planner's ready configuration for a point beside the base.
+  const fidseek::kinematics::ToolDownIk ik(config.arm);
+  world.joints = ik.ready_seed(fidseek::Vec3(0.0, 0.25, -0.14));
+  world.goal = world.joints;
+  return world;
+}
+
+}  // namespace
+
+SCENARIO("a fiducial exactly where it is expected is hit on arrival, without a search") {
+  for (const SearchMethod method : {SearchMethod::kStochastic, SearchMethod::kSpiral}) {
+    GIVEN(std::string("the ") + fidseek::mission::to_string(method) +
+          " method and a fiducial at its believed position") {
+      const Vec2 fiducial(0.40, 0.34);
+      const MissionConfig config = one_fiducial(method, fiducial, 0.02);
+      FiducialSearchMission mission(config);
+      ScriptedWorld world = world_for(config, fiducial);
+      WHEN("the base drives past it") {
+        const EventTally tally = run(mission, world, 60.0);
+        THEN("it is intercepted with t_i = 0 and no search is planned") {
+          REQUIRE(mission.phase() == MissionPhase::kFinished);
+          REQUIRE(tally.approaches == 1);
+          REQUIRE(tally.intercepts == 1);
+          REQUIRE(tally.searches == 0);
+          const auto& record = mission.records()[0];
+          REQUIRE(record.state == FiducialState::kIntercepted);
+          REQUIRE(record.search_time == 0.0);
+          REQUIRE(record.points_tried == 0);
+          // The robot's belief is exact here, so e_i is at most the sensor's aperture.
+          REQUIRE(record.position_error <= world.aperture + 1e-3);
+        }
+        THEN("the base is stopped at the end") { REQUIRE_FALSE(world.base_driving); }
+      }
+    }
+  }
+}
+
+SCENARIO("a sensor that never fires ends with the fiducial missed once it leaves reach") {
+  const Vec2 fiducial(0.40, 0.34);
+  const MissionConfig config = one_fiducial(SearchMethod::kSpiral, fiducial, 0.03);
+  FiducialSearchMission mission(config);
+  ScriptedWorld world = world_for(config, fiducial);
+  world.sensor_works = false;
+  const EventTally tally = run(mission, world, 120.0);
+  // The fiducial is 0.24 m beside the mount axis; it leaves reach when the mount is
+  // sqrt(r^2 - 0.24^2) past it along x (r from the kinematics), and the mount is at x = 0.
+  const double r = mission.reach().outer_radius;
+  const double lateral = fiducial.y() - config.arm.mount.y;
+  const double leave_time = (fiducial.x() + std::sqrt(r * r - lateral * lateral)) / 0.03;
+  THEN("the mission searched, replanned while in reach, and then missed it") {
+    REQUIRE(mission.phase() == MissionPhase::kFinished);
+    REQUIRE(mission.records()[0].state == FiducialState::kMissed);
+    REQUIRE(tally.intercepts == 0);
+    REQUIRE(tally.searches == 1);
+    REQUIRE(tally.replans >= 1);
+    REQUIRE(tally.misses == 1);
+    // Within one step (plus the filter's exactness here: odometry is exact) of leaving reach.
+    REQUIRE(tally.last_miss_time == Approx(leave_time).margin(2 * kStep));
+  }
+}
+
+SCENARIO(
+    "with the base moving, a compensated search hits where the same search uncompensated "
+    "misses") {
+  // Believed at (0.40, 0.34); truly 2.5 cm further along y, outside the aperture of the approach,
+  // so only a search finds it. The spiral is deterministic, so both runs search the same points.
+  const Vec2 believed(0.40, 0.34);
+  const Vec2 truth(0.40, 0.365);
+  for (const double speed : {0.02, 0.03}) {
+    GIVEN("the spiral search at " + std::to_string(speed) + " m/s") {
+      MissionConfig config = one_fiducial(SearchMethod::kSpiral, believed, speed);
+      WHEN("the search points are compensated for the base's motion (eq. 7)") {
+        config.compensate_base_motion = true;
+        FiducialSearchMission mission(config);
+        ScriptedWorld world = world_for(config, truth);
+        const EventTally tally = run(mission, world, 120.0);
+        THEN("the fiducial is intercepted during the search") {
+          REQUIRE(mission.records()[0].state == FiducialState::kIntercepted);
+          REQUIRE(tally.searches == 1);
+          REQUIRE(mission.records()[0].search_time > 0.0);
+          REQUIRE(mission.records()[0].points_tried >= 1);
+        }
+      }
+      WHEN("the same search is commanded uncompensated") {
+        config.compensate_base_motion = false;
+        FiducialSearchMission mission(config);
+        ScriptedWorld world = world_for(config, truth);
+        const EventTally tally = run(mission, world, 120.0);
+        THEN("it misses") {
+          REQUIRE(tally.searches == 1);
+          REQUIRE(mission.records()[0].state == FiducialState::kMissed);
+        }
+      }
+    }
+  }
+}
+
+SCENARIO("an interception updates the filter with the base position it implies") {
+  // The base truly starts 8 mm behind where the robot believes; the first fiducial is found by
+  // search, and the filter then knows the base is about 8 mm behind its dead reckoning.
+  MissionConfig config;
+  config.method = SearchMethod::kStochastic;
+  static_cast<void>(config.fiducials.push_back(Vec2(0.40, 0.34)));
+  static_cast<void>(config.fiducials.push_back(Vec2(0.90, 0.34)));
+  config.base_speed = 0.02;
+  config.start_velocity_sigma = 1e-4;
+  FiducialSearchMission mission(config);
+  ScriptedWorld world = world_for(config, Vec2(0.40, 0.34));
+  world.true_fiducials.push_back(Vec2(0.90, 0.34));
+  world.base_start = Vec2(-0.008, 0.0);
+  const EventTally tally = run(mission, world, 120.0);
+  THEN("both are intercepted and the filter's position error is within the aperture") {
+    REQUIRE(tally.intercepts == 2);
+    const double believed_x = mission.filter().x();
+    const double true_x_at_update = -0.008 + 0.02 * mission.records()[1].intercept_time;
+    REQUIRE(std::abs(believed_x - true_x_at_update) <= world.aperture + 1e-3);
+  }
+}
+
+SCENARIO("an operator abort and a stuck sensor stop the base and hold the arm") {
+  const Vec2 fiducial(0.40, 0.34);
+  const MissionConfig config = one_fiducial(SearchMethod::kStochastic, fiducial, 0.02);
+  GIVEN("a running mission") {
+    FiducialSearchMission mission(config);
+    ScriptedWorld world = world_for(config, fiducial);
+    MissionInputs in;
+    MissionOutputs out;
+    world.advance(0.0, in);
+    mission.step(in, out);
+    REQUIRE(out.base.drive);
+    WHEN("the operator aborts") {
+      world.advance(kStep, in);
+      in.request = fidseek::mission::OperatorRequest::kAbort;
+      mission.step(in, out);
+      THEN("the base stops, no arm goal is sent and the run ends as aborted") {
+        REQUIRE_FALSE(out.base.drive);
+        REQUIRE_FALSE(out.arm.send);
+        REQUIRE(mission.phase() == MissionPhase::kAborted);
+        REQUIRE(out.events.size() == 1);
+        REQUIRE(out.events[0].kind == EventKind::kRunAborted);
+      }
+    }
+  }
+  GIVEN("a sensor stuck on from the start") {
+    FiducialSearchMission mission(config);
+    ScriptedWorld world = world_for(config, fiducial);
+    world.sensor_stuck_on = true;
+    run(mission, world, 60.0);
+    THEN("the mission faults after sensor_stuck_after instead of counting hits") {
+      REQUIRE(mission.phase() == MissionPhase::kFaulted);
+      REQUIRE(world.time == Approx(config.sensor_stuck_after).margin(2 * kStep));
+      REQUIRE(mission.intercepted_count() == 0);
+      REQUIRE_FALSE(world.base_driving);
+    }
+  }
+}
+
+SCENARIO("stepping the mission does not allocate, planning included") {
+  const Vec2 believed(0.40, 0.34);
+  for (const SearchMethod method : {SearchMethod::kStochastic, SearchMethod::kSpiral}) {
+    MissionConfig config = one_fiducial(method, believed, 0.03);
+    FiducialSearchMission mission(config);
+    ScriptedWorld world = world_for(config, Vec2(0.40, 0.37));
+    world.sensor_works = false;  // search, replan and miss: every path of the state machine
+    MissionInputs in;
+    MissionOutputs out;
+    world.advance(0.0, in);
+    int searches = 0;
+    const std::size_t allocations = fidseek::test::count_allocations([&] {
+      while (!mission.done() && world.time < 120.0) {
+        mission.step(in, out);
+        world.apply(out);
+        for (const auto& e : out.events) {
+          searches += e.kind == EventKind::kSearchStarted || e.kind == EventKind::kReplanned;
+        }
+        world.advance(kStep, in);
+      }
+    });
+    REQUIRE(searches >= 2);
+    REQUIRE(mission.phase() == MissionPhase::kFinished);
+    REQUIRE(allocations == 0);
+  }
+}

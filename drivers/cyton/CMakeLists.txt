@@ -12,3 +12,8 @@ add_library(fidseek_cyton_codec STATIC
   joint_calibration.cpp)
 target_include_directories(fidseek_cyton_codec PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fidseek_cyton_codec PRIVATE fidseek::warnings)
+
+add_library(fidseek_cyton STATIC cyton_config.cpp cyton_client.cpp)
+target_include_directories(fidseek_cyton PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fidseek_cyton PUBLIC fidseek_cyton_codec fidseek_serial PRIVATE fidseek::warnings)
+target_link_libraries(fidseek_drivers INTERFACE fidseek_cyton)

@@ -5,3 +5,8 @@ fidseek_add_test(NAME cyton_codec_tests
           units_and_errors_test.cpp
   LIBS fidseek_cyton_codec)
 
+if(FIDSEEK_BUILD_SIMULATOR)
+  fidseek_add_test(NAME cyton_client_tests
+    SOURCES dynamixel_bus_test.cpp cyton_client_test.cpp posix_tty_link.cpp
+    LIBS fidseek_cyton fidseek_dynamixel_emulator)
+endif()

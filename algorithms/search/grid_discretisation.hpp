@@ -7,9 +7,11 @@
 // cell merge into one cell with a count. Cells are ordered most likely first:
 //   1. sample count, descending;
 //   2. ties: Gaussian density at the cell centre, higher first, i.e. smaller Mahalanobis
-//      distance d^T cov^-1 d with d = centre - mean;
-//   3. ties again (cells mirrored through the mean): index (ix, iy) ascending, so the order is
-//      a total order and the same on every platform.
+//      distance d^T cov^-1 d with d = centre - mean, compared at a resolution of 1e-9 (see
+//      mahalanobis_order_key) so that cells equidistant in exact arithmetic tie instead of being
+//      ordered by rounding noise: mirror images, and Pythagorean offsets such as (1, 7) and
+//      (5, 5) under an isotropic covariance;
+//   3. ties again: index (ix, iy) ascending, so the order is total and the same everywhere.
 // Sorting is std::sort on fixed arrays: O(n log n), no heap.
 
 #include "algorithms/common/fixed_vector.hpp"
@@ -35,6 +37,12 @@ struct GridCell {
 
 // Cell index of one coordinate offset; kCellIndexLimit bounds |index| so it fits int32 with room.
 inline constexpr double kCellIndexLimit = 1073741824.0;  // 2^30
+
+// The density key of ordering rule 2: d^T cov^-1 d rounded to a multiple of 1e-9.
+inline double mahalanobis_order_key(double mahalanobis_squared) {
+  constexpr double kResolution = 1e9;
+  return std::round(mahalanobis_squared * kResolution);
+}
 
 namespace detail {
 
@@ -114,8 +122,10 @@ template <std::size_t NSamples, std::size_t NCells>
     if (a.count != b.count) {
       return a.count > b.count;
     }
-    if (a.mahalanobis_squared != b.mahalanobis_squared) {
-      return a.mahalanobis_squared < b.mahalanobis_squared;
+    const double key_a = mahalanobis_order_key(a.mahalanobis_squared);
+    const double key_b = mahalanobis_order_key(b.mahalanobis_squared);
+    if (key_a != key_b) {
+      return key_a < key_b;
     }
     return detail::index_less(a.ix, a.iy, b.ix, b.iy);
   });

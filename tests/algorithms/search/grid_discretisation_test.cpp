@@ -162,3 +162,18 @@ SCENARIO("bad discretisation inputs are reported") {
         SearchStatus::kCellIndexOutOfRange);
   CHECK(cells.empty());
 }
+
+SCENARIO("cells at the same exact distance tie on density and fall to the index key") {
+  // Isotropic covariance: (1, 7) and (5, 5) are both sqrt(50) pitches from the anchor, and
+  // (7, -1) too; 1 + 49 = 25 + 25. With cov = 1e-4 I the computed distance of (5, 5) is one ulp
+  // above the other two (98.000000000000028 against 98), which must not decide the order.
+  const auto samples = make_samples<4>(
+      {Vec2(5 * kGamma, 5 * kGamma), Vec2(7 * kGamma, -kGamma), Vec2(kGamma, 7 * kGamma)});
+  FixedVector<GridCell, 4> cells;
+  REQUIRE(fidseek::search::discretise(samples, Vec2::Zero(), 1e-4 * Mat2::Identity(), kGamma,
+                                      cells) == SearchStatus::kOk);
+  REQUIRE(cells.size() == 3);
+  CHECK(cells[0].ix == 1);
+  CHECK(cells[1].ix == 5);
+  CHECK(cells[2].ix == 7);
+}

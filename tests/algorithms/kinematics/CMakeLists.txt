@@ -1,1 +1,6 @@
-# tests/algorithms/kinematics: fidseek_add_test(NAME ... SOURCES ... LIBS ...)
+# Cyton kinematics: FK against hand-computed poses, IK round trips.
+fidseek_add_test(NAME kinematics_tests
+  SOURCES
+    forward_kinematics_test.cpp
+    inverse_kinematics_test.cpp
+  LIBS fidseek::algorithms)

@@ -1,0 +1,51 @@
+#include "algorithms/kinematics/kinematic_motion_planner.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace fidseek::kinematics {
+
+KinematicMotionPlanner::KinematicMotionPlanner(const ArmConfig& arm, const PlannerConfig& config)
+    : ik_(arm, config.ik), config_(config) {
+  if (!std::isfinite(config.search_height) || !(config.settle_time >= 0.0) ||
+      !std::isfinite(config.settle_time)) {
+    throw std::invalid_argument("planner search height or settle time out of range");
+  }
+  const Vec3 ahead = base_to_arm(arm.mount, Vec3(arm.mount.x, arm.mount.y + 0.25, 0.0));
+  start_ = ik_.ready_seed(ahead);
+  current_ = start_;
+}
+
+void KinematicMotionPlanner::set_start(const JointVector& joints_at_t0) {
+  const ArmConfig& arm = ik_.config();
+  start_ = joints_at_t0.cwiseMax(arm.lower_limit).cwiseMin(arm.upper_limit);
+  current_ = start_;
+  last_move_ = SynchronizedMove();
+}
+
+void KinematicMotionPlanner::begin() {
+  current_ = start_;
+  last_move_ = SynchronizedMove();
+}
+
+Vec3 KinematicMotionPlanner::tool_target(const Vec2& target_base) const {
+  return Vec3(target_base.x(), target_base.y(), config_.search_height);
+}
+
+MoveTime KinematicMotionPlanner::next(const Vec2& target_base) {
+  const ArmConfig& arm = ik_.config();
+  const Vec3 target_arm = base_to_arm(arm.mount, tool_target(target_base));
+  last_ik_ = ik_.solve(target_arm, current_);
+  if (!last_ik_.ok() && last_ik_.status != IkStatus::kOutOfReach) {
+    last_ik_ = ik_.solve(target_arm, ik_.ready_seed(target_arm));
+  }
+  if (!last_ik_.ok()) {
+    last_move_ = SynchronizedMove();
+    return MoveTime{false, 0.0};
+  }
+  last_move_ = SynchronizedMove(current_, last_ik_.joints, arm.max_speed, arm.max_accel);
+  current_ = last_ik_.joints;
+  return MoveTime{true, last_move_.duration() + config_.settle_time};
+}
+
+}  // namespace fidseek::kinematics

@@ -1,0 +1,78 @@
+#pragma once
+// The motion planner the search's iterative retiming (paper alg. 2) consults for delta_k: the
+// MotionTime seam of algorithms/common/motion_time.hpp, implemented with the Cyton kinematics.
+//
+//   KinematicMotionPlanner planner(arm, PlannerConfig{});   // start-up: may throw
+//   planner.set_start(q_at_t0);                             // arm joints at the plan's start
+//   planner.begin();                                        // each retiming pass
+//   MoveTime m = planner.next(s_hat_k);                     // k = 0, 1, ...
+//
+// A target is a ground-plane point of the base frame B at the plan's start (the fiducial
+// position, metres); the tool goes to search_height above it, pointing straight down. For each
+// target: ToolDownIk warm-started from the previous configuration (on failure, retried once
+// from ToolDownIk::ready_seed), then a SynchronizedMove from the previous to the new joints
+// (trapezoids synchronised to the slowest joint, joint_trapezoid.hpp), and
+//
+//   delta_k = T_move + settle_time.
+//
+// An unreachable target returns {false, 0} and leaves the previous configuration in place.
+// begin() and next() do not allocate.
+
+#include "algorithms/common/geometry.hpp"
+#include "algorithms/common/motion_time.hpp"
+#include "algorithms/kinematics/arm_config.hpp"
+#include "algorithms/kinematics/inverse_kinematics.hpp"
+#include "algorithms/kinematics/joint_trapezoid.hpp"
+#include "algorithms/kinematics/joint_vector.hpp"
+
+namespace fidseek::kinematics {
+
+struct PlannerConfig {
+  // Tool origin above the ground while searching, m (see kDefaultSearchHeight).
+  double search_height = kDefaultSearchHeight;
+  // Time the arm is given at each point before the next move, s: the MX servos' position loop
+  // settles small moves within a few tens of ms; 0.1 s adds margin for link vibration on the
+  // moving base and for the sensor's response. Re-measure on the robot.
+  double settle_time = 0.10;
+  IkOptions ik;
+};
+
+class KinematicMotionPlanner {
+ public:
+  // Throws std::invalid_argument on a bad arm configuration, IK options or planner values.
+  KinematicMotionPlanner(const ArmConfig& arm, const PlannerConfig& config);
+
+  // The arm's joints at the plan's start t0 (clamped to the limits). Defaults to ready_seed()
+  // of a point straight out to +y of the mount until set.
+  void set_start(const JointVector& joints_at_t0);
+
+  // Back to the configuration at t0, for a new pass over the sequence.
+  void begin();
+
+  // Move time to the next target (see the top of this file).
+  [[nodiscard]] MoveTime next(const Vec2& target_base);
+
+  // Joints after the last reachable target (the start after begin()).
+  [[nodiscard]] const JointVector& joints() const { return current_; }
+  // The move next() last planned (a zero move after begin() or an unreachable target): the
+  // simulator executes it with SynchronizedMove::position(t), then holds for settle_time.
+  [[nodiscard]] const SynchronizedMove& last_move() const { return last_move_; }
+  // The IK result of the last next() call, for diagnostics.
+  [[nodiscard]] const IkResult& last_ik() const { return last_ik_; }
+
+  // The tool target (B) the planner solves for a ground point: (x, y, search_height).
+  [[nodiscard]] Vec3 tool_target(const Vec2& target_base) const;
+
+  [[nodiscard]] const ToolDownIk& ik() const { return ik_; }
+  [[nodiscard]] const PlannerConfig& config() const { return config_; }
+
+ private:
+  ToolDownIk ik_;
+  PlannerConfig config_;
+  JointVector start_;
+  JointVector current_;
+  SynchronizedMove last_move_;
+  IkResult last_ik_;
+};
+
+}  // namespace fidseek::kinematics

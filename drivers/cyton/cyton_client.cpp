@@ -23,8 +23,6 @@ constexpr std::uint8_t kStateLength = 6;
 constexpr std::uint8_t kGoalAddress = mx::address::kGoalPosition;
 constexpr std::uint8_t kGoalLength = 4;
 
-const char* servo_label(std::uint8_t id) { return servo_name(id); }
-
 }  // namespace
 
 const char* status_name(CytonStatus status) {
@@ -218,7 +216,7 @@ CytonClient::Wait CytonClient::await_status(std::uint8_t id, Clock::time_point d
 CytonStatus CytonClient::servo_fault(std::uint8_t id, std::uint8_t error, const char* what) {
   char names[96];
   (void)dxl::format_status_error(error, names, sizeof names);
-  set_error("%s (id %u) reports %s during %s", servo_label(id), static_cast<unsigned>(id), names,
+  set_error("%s (id %u) reports %s during %s", servo_name(id), static_cast<unsigned>(id), names,
             what);
   return CytonStatus::kServoFault;
 }
@@ -242,13 +240,13 @@ CytonStatus CytonClient::transact(const p1::PacketBytes& request, std::uint8_t i
       return CytonStatus::kOk;
     }
     if (got == Wait::kPortError) {
-      set_error("%s of %s (id %u) failed: %s", what, servo_label(id), static_cast<unsigned>(id),
+      set_error("%s of %s (id %u) failed: %s", what, servo_name(id), static_cast<unsigned>(id),
                 link_->last_error());
       return CytonStatus::kPortError;
     }
     ++statistics_.timeouts;
   }
-  set_error("no reply from %s (id %u) to %s within %u ms, %u attempts", servo_label(id),
+  set_error("no reply from %s (id %u) to %s within %u ms, %u attempts", servo_name(id),
             static_cast<unsigned>(id), what, config_.reply_timeout_ms, config_.retries + 1U);
   return CytonStatus::kTimeout;
 }
@@ -276,7 +274,7 @@ CytonStatus CytonClient::read_model(std::uint8_t id, std::uint16_t& model) {
     return status;
   }
   if (reply_.params.size() != 2) {
-    set_error("%s (id %u) answered the model read with %zu bytes, not 2", servo_label(id),
+    set_error("%s (id %u) answered the model read with %zu bytes, not 2", servo_name(id),
               static_cast<unsigned>(id), reply_.params.size());
     return CytonStatus::kTimeout;
   }
@@ -320,14 +318,14 @@ CytonStatus CytonClient::initialise(ScanResult& result) {
   for (std::uint8_t id = 0; id < required; ++id) {
     const ServoInfo* info = result.find(id);
     if (info == nullptr) {
-      set_error("%s (id %u) does not answer its ping", servo_label(id), static_cast<unsigned>(id));
+      set_error("%s (id %u) does not answer its ping", servo_name(id), static_cast<unsigned>(id));
       return CytonStatus::kMissingServo;
     }
     const std::uint16_t expected = config_.expected_models[id];
     const bool model_ok =
         expected == kAnyMxModel ? mx::is_mx_model(info->model) : info->model == expected;
     if (!model_ok) {
-      set_error("%s (id %u) is model %u (%s), expected %s%u", servo_label(id),
+      set_error("%s (id %u) is model %u (%s), expected %s%u", servo_name(id),
                 static_cast<unsigned>(id), static_cast<unsigned>(info->model),
                 mx::model_name(info->model), expected == kAnyMxModel ? "any MX, not " : "",
                 static_cast<unsigned>(expected == kAnyMxModel ? info->model : expected));

@@ -49,8 +49,9 @@ class DynamixelEmulator {
   void stop();
   [[nodiscard]] bool running() const { return running_.load(); }
 
-  // One step of the loop for callers that own the time: handles the requests that arrive within
-  // wait_ms, then advances the servos to now_s (seconds on any steady clock).
+  // One step of the loop for callers that own the time: advances the servos to now_s (seconds on
+  // any steady clock), then answers the requests that arrive within wait_ms. Use either poll()
+  // from one thread or start(), never both.
   void poll(double now_s, int wait_ms = 0);
 
   // Calls fn(MxServo&) under the lock; false if there is no servo with that id.

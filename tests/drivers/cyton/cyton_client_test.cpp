@@ -108,6 +108,22 @@ SCENARIO("scan finds the arm's eight servos with their models") {
       }
     }
   }
+  WHEN("torque is switched on, then off") {
+    auto torque_count = [&] {
+      int on = 0;
+      for (std::uint8_t id = 0; id < 8; ++id) {
+        REQUIRE(emulator.with_servo(id, [&](MxServo& servo) { on += servo.torque_enabled(); }));
+      }
+      return on;
+    };
+    REQUIRE(client.set_torque(true) == CytonStatus::kOk);
+    const int on_after_enable = torque_count();
+    REQUIRE(client.set_torque(false) == CytonStatus::kOk);
+    THEN("all eight servos follow, each write acknowledged") {
+      REQUIRE(on_after_enable == 8);
+      REQUIRE(torque_count() == 0);
+    }
+  }
   WHEN("MX-28 joints are expected but the arm has MX-64") {
     cyton::CytonConfig config = client_config(emulator.port());
     config.expected_models[0] = model::kMx28;

@@ -11,8 +11,8 @@ namespace fidseek::drivers {
 
 SerialPort::~SerialPort() { close(); }
 
-SerialPort::SerialPort(SerialPort&& other) noexcept
-    : port_(std::exchange(other.port_, nullptr)) {
+SerialPort::SerialPort(SerialPort&& other) noexcept : port_(std::exchange(other.port_, nullptr)) {
+  tty_.adopt(other.tty_.release());
   std::memcpy(device_, other.device_, sizeof device_);
   std::memcpy(error_, other.error_, sizeof error_);
 }
@@ -21,19 +21,21 @@ SerialPort& SerialPort::operator=(SerialPort&& other) noexcept {
   if (this != &other) {
     close();
     port_ = std::exchange(other.port_, nullptr);
+    tty_.adopt(other.tty_.release());
     std::memcpy(device_, other.device_, sizeof device_);
     std::memcpy(error_, other.error_, sizeof error_);
   }
   return *this;
 }
 
-void SerialPort::set_error(const char* what) {
+void SerialPort::set_error(const char* what) { set_error(what, errno); }
+
+void SerialPort::set_error(const char* what, int saved_errno) {
   // libserialport keeps errno for SP_ERR_FAIL; sp_last_error_message allocates, strerror does not.
-  const int saved_errno = errno;
   // A message longer than the buffer is cut, never overrun.
-  const int length =
-      std::snprintf(error_, sizeof error_, "serial port %s: %s: %s", device_[0] ? device_ : "(none)",
-                    what, saved_errno != 0 ? std::strerror(saved_errno) : "unknown error");
+  const int length = std::snprintf(error_, sizeof error_, "serial port %s: %s: %s",
+                                   device_[0] ? device_ : "(none)", what,
+                                   saved_errno != 0 ? std::strerror(saved_errno) : "unknown error");
   if (length < 0) {
     std::snprintf(error_, sizeof error_, "serial port: %s", what);
   }
@@ -45,6 +47,23 @@ bool SerialPort::open(const char* device, int baud) {
   errno = 0;
   sp_port* port = nullptr;
   if (sp_get_port_by_name(device, &port) != SP_OK) {
+    if (PosixTty::is_pseudo_terminal(device)) {
+      // Opened at a rate every termios has, then set like a real port so the error says so.
+      const int error = tty_.open(device, 9600);
+      if (error != 0) {
+        set_error("open failed", error);
+        return false;
+      }
+      if (!set_baud(baud)) {
+        close();
+        return false;
+      }
+      error_[0] = '\0';
+      return true;
+    }
+    if (errno == 0) {
+      errno = ENOENT;
+    }
     set_error("no such port");
     return false;
   }
@@ -72,6 +91,7 @@ bool SerialPort::open(const char* device, int baud) {
 }
 
 void SerialPort::close() {
+  tty_.close();
   if (port_ != nullptr) {
     sp_close(port_);
     sp_free_port(port_);
@@ -80,6 +100,15 @@ void SerialPort::close() {
 }
 
 bool SerialPort::set_baud(int baud) {
+  if (tty_.is_open()) {
+    const int error = tty_.set_baud(baud);
+    if (error != 0) {
+      char what[48];
+      std::snprintf(what, sizeof what, "cannot set %d baud", baud);
+      set_error(what, error);
+    }
+    return error == 0;
+  }
   if (port_ == nullptr) {
     errno = EBADF;
     set_error("set baud on a closed port");
@@ -96,6 +125,14 @@ bool SerialPort::set_baud(int baud) {
 }
 
 long SerialPort::read_some(std::uint8_t* buffer, std::size_t n, unsigned timeout_ms) {
+  if (tty_.is_open()) {
+    const long got = tty_.read_some(buffer, n, timeout_ms);
+    if (got < 0) {
+      set_error("read failed", static_cast<int>(-got));
+      return -1;
+    }
+    return got;
+  }
   if (port_ == nullptr) {
     errno = EBADF;
     set_error("read on a closed port");
@@ -111,6 +148,18 @@ long SerialPort::read_some(std::uint8_t* buffer, std::size_t n, unsigned timeout
 }
 
 bool SerialPort::write_all(const std::uint8_t* data, std::size_t n, unsigned timeout_ms) {
+  if (tty_.is_open()) {
+    const long sent = tty_.write_all(data, n, timeout_ms);
+    if (sent < 0) {
+      set_error("write failed", static_cast<int>(-sent));
+      return false;
+    }
+    if (static_cast<std::size_t>(sent) != n) {
+      set_error("write timed out before all bytes were sent", ETIMEDOUT);
+      return false;
+    }
+    return true;
+  }
   if (port_ == nullptr) {
     errno = EBADF;
     set_error("write on a closed port");
@@ -131,6 +180,7 @@ bool SerialPort::write_all(const std::uint8_t* data, std::size_t n, unsigned tim
 }
 
 void SerialPort::discard_input() {
+  tty_.discard_input();
   if (port_ != nullptr) {
     sp_flush(port_, SP_BUF_INPUT);
   }

@@ -2,9 +2,15 @@
 // RAII serial transport over libserialport: open by name and baud (8N1, no flow control), read
 // with a timeout, write everything or fail. Errors are kept in a fixed buffer that names the port
 // and the system error, so reconnecting from the control loop never allocates.
+//
+// Pseudo-terminals (the simulator's device emulators) go through plain termios instead
+// (posix_tty.hpp): libserialport 0.1.1 looks every port up under /sys/class/tty, where they have
+// no entry, and refuses them.
 
 #include <cstddef>
 #include <cstdint>
+
+#include "drivers/serial/posix_tty.hpp"
 
 struct sp_port;
 
@@ -25,7 +31,9 @@ class SerialPort {
   // already open. Returns false and sets last_error() on failure.
   [[nodiscard]] bool open(const char* device, int baud);
   void close();
-  [[nodiscard]] bool is_open() const { return port_ != nullptr; }
+  [[nodiscard]] bool is_open() const { return port_ != nullptr || tty_.is_open(); }
+  // True when the port is a pseudo-terminal driven through termios rather than libserialport.
+  [[nodiscard]] bool is_pseudo_terminal() const { return tty_.is_open(); }
 
   // Changes the baud rate of the open port (HOSTBAUD-style renegotiation).
   [[nodiscard]] bool set_baud(int baud);
@@ -45,8 +53,10 @@ class SerialPort {
 
  private:
   void set_error(const char* what);
+  void set_error(const char* what, int error_number);
 
   sp_port* port_ = nullptr;
+  PosixTty tty_;
   char device_[128] = {};
   char error_[kMaxErrorLength] = {};
 };

@@ -150,20 +150,29 @@ SCENARIO("the start-position error has the stated spread over many seeds") {
   }
 }
 
-SCENARIO("the velocity jitter keeps its stationary spread") {
-  GIVEN("speed jitter sigma 0.3 mm/s with tau 0.5 s, observed after 2 s in 1 ms steps") {
+SCENARIO("the velocity jitter is a Gauss-Markov process with the stated sigma and tau") {
+  GIVEN("speed jitter sigma 0.3 mm/s, tau 0.5 s, sampled at the start and after 0.5 s") {
     BaseErrorModel errors = no_errors();
     errors.speed_jitter_sigma = 0.0003;
     errors.speed_jitter_tau = 0.5;
-    constexpr int kRuns = 1000;
-    double sum_sq = 0.0;
+    constexpr int kRuns = 2000;
+    double sum_start = 0.0, sum_end = 0.0, sum_cross = 0.0;
     for (int k = 0; k < kRuns; ++k) {
       BaseMotion base(BaseDynamics{}, errors, BasePose{}, static_cast<std::uint64_t>(k));
-      run(base, 2.0, 0.001);
-      sum_sq += base.speed_jitter() * base.speed_jitter();
+      const double start = base.speed_jitter();
+      run(base, 0.5, 0.01);  // the discretisation is exact for any step, here 10 ms
+      const double end = base.speed_jitter();
+      sum_start += start * start;
+      sum_end += end * end;
+      sum_cross += start * end;
     }
-    THEN("its spread over runs is 0.3 mm/s (standard error 2.2 %, accept 8 %)") {
-      REQUIRE(std::sqrt(sum_sq / kRuns) == Approx(0.0003).epsilon(0.08));
+    THEN("both spreads are 0.3 mm/s (standard error 1.6 %, accept 6 %)") {
+      REQUIRE(std::sqrt(sum_start / kRuns) == Approx(0.0003).epsilon(0.06));
+      REQUIRE(std::sqrt(sum_end / kRuns) == Approx(0.0003).epsilon(0.06));
+    }
+    THEN("the correlation over one tau is exp(-1) = 0.368 (standard error 0.02, accept 0.07)") {
+      const double correlation = sum_cross / std::sqrt(sum_start * sum_end);
+      REQUIRE(correlation == Approx(0.3679).margin(0.07));
     }
   }
 }

@@ -5,6 +5,7 @@ add_library(fidseek_world STATIC
   arm_motion.cpp
   base_motion.cpp
   collimator.cpp
+  cyton_tool_kinematics.cpp
   ramp.cpp
   scenario.cpp
   sensor_response.cpp

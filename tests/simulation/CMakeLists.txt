@@ -4,6 +4,7 @@ fidseek_add_test(NAME world_tests
     arm_motion_test.cpp
     base_motion_test.cpp
     collimator_test.cpp
+    cyton_world_test.cpp
     scenario_test.cpp
     sensor_response_test.cpp
     world_test.cpp

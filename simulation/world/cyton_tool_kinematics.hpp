@@ -1,0 +1,29 @@
+#pragma once
+// The Cyton 1500's forward kinematics (algorithms/kinematics) behind the world's ToolKinematics
+// seam, and the arm configuration a scenario describes.
+
+#include "algorithms/kinematics/arm_config.hpp"
+#include "simulation/world/scenario.hpp"
+#include "simulation/world/tool_kinematics.hpp"
+
+namespace fidseek::sim {
+
+class CytonToolKinematics final : public ToolKinematics {
+ public:
+  explicit CytonToolKinematics(const kinematics::ArmConfig& config) : config_(config) {}
+
+  // Tool point and tool axis (column 2 of the tool frame: straight down when the tool points
+  // down) in B, through the configured mount.
+  [[nodiscard]] ToolRay tool_in_base(const JointVector& q) const override;
+
+  [[nodiscard]] const kinematics::ArmConfig& config() const { return config_; }
+
+ private:
+  kinematics::ArmConfig config_;
+};
+
+// The Cyton configuration with the scenario's mount, joint speed and joint acceleration (the
+// world's servo acceleration, so the planner times what the servos execute).
+[[nodiscard]] kinematics::ArmConfig arm_config(const Scenario& scenario);
+
+}  // namespace fidseek::sim

@@ -9,3 +9,7 @@ add_library(fidseek_pioneer_codec STATIC
 target_include_directories(fidseek_pioneer_codec PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fidseek_pioneer_codec PRIVATE fidseek::warnings)
 
+# fidseek_pioneer: the client (handshake, keep-alive, odometry, link supervision) over a serial port.
+add_library(fidseek_pioneer STATIC pioneer_client.cpp)
+target_link_libraries(fidseek_pioneer PUBLIC fidseek_pioneer_codec fidseek_serial PRIVATE fidseek::warnings)
+target_link_libraries(fidseek_drivers INTERFACE fidseek_pioneer)

@@ -1,0 +1,361 @@
+#include "simulation/emulators/pioneer/arcos_emulator.hpp"
+
+#include <poll.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+
+#include "drivers/pioneer/arcos_protocol.hpp"
+#include "drivers/pioneer/robot_identity.hpp"
+#include "drivers/pioneer/standard_sip.hpp"
+
+namespace fidseek::sim {
+
+namespace arcos = fidseek::drivers::arcos;
+
+const char* to_string(EmulatorSession session) {
+  switch (session) {
+    case EmulatorSession::kWaitingSync0:
+      return "waiting for SYNC0";
+    case EmulatorSession::kWaitingSync1:
+      return "waiting for SYNC1";
+    case EmulatorSession::kWaitingSync2:
+      return "waiting for SYNC2";
+    case EmulatorSession::kWaitingOpen:
+      return "waiting for OPEN";
+    case EmulatorSession::kOpen:
+      return "open";
+  }
+  return "unknown session state";
+}
+
+namespace {
+
+arcos::ConversionFactors factors_for(const ArcosEmulatorConfig& config) {
+  std::optional<arcos::ConversionFactors> f = arcos::factors_for_subclass(config.subclass.c_str());
+  if (!f) {
+    throw std::invalid_argument("ARCOS emulator: no conversion factors for subclass '" +
+                                config.subclass + "'");
+  }
+  f->track_m = config.track_m;
+  return *f;
+}
+
+std::int16_t clamp_s16(long v) {
+  if (v > 32767) {
+    return 32767;
+  }
+  if (v < -32767) {
+    return -32767;
+  }
+  return static_cast<std::int16_t>(v);
+}
+
+}  // namespace
+
+ArcosEmulator::ArcosEmulator(BaseModel& base, ArcosEmulatorConfig config)
+    : base_(base), config_(std::move(config)), factors_(factors_for(config_)) {
+  if (!config_.link_path.empty()) {
+    pty_.link_to(config_.link_path);
+  }
+  base_.set_motors_enabled(false);
+  status_.base = base_.state();
+}
+
+ArcosEmulator::~ArcosEmulator() { stop(); }
+
+const std::string& ArcosEmulator::port_path() const {
+  return config_.link_path.empty() ? pty_.slave_path() : config_.link_path;
+}
+
+void ArcosEmulator::start() {
+  if (running_.exchange(true)) {
+    return;
+  }
+  thread_ = std::thread([this] { run(); });
+}
+
+void ArcosEmulator::stop() {
+  running_ = false;
+  if (thread_.joinable()) {
+    thread_.join();
+  }
+}
+
+void ArcosEmulator::run() {
+  try {
+    while (running_) {
+      const double now =
+          std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+              .count();
+      poll(now, 5);
+    }
+  } catch (const std::exception& e) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    status_.thread_error = e.what();
+    running_ = false;
+  }
+}
+
+ArcosEmulatorStatus ArcosEmulator::status() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  ArcosEmulatorStatus copy = status_;
+  copy.decoder = decoder_.counters();
+  return copy;
+}
+
+void ArcosEmulator::poll(double now, int wait_ms) {
+  std::array<std::uint8_t, 256> buffer{};
+  // Wait for input outside the lock, so status() never waits for the line.
+  std::size_t got = pty_.read(buffer.data(), buffer.size(), wait_ms);
+  const std::lock_guard<std::mutex> lock(mutex_);
+  for (int reads = 0; got > 0 && reads < 16; ++reads) {
+    decoder_.feed(buffer.data(), got, now,
+                  [this, now](const arcos::Packet& packet) { handle(packet, now); });
+    got = got == buffer.size() ? pty_.read(buffer.data(), buffer.size(), 0) : 0;
+  }
+  decoder_.expire(now, [this, now](const arcos::Packet& packet) { handle(packet, now); });
+
+  if (has_time_ && now > last_time_) {
+    base_.advance(now - last_time_);
+  }
+  has_time_ = true;
+  last_time_ = now;
+
+  if (status_.session == EmulatorSession::kOpen) {
+    if (!status_.watchdog_tripped && now - last_rx_ > config_.watchdog_s) {
+      // Watchdog: stop the base, keep the setpoint for when packets resume.
+      status_.watchdog_tripped = true;
+      ++status_.watchdog_trips;
+      base_.set_setpoint(BaseSetpoint{});
+    }
+    if (now >= next_sip_) {
+      send_sip();
+      next_sip_ += config_.sip_period_s;
+      if (next_sip_ < now) {
+        next_sip_ = now + config_.sip_period_s;  // fell behind: no burst of SIPs
+      }
+    }
+  }
+  status_.base = base_.state();
+}
+
+void ArcosEmulator::handle(const arcos::Packet& packet, double now) {
+  ++status_.packets;
+  last_rx_ = now;
+  if (status_.session != EmulatorSession::kOpen) {
+    handle_sync(packet.id(), now);
+    return;
+  }
+  if (status_.watchdog_tripped) {
+    status_.watchdog_tripped = false;
+    apply_setpoint();  // a real controller accelerates back to its old setpoint
+  }
+  arcos::DecodedCommand command;
+  if (arcos::decode_command(packet, command) != arcos::CommandDecodeStatus::kOk) {
+    ++status_.malformed_commands;
+    return;
+  }
+  handle_session_command(command);
+}
+
+void ArcosEmulator::handle_sync(std::uint8_t id, double now) {
+  arcos::Frame frame;
+  const auto echo = [&](arcos::Command c) {
+    if (arcos::encode_command(c, frame) == arcos::EncodeStatus::kOk) {
+      write(frame);
+    }
+  };
+  const bool sync0 = id == static_cast<std::uint8_t>(arcos::Command::kSync0);
+  switch (status_.session) {
+    case EmulatorSession::kWaitingSync0:
+      if (sync0) {
+        echo(arcos::Command::kSync0);
+        status_.session = EmulatorSession::kWaitingSync1;
+      } else {
+        ++status_.ignored_commands;
+      }
+      return;
+    case EmulatorSession::kWaitingSync1:
+    case EmulatorSession::kWaitingSync2:
+    case EmulatorSession::kWaitingOpen:
+      if (sync0) {  // a host restarting its handshake
+        echo(arcos::Command::kSync0);
+        status_.session = EmulatorSession::kWaitingSync1;
+      } else if (status_.session == EmulatorSession::kWaitingSync1 &&
+                 id == static_cast<std::uint8_t>(arcos::Command::kSync1)) {
+        echo(arcos::Command::kSync1);
+        status_.session = EmulatorSession::kWaitingSync2;
+      } else if (status_.session == EmulatorSession::kWaitingSync2 &&
+                 id == static_cast<std::uint8_t>(arcos::Command::kSync2)) {
+        if (arcos::encode_sync2_reply(config_.name.c_str(), config_.robot_class.c_str(),
+                                      config_.subclass.c_str(),
+                                      frame) == arcos::EncodeStatus::kOk) {
+          write(frame);
+        }
+        status_.session = EmulatorSession::kWaitingOpen;
+      } else if (status_.session == EmulatorSession::kWaitingOpen &&
+                 id == static_cast<std::uint8_t>(arcos::kOpen)) {
+        open_session(now);
+      } else {
+        ++status_.ignored_commands;
+        if (status_.session != EmulatorSession::kWaitingOpen) {
+          status_.session = EmulatorSession::kWaitingSync0;  // out of order: start over
+        }
+      }
+      return;
+    case EmulatorSession::kOpen:
+      return;
+  }
+}
+
+void ArcosEmulator::open_session(double now) {
+  status_.session = EmulatorSession::kOpen;
+  ++status_.sessions_opened;
+  status_.setpoint = BaseSetpoint{};
+  status_.e_stop = false;
+  status_.watchdog_tripped = false;
+  base_.set_motors_enabled(false);  // motors are off after every connect
+  apply_setpoint();
+  next_sip_ = now;
+}
+
+void ArcosEmulator::close_session() {
+  status_.session = EmulatorSession::kWaitingSync0;
+  ++status_.sessions_closed;
+  status_.setpoint = BaseSetpoint{};
+  status_.watchdog_tripped = false;
+  apply_setpoint();
+  base_.set_motors_enabled(false);
+}
+
+void ArcosEmulator::apply_setpoint() { base_.set_setpoint(status_.setpoint); }
+
+void ArcosEmulator::handle_session_command(const arcos::DecodedCommand& command) {
+  BaseSetpoint& sp = status_.setpoint;
+  const bool has_int = command.kind == arcos::ArgumentKind::kInteger;
+  switch (static_cast<arcos::Command>(command.id)) {
+    case arcos::Command::kSync0:  // PULSE
+      ++status_.pulses;
+      return;
+    case arcos::Command::kSync2:  // CLOSE
+      close_session();
+      return;
+    case arcos::Command::kEnable:
+      if (!has_int) {
+        break;
+      }
+      base_.set_motors_enabled(command.value != 0);
+      if (command.value != 0) {
+        status_.e_stop = false;
+      }
+      return;
+    case arcos::Command::kSetO:
+      base_.reset_odometry();
+      if (sp.rotation == BaseSetpoint::Rotation::kHeading) {
+        sp.heading_rad = 0.0;
+      }
+      return;
+    case arcos::Command::kVel:
+      if (!has_int) {
+        break;
+      }
+      ++status_.motion_commands;
+      sp.v_m_s = arcos::vel_argument_to_m_s(command.value);
+      apply_setpoint();
+      return;
+    case arcos::Command::kHead:
+      if (!has_int) {
+        break;
+      }
+      ++status_.motion_commands;
+      sp.rotation = BaseSetpoint::Rotation::kHeading;
+      sp.heading_rad = arcos::wrap_angle(arcos::head_argument_to_rad(command.value));
+      apply_setpoint();
+      return;
+    case arcos::Command::kDHead:
+      if (!has_int) {
+        break;
+      }
+      ++status_.motion_commands;
+      sp.rotation = BaseSetpoint::Rotation::kHeading;
+      sp.heading_rad =
+          arcos::wrap_angle(base_.state().theta_rad + arcos::head_argument_to_rad(command.value));
+      apply_setpoint();
+      return;
+    case arcos::Command::kRVel:
+      if (!has_int) {
+        break;
+      }
+      ++status_.motion_commands;
+      sp.rotation = BaseSetpoint::Rotation::kRate;
+      sp.w_rad_s = arcos::rvel_argument_to_rad_s(command.value);
+      apply_setpoint();
+      return;
+    case arcos::Command::kStop:
+      ++status_.stops;
+      sp = BaseSetpoint{};
+      apply_setpoint();
+      return;
+    case arcos::Command::kEStop:
+      ++status_.e_stops;
+      sp = BaseSetpoint{};
+      base_.emergency_stop();
+      apply_setpoint();
+      base_.set_motors_enabled(false);
+      status_.e_stop = true;
+      return;
+    default:
+      break;
+  }
+  ++status_.ignored_commands;
+}
+
+void ArcosEmulator::send_sip() {
+  const BaseModelState s = base_.state();
+  arcos::StandardSip sip;
+  // XPOS/YPOS: controller units, low 15 bits.
+  sip.xpos = static_cast<std::uint16_t>(arcos::m_to_position_units(s.x_m, factors_) & 0x7FFF);
+  sip.ypos = static_cast<std::uint16_t>(arcos::m_to_position_units(s.y_m, factors_) & 0x7FFF);
+  sip.thpos = arcos::rad_to_angle_units(s.theta_rad, factors_);
+  // Differential drive: v_l,r = v -/+ w track / 2.
+  const double half_track_w = 0.5 * factors_.track_m * s.w_rad_s;
+  sip.left_vel = clamp_s16(arcos::m_s_to_wheel_units(s.v_m_s - half_track_w, factors_));
+  sip.right_vel = clamp_s16(arcos::m_s_to_wheel_units(s.v_m_s + half_track_w, factors_));
+  // Moving as the SIP itself reports it: a wheel speed that rounds to 0 mm/s is at rest.
+  sip.type = (sip.left_vel != 0 || sip.right_vel != 0) ? arcos::kSipMoving : arcos::kSipStopped;
+  const long decivolts = std::lround(s.battery_v * 10.0);
+  sip.battery = static_cast<std::uint8_t>(decivolts > 255 ? 255 : decivolts);
+  sip.stall_bump = static_cast<std::uint16_t>((s.left_stalled ? arcos::kStallLeft : 0) |
+                                              (s.right_stalled ? arcos::kStallRight : 0));
+  sip.control = arcos::rad_to_angle_units(status_.setpoint.heading_rad, factors_);
+  sip.flags = static_cast<std::uint16_t>((s.motors_enabled ? arcos::kFlagMotorsOn : 0) |
+                                         (status_.e_stop ? (1u << 5) : 0));
+  sip.has_battery_x10 = true;
+  sip.battery_x10 = static_cast<std::uint16_t>(decivolts);
+  sip.has_charge_state = true;
+  sip.charge_state = 0;
+  arcos::Frame frame;
+  if (arcos::encode_standard_sip(sip, frame) == arcos::EncodeStatus::kOk) {
+    write(frame);
+    ++status_.sips_sent;
+  }
+}
+
+void ArcosEmulator::write(const arcos::Frame& frame) {
+  // A client that does not read would eventually block the emulator: like a serial line, drop
+  // what it has not read instead.
+  pollfd pfd{pty_.master_fd(), POLLOUT, 0};
+  if (::poll(&pfd, 1, 0) != 1 || (pfd.revents & POLLOUT) == 0) {
+    pty_.flush_to_client();
+    ++status_.client_buffer_flushes;
+  }
+  pty_.write(frame.data(), frame.size);
+}
+
+}  // namespace fidseek::sim

@@ -1,0 +1,44 @@
+#pragma once
+// What the ARCOS emulator drives: a mobile base that takes setpoints and reports its odometry.
+// The emulator knows the protocol, a BaseModel knows the physics (the STYLE.md MobileSim seam),
+// so the full simulated world can replace UnicycleBase without touching the protocol code.
+// SI units throughout.
+
+namespace fidseek::sim {
+
+// What the controller holds after VEL/HEAD/RVEL/STOP: a translational speed and either an
+// absolute heading to turn to or a rotational rate.
+struct BaseSetpoint {
+  enum class Rotation { kRate, kHeading };
+  double v_m_s = 0.0;
+  Rotation rotation = Rotation::kRate;
+  double w_rad_s = 0.0;      // used with kRate
+  double heading_rad = 0.0;  // used with kHeading, odometric frame
+};
+
+struct BaseModelState {
+  double x_m = 0.0;  // odometric frame (origin at start or the last reset_odometry())
+  double y_m = 0.0;
+  double theta_rad = 0.0;  // (-pi, pi]
+  double v_m_s = 0.0;
+  double w_rad_s = 0.0;
+  bool motors_enabled = false;
+  bool left_stalled = false;
+  bool right_stalled = false;
+  double battery_v = 12.5;
+};
+
+class BaseModel {
+ public:
+  virtual ~BaseModel() = default;
+  // Motors off: the base does not move and setpoints are not followed.
+  virtual void set_motors_enabled(bool on) = 0;
+  virtual void set_setpoint(const BaseSetpoint& setpoint) = 0;
+  // Stop now, overriding the deceleration limit (E_STOP).
+  virtual void emergency_stop() = 0;
+  virtual void reset_odometry() = 0;
+  virtual void advance(double dt_s) = 0;
+  [[nodiscard]] virtual BaseModelState state() const = 0;
+};
+
+}  // namespace fidseek::sim

@@ -1,0 +1,429 @@
+// The Pioneer client against the ARCOS emulator over real pseudo-terminals. Time is the steady
+// clock; every wait is on a condition with a generous deadline, and no check depends on how fast
+// the machine is, only on what the protocol guarantees. The client talks through a POSIX tty
+// transport because libserialport 0.1.1 refuses pseudo-terminals (see byte_transport.hpp).
+// Scenarios that take seconds are written as one straight path (comments instead of sibling
+// Catch sections, which would re-run the whole scenario once per section).
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "drivers/pioneer/arcos_command.hpp"
+#include "drivers/pioneer/pioneer_client.hpp"
+#include "simulation/emulators/pioneer/arcos_emulator.hpp"
+#include "simulation/emulators/pioneer/unicycle_base.hpp"
+#include "tests/drivers/pioneer/posix_tty_transport.hpp"
+
+using fidseek::drivers::CommandStatus;
+using fidseek::drivers::PioneerClient;
+using fidseek::drivers::PioneerConfig;
+using fidseek::drivers::PioneerFault;
+using fidseek::drivers::PioneerState;
+using fidseek::drivers::PioneerStepResult;
+using fidseek::sim::ArcosEmulator;
+using fidseek::sim::ArcosEmulatorConfig;
+using fidseek::sim::EmulatorSession;
+using fidseek::sim::UnicycleBase;
+namespace arcos = fidseek::drivers::arcos;
+
+namespace {
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void sleep_s(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
+
+// Events seen over several steps.
+struct Seen {
+  int host_stall_stops = 0;
+  int faults = 0;
+  int connections = 0;
+};
+
+// Steps the client every ~5 ms until `done()` or `timeout_s`; returns whether done() held.
+template <typename Done>
+bool step_until(PioneerClient& client, Done done, double timeout_s, Seen* seen = nullptr) {
+  const double deadline = now_s() + timeout_s;
+  while (now_s() < deadline) {
+    const PioneerStepResult r = client.step(now_s());
+    if (seen != nullptr) {
+      seen->host_stall_stops += r.host_stall_stop ? 1 : 0;
+      seen->faults += r.fault ? 1 : 0;
+      seen->connections += r.connected ? 1 : 0;
+    }
+    if (done()) {
+      return true;
+    }
+    sleep_s(0.005);
+  }
+  return false;
+}
+
+template <typename Done>
+bool wait_until(Done done, double timeout_s) {
+  const double deadline = now_s() + timeout_s;
+  while (now_s() < deadline) {
+    if (done()) {
+      return true;
+    }
+    sleep_s(0.005);
+  }
+  return done();
+}
+
+PioneerConfig config_for(const std::string& path) {
+  PioneerConfig config;
+  config.set_device(path.c_str());
+  config.baud = 9600;
+  // A loaded 2-core machine can delay a thread: these tests use a wider link bound and host
+  // stall bound than the defaults except where they test them.
+  config.link_timeout_s = 1.0;
+  config.host_stall_s = 0.4;
+  return config;
+}
+
+bool connected_with_odometry(const PioneerClient& c) {
+  return c.connected() && c.has_odometry() && c.odometry().base.motors_on;
+}
+
+std::string link_path(const char* what) {
+  return "/tmp/fidseek-pioneer-test-" + std::to_string(::getpid()) + "-" + what;
+}
+
+}  // namespace
+
+SCENARIO("the client connects: SYNC0-2, OPEN, ENABLE, SIPs, PULSE") {
+  UnicycleBase base;
+  ArcosEmulator emulator(base);
+  emulator.start();
+  fidseek::test::PosixTtyTransport tty;
+  PioneerClient client(config_for(emulator.port_path()), &tty);
+  client.start();
+  Seen seen;
+  REQUIRE(step_until(
+      client, [&] { return connected_with_odometry(client); }, 10.0, &seen));
+  {  // then the identity is the emulator's and the motors are on
+    CHECK(std::string(client.identity().name.data()) == "Pioneer");
+    CHECK(std::string(client.identity().robot_class.data()) == "Pioneer");
+    CHECK(std::string(client.identity().subclass.data()) == "p3dx-sh");
+    CHECK(seen.connections == 1);
+    CHECK(client.fault() == PioneerFault::kNone);
+    const fidseek::sim::ArcosEmulatorStatus s = emulator.status();
+    CHECK(s.session == EmulatorSession::kOpen);
+    CHECK(s.sessions_opened == 1);
+    CHECK(s.base.motors_enabled);
+  }
+  {  // when the host commands nothing for a while
+    const std::uint64_t pulses_before = emulator.status().pulses;
+    REQUIRE(step_until(
+        client, [&] { return emulator.status().pulses >= pulses_before + 2; }, 10.0, &seen));
+    {  // then PULSE keeps the link alive and the watchdog quiet
+      CHECK(client.connected());
+      CHECK(emulator.status().watchdog_trips == 0);
+      CHECK(client.counters().pulses >= 2);
+      CHECK(seen.faults == 0);
+    }
+  }
+  client.shutdown();
+  {  // then shutdown sends STOP and CLOSE
+    REQUIRE(wait_until([&] { return emulator.status().session == EmulatorSession::kWaitingSync0; },
+                       5.0));
+    CHECK(emulator.status().stops >= 1);
+    CHECK(emulator.status().sessions_closed == 1);
+  }
+}
+
+SCENARIO("odometry advances at the commanded speed") {
+  UnicycleBase base;
+  ArcosEmulator emulator(base);
+  emulator.start();
+  fidseek::test::PosixTtyTransport tty;
+  PioneerClient client(config_for(emulator.port_path()), &tty);
+  client.start();
+  REQUIRE(step_until(
+      client, [&] { return connected_with_odometry(client); }, 10.0));
+
+  const double v = 0.3;  // m/s; the emulator accelerates at a = 0.3 m/s^2
+  const double a = base.limits().trans_accel_m_s2;
+  const double commanded_at = now_s();
+  REQUIRE(client.drive(v, 0.0) == CommandStatus::kSent);
+  // Wheel speeds are whole mm/s: at cruise both read exactly 300.
+  REQUIRE(step_until(
+      client, [&] { return std::abs(client.odometry().base.v_m_s - v) < 1e-9; }, 10.0));
+  const double cruise_at = client.odometry().stamp_s;
+  const double x1 = client.odometry().base.x_m;
+  const double t1 = client.odometry().stamp_s;
+  {  // then cruise is not reached before the acceleration allows: v / a = 1 s
+    // The command reaches the emulator after commanded_at, never before; the emulator may apply a
+    // setpoint up to one poll (5 ms) early, and integrates in 10 ms steps.
+    CHECK(cruise_at - commanded_at >= v / a - 0.02);
+  }
+  // Measure over at least 2 s of cruise.
+  REQUIRE(step_until(
+      client, [&] { return client.odometry().stamp_s >= t1 + 2.0; }, 10.0));
+  const double x2 = client.odometry().base.x_m;
+  const double t2 = client.odometry().stamp_s;
+  {  // then distance over time is the speed
+    // Each stamp is the host's receipt time: at most L after the emulator sampled the state it
+    // reports, with L = one SIP period (0.1 s) of scheduling slack on a loaded machine. Both ends
+    // can be off by up to L in opposite directions, and positions are whole millimetres:
+    //   |dx/dt - v| <= (v * 2 L + 0.002 m) / dt.
+    const double dt = t2 - t1;
+    const double tolerance = (v * 2.0 * 0.1 + 0.002) / dt;
+    CHECK(std::abs((x2 - x1) / dt - v) <= tolerance);
+    CHECK(std::abs(client.odometry().base.y_m) < 0.002);
+    CHECK(std::abs(client.odometry().base.theta_rad) < 0.002);
+    CHECK(client.odometry().base.moving);
+  }
+  REQUIRE(client.stop() == CommandStatus::kSent);
+  {  // then STOP brings the base to rest
+    REQUIRE(step_until(
+        client, [&] { return client.odometry().base.v_m_s == 0.0; }, 10.0));
+    CHECK_FALSE(client.odometry().base.moving);
+  }
+}
+
+SCENARIO("the controller watchdog stops the base after 2 s of silence") {
+  UnicycleBase base;
+  ArcosEmulator emulator(base);
+  emulator.start();
+  fidseek::test::PosixTtyTransport tty;
+  PioneerClient client(config_for(emulator.port_path()), &tty);
+  client.start();
+  REQUIRE(step_until(
+      client, [&] { return connected_with_odometry(client); }, 10.0));
+  REQUIRE(client.drive(0.3, 0.0) == CommandStatus::kSent);
+  REQUIRE(step_until(
+      client, [&] { return client.odometry().base.v_m_s > 0.25; }, 10.0));
+  const std::uint64_t motion_before = emulator.status().motion_commands;
+
+  {  // when the host sends nothing (its loop is stuck, step() is not called)
+    const bool tripped = wait_until(
+        [&] {
+          const fidseek::sim::ArcosEmulatorStatus s = emulator.status();
+          return s.watchdog_trips >= 1 && s.base.v_m_s == 0.0;
+        },
+        10.0);
+    {  // then the emulator's watchdog tripped and the base came to rest
+      REQUIRE(tripped);
+      CHECK(emulator.status().watchdog_tripped);
+      // The controller still holds the old setpoint: it would resume it on the next packet.
+      CHECK(emulator.status().setpoint.v_m_s == Approx(0.3));
+    }
+    {  // and when the host loop resumes
+      Seen seen;
+      const PioneerStepResult first = client.step(now_s());
+      seen.host_stall_stops += first.host_stall_stop ? 1 : 0;
+      // Keep stepping for a while and look at the base the whole time.
+      bool stayed_at_rest = true;
+      const double until = now_s() + 0.6;
+      step_until(
+          client,
+          [&] {
+            stayed_at_rest = stayed_at_rest && emulator.status().base.v_m_s == 0.0;
+            return now_s() > until;
+          },
+          5.0, &seen);
+      {  // then the first thing sent is STOP, so the base does not drive off again
+        CHECK(first.host_stall_stop);
+        CHECK(seen.host_stall_stops == 1);
+        CHECK(stayed_at_rest);
+        CHECK(emulator.status().stops >= 1);
+        CHECK(emulator.status().setpoint.v_m_s == 0.0);
+        CHECK(emulator.status().motion_commands == motion_before);
+        CHECK(client.connected());
+      }
+    }
+  }
+}
+
+SCENARIO("a stalled host loop sends STOP and never re-sends the old motion") {
+  UnicycleBase base;
+  ArcosEmulator emulator(base);
+  emulator.start();
+  PioneerConfig config = config_for(emulator.port_path());
+  config.host_stall_s = 0.3;
+  fidseek::test::PosixTtyTransport tty;
+  PioneerClient client(config, &tty);
+  client.start();
+  REQUIRE(step_until(
+      client, [&] { return connected_with_odometry(client); }, 10.0));
+  REQUIRE(client.drive(0.3, 0.0) == CommandStatus::kSent);
+  REQUIRE(step_until(
+      client, [&] { return client.odometry().base.v_m_s > 0.25; }, 10.0));
+  const std::uint64_t motion_before = emulator.status().motion_commands;
+  const std::uint64_t stops_before = emulator.status().stops;
+
+  WHEN("one cycle takes 0.6 s, twice the bound, well under the 2 s watchdog") {
+    sleep_s(0.6);
+    const PioneerStepResult r = client.step(now_s());
+    THEN("that step sends STOP and the base decelerates to rest while the loop runs on") {
+      CHECK(r.host_stall_stop);
+      CHECK(client.counters().host_stall_stops == 1);
+      REQUIRE(step_until(
+          client, [&] { return client.odometry().base.v_m_s == 0.0; }, 10.0));
+      CHECK(emulator.status().stops == stops_before + 1);
+      CHECK(emulator.status().motion_commands == motion_before);
+      CHECK(emulator.status().watchdog_trips == 0);
+      CHECK(client.connected());
+    }
+  }
+}
+
+SCENARIO("losing the controller is reported by name and reconnection follows its return") {
+  const std::string path = link_path("reconnect");
+  UnicycleBase base;
+  auto emulator = std::make_unique<ArcosEmulator>(
+      base, ArcosEmulatorConfig{"Pioneer", "Pioneer", "p3dx-sh", 0.1, 2.0, 0.357, path});
+  emulator->start();
+  PioneerConfig config = config_for(path);
+  config.link_timeout_s = 0.5;
+  config.backoff_initial_s = 0.1;
+  config.backoff_max_s = 0.4;
+  fidseek::test::PosixTtyTransport tty;
+  PioneerClient client(config, &tty);
+  client.start();
+  REQUIRE(step_until(
+      client, [&] { return connected_with_odometry(client); }, 10.0));
+
+  {  // when the emulator goes away
+    emulator.reset();
+    Seen seen;
+    REQUIRE(step_until(
+        client, [&] { return !client.connected(); }, 10.0, &seen));
+    {  // then the client reports the fault naming the port
+      CHECK(seen.faults >= 1);
+      CHECK((client.fault() == PioneerFault::kLinkLost ||
+             client.fault() == PioneerFault::kPortIoError));
+      CHECK(std::string(client.last_error()).find(path) != std::string::npos);
+      CHECK(client.state() == PioneerState::kWaitingToReconnect);
+    }
+    {  // and when it stays away for a few attempts, then comes back
+      const std::uint64_t attempts = client.counters().connect_attempts;
+      REQUIRE(step_until(
+          client, [&] { return client.counters().connect_attempts >= attempts + 2; }, 10.0));
+      CHECK(client.fault() == PioneerFault::kPortOpenFailed);
+      CHECK(std::string(client.last_error()).find(path) != std::string::npos);
+      emulator = std::make_unique<ArcosEmulator>(
+          base, ArcosEmulatorConfig{"Pioneer", "Pioneer", "p3dx-sh", 0.1, 2.0, 0.357, path});
+      emulator->start();
+      {  // then a reconnect attempt succeeds
+        REQUIRE(step_until(
+            client, [&] { return connected_with_odometry(client); }, 10.0));
+        CHECK(client.counters().connections == 2);
+        CHECK(client.fault() == PioneerFault::kNone);
+        CHECK(emulator->status().sessions_opened == 1);
+      }
+    }
+  }
+}
+
+SCENARIO("a session left open by a dead host is closed before connecting") {
+  UnicycleBase base;
+  ArcosEmulator emulator(base);
+  emulator.start();
+  GIVEN("a host that opened a session and vanished without CLOSE") {
+    const int fd = ::open(emulator.port_path().c_str(), O_RDWR | O_NOCTTY);
+    REQUIRE(fd >= 0);
+    for (arcos::Command c :
+         {arcos::Command::kSync0, arcos::Command::kSync1, arcos::Command::kSync2, arcos::kOpen}) {
+      arcos::Frame f;
+      REQUIRE(arcos::encode_command(c, f) == arcos::EncodeStatus::kOk);
+      REQUIRE(::write(fd, f.data(), f.size) == static_cast<ssize_t>(f.size));
+    }
+    REQUIRE(wait_until([&] { return emulator.status().session == EmulatorSession::kOpen; }, 5.0));
+    ::close(fd);
+    WHEN("a new client connects") {
+      fidseek::test::PosixTtyTransport tty;
+      PioneerClient client(config_for(emulator.port_path()), &tty);
+      client.start();
+      REQUIRE(step_until(
+          client, [&] { return connected_with_odometry(client); }, 15.0));
+      THEN("it saw SIPs during sync, sent CLOSE and synced again") {
+        CHECK(client.counters().stale_sessions_closed >= 1);
+        CHECK(emulator.status().sessions_closed >= 1);
+        CHECK(emulator.status().sessions_opened >= 2);
+      }
+    }
+  }
+}
+
+SCENARIO("E_STOP stops the base and shows in the SIP flags until ENABLE") {
+  UnicycleBase base;
+  ArcosEmulator emulator(base);
+  emulator.start();
+  fidseek::test::PosixTtyTransport tty;
+  PioneerClient client(config_for(emulator.port_path()), &tty);
+  client.start();
+  REQUIRE(step_until(
+      client, [&] { return connected_with_odometry(client); }, 10.0));
+  REQUIRE(client.drive(0.3, 0.0) == CommandStatus::kSent);
+  REQUIRE(step_until(
+      client, [&] { return client.odometry().base.v_m_s > 0.1; }, 10.0));
+  REQUIRE(client.emergency_stop() == CommandStatus::kSent);
+  REQUIRE(step_until(
+      client, [&] { return client.odometry().base.e_stop; }, 10.0));
+  CHECK_FALSE(client.odometry().base.motors_on);
+  CHECK(client.odometry().base.v_m_s == 0.0);
+  REQUIRE(client.enable_motors(true) == CommandStatus::kSent);
+  REQUIRE(step_until(
+      client, [&] { return !client.odometry().base.e_stop; }, 10.0));
+  CHECK(client.odometry().base.motors_on);
+  CHECK(client.odometry().base.v_m_s == 0.0);
+}
+
+SCENARIO("SETO restarts the odometry at the origin") {
+  UnicycleBase base;
+  ArcosEmulator emulator(base);
+  emulator.start();
+  fidseek::test::PosixTtyTransport tty;
+  PioneerClient client(config_for(emulator.port_path()), &tty);
+  client.start();
+  REQUIRE(step_until(
+      client, [&] { return connected_with_odometry(client); }, 10.0));
+  REQUIRE(client.drive_turning(0.3, 0.5) == CommandStatus::kSent);
+  REQUIRE(step_until(
+      client, [&] { return client.odometry().base.x_m > 0.05; }, 10.0));
+  REQUIRE(client.stop() == CommandStatus::kSent);
+  REQUIRE(step_until(
+      client, [&] { return client.odometry().base.v_m_s == 0.0; }, 10.0));
+  REQUIRE(client.reset_odometry() == CommandStatus::kSent);
+  REQUIRE(step_until(
+      client,
+      [&] {
+        const arcos::BaseOdometry& o = client.odometry().base;
+        return o.x_m == 0.0 && o.y_m == 0.0 && o.theta_rad == 0.0;
+      },
+      10.0));
+}
+
+SCENARIO("commands outside the p3dx limits or without a session are refused") {
+  PioneerConfig config;
+  config.set_device("/nonexistent/fidseek-port");
+  PioneerClient client(config);
+  CHECK(client.drive(0.1, 0.0) == CommandStatus::kNotConnected);
+  CHECK(client.drive(1.5, 0.0) == CommandStatus::kOutOfRange);
+  CHECK(client.drive_turning(0.0, 2.0) == CommandStatus::kOutOfRange);
+  CHECK(client.drive(std::nan(""), 0.0) == CommandStatus::kOutOfRange);
+  client.start();
+  const PioneerStepResult r = client.step(0.0);
+  CHECK(r.fault);
+  CHECK(client.fault() == PioneerFault::kPortOpenFailed);
+  CHECK(std::string(client.last_error()).find("/nonexistent/fidseek-port") != std::string::npos);
+  CHECK(client.state() == PioneerState::kWaitingToReconnect);
+  THEN("retries back off: 0.25 s, then doubling") {
+    CHECK_FALSE(client.step(0.2).fault);  // before the first backoff has passed
+    CHECK(client.step(0.26).fault);       // second attempt at 0.25 s
+    CHECK_FALSE(client.step(0.7).fault);  // next one only after 0.25 + 0.5 s
+    CHECK(client.step(0.76).fault);
+    CHECK(client.counters().connect_attempts == 3);
+  }
+}

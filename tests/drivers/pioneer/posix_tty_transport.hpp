@@ -1,0 +1,37 @@
+#pragma once
+// Test-side ByteTransport over plain POSIX termios, so the Pioneer client can talk to the
+// emulator's pseudo-terminal, which libserialport 0.1.1 (behind SerialPort) refuses. Raw 8N1,
+// poll() for timeouts, errors naming the device; no heap after open().
+
+#include <cstddef>
+#include <cstdint>
+
+#include "drivers/pioneer/byte_transport.hpp"
+
+namespace fidseek::test {
+
+class PosixTtyTransport final : public drivers::ByteTransport {
+ public:
+  PosixTtyTransport() = default;
+  ~PosixTtyTransport() override;
+  PosixTtyTransport(const PosixTtyTransport&) = delete;
+  PosixTtyTransport& operator=(const PosixTtyTransport&) = delete;
+
+  [[nodiscard]] bool open(const char* device, int baud) override;
+  void close() override;
+  [[nodiscard]] bool is_open() const override { return fd_ >= 0; }
+  [[nodiscard]] long read_some(std::uint8_t* buffer, std::size_t n, unsigned timeout_ms) override;
+  [[nodiscard]] bool write_all(const std::uint8_t* data, std::size_t n,
+                               unsigned timeout_ms) override;
+  void discard_input() override;
+  [[nodiscard]] const char* last_error() const override { return error_; }
+
+ private:
+  void set_error(const char* what, int error_number);
+
+  int fd_ = -1;
+  char device_[128] = {};
+  char error_[192] = {};
+};
+
+}  // namespace fidseek::test

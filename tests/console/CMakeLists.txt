@@ -1,0 +1,1 @@
+# tests/console: fidseek_add_test(NAME console_tests ...)

@@ -1,2 +1,2 @@
 # The base's constant-velocity Kalman filter.
-fidseek_add_test(NAME estimation_tests SOURCES constant_velocity_filter_test.cpp LIBS fidseek::algorithms)
+fidseek_add_test(NAME estimation_tests SOURCES constant_velocity_filter_test.cpp LIBS fidseek_estimation)

@@ -3,4 +3,4 @@ fidseek_add_test(NAME search_tests
   SOURCES random_test.cpp spiral_test.cpp grid_discretisation_test.cpp
           velocity_compensation_test.cpp constant_speed_motion_test.cpp
           iterative_retiming_test.cpp search_plan_test.cpp
-  LIBS fidseek::algorithms)
+  LIBS fidseek_search fidseek_estimation)

@@ -1,6 +1,5 @@
 #include "algorithms/estimation/constant_velocity_filter.hpp"
 
-#include <Eigen/Cholesky>
 #include <cmath>
 
 namespace fidseek::estimation {
@@ -47,16 +46,38 @@ Mat4 ConstantVelocityFilter::process_noise(double dt) const {
   return q;
 }
 
+namespace {
+
+// Averages P and P^T in place: the products below are symmetric in exact arithmetic only.
+void symmetrise(Mat4& p) {
+  for (int i = 0; i < 4; ++i) {
+    for (int j = i + 1; j < 4; ++j) {
+      const double mean = 0.5 * (p(i, j) + p(j, i));
+      p(i, j) = mean;
+      p(j, i) = mean;
+    }
+  }
+}
+
+}  // namespace
+
 FilterStatus ConstantVelocityFilter::predict(double dt) {
   if (!std::isfinite(dt) || dt < 0.0) {
     return FilterStatus::kBadTimeStep;
   }
-  const Mat4 a = transition(dt);
-  // eq. 3: x(t|t-1) = A x(t-1|t-1), Sigma(t|t-1) = A Sigma(t-1|t-1) A^T + Sigma_ww
-  const Vec4 predicted_state = a * state_;
-  Mat4 predicted_cov = a * covariance_ * a.transpose() + process_noise(dt);
-  // A P A^T + Q is symmetric in exact arithmetic; rounding is symmetrised away.
-  predicted_cov = 0.5 * (predicted_cov + predicted_cov.transpose()).eval();
+  // eq. 3: x(t|t-1) = A x(t-1|t-1), Sigma(t|t-1) = A Sigma(t-1|t-1) A^T + Sigma_ww,
+  // with A of eq. 2 applied by its structure: A M adds dt * (velocity row) to each position
+  // row of M; M A^T does the same to the columns.
+  Vec4 predicted_state = state_;
+  predicted_state(StateIndex::kX) += dt * state_(StateIndex::kVx);
+  predicted_state(StateIndex::kY) += dt * state_(StateIndex::kVy);
+  Mat4 predicted_cov = covariance_;
+  predicted_cov.row(StateIndex::kX) += dt * predicted_cov.row(StateIndex::kVx);
+  predicted_cov.row(StateIndex::kY) += dt * predicted_cov.row(StateIndex::kVy);
+  predicted_cov.col(StateIndex::kX) += dt * predicted_cov.col(StateIndex::kVx);
+  predicted_cov.col(StateIndex::kY) += dt * predicted_cov.col(StateIndex::kVy);
+  predicted_cov += process_noise(dt);
+  symmetrise(predicted_cov);
   if (!predicted_state.allFinite() || !predicted_cov.allFinite()) {
     return FilterStatus::kNotFinite;
   }
@@ -69,32 +90,42 @@ FilterStatus ConstantVelocityFilter::update(const Vec2& z) {
   if (!z.allFinite()) {
     return FilterStatus::kBadMeasurement;
   }
-  const Mat24 c = observation();
+  // C of eq. 2 selects the position rows: C x = (x, y), C Sigma = rows x and y of Sigma.
+  Mat24 c_sigma;
+  c_sigma.row(0) = covariance_.row(StateIndex::kX);
+  c_sigma.row(1) = covariance_.row(StateIndex::kY);
   // eq. 5: e = z - C x(t|t-1), Sigma_ee = C Sigma(t|t-1) C^T + Sigma_vv
-  const Vec2 residual = z - c * state_;
-  Mat2 innovation_cov = c * covariance_ * c.transpose() + params_.measurement_noise;
-  if (!innovation_cov.allFinite() || innovation_cov(0, 1) != innovation_cov(1, 0)) {
-    // The second test can only fail through an asymmetric Sigma_vv: C P C^T picks the
-    // symmetric position block of P.
+  const Vec2 residual = z - position();
+  Mat2 innovation_cov;
+  innovation_cov << c_sigma(0, StateIndex::kX), c_sigma(0, StateIndex::kY),
+      c_sigma(1, StateIndex::kX), c_sigma(1, StateIndex::kY);
+  innovation_cov += params_.measurement_noise;
+  // Symmetric positive definite by Sylvester's criterion: s00 > 0 and det > 0. C Sigma C^T is
+  // the symmetric position block of Sigma, so only an asymmetric Sigma_vv fails the first test.
+  const double det =
+      innovation_cov(0, 0) * innovation_cov(1, 1) - innovation_cov(0, 1) * innovation_cov(1, 0);
+  if (!innovation_cov.allFinite() || innovation_cov(0, 1) != innovation_cov(1, 0) ||
+      !(innovation_cov(0, 0) > 0.0) || !(det > 0.0)) {
     return FilterStatus::kInnovationNotPositive;
   }
-  const Eigen::LLT<Mat2> llt(innovation_cov);
-  if (llt.info() != Eigen::Success || !(llt.matrixL()(0, 0) > 0.0) ||
-      !(llt.matrixL()(1, 1) > 0.0)) {
-    return FilterStatus::kInnovationNotPositive;
-  }
-  // eq. 5: K = Sigma C^T Sigma_ee^-1, computed as (Sigma_ee^-1 C Sigma)^T since Sigma and
-  // Sigma_ee are symmetric.
-  const Mat24 c_sigma = c * covariance_;
-  const Mat42 gain = llt.solve(c_sigma).transpose();
+  Mat2 innovation_inv;
+  innovation_inv << innovation_cov(1, 1), -innovation_cov(0, 1), -innovation_cov(1, 0),
+      innovation_cov(0, 0);
+  innovation_inv /= det;
+  // eq. 5: K = Sigma C^T Sigma_ee^-1 = (Sigma_ee^-1 C Sigma)^T (Sigma, Sigma_ee symmetric)
+  const Mat42 gain = (innovation_inv * c_sigma).transpose();
   // eq. 4: x(t|t) = x(t|t-1) + K e
   const Vec4 updated_state = state_ + gain * residual;
-  // eq. 4 in Joseph form, Sigma = (I - K C) Sigma (I - K C)^T + K Sigma_vv K^T, which keeps
-  // Sigma symmetric positive (semi)definite under rounding where (I - K C) Sigma does not.
-  const Mat4 i_minus_kc = Mat4::Identity() - gain * c;
-  Mat4 updated_cov = i_minus_kc * covariance_ * i_minus_kc.transpose() +
-                     gain * params_.measurement_noise * gain.transpose();
-  updated_cov = 0.5 * (updated_cov + updated_cov.transpose()).eval();
+  // eq. 4 in Joseph form, Sigma = (I - K C) Sigma (I - K C)^T + K Sigma_vv K^T, which stays
+  // symmetric positive definite under rounding where (I - K C) Sigma does not. With C a
+  // selection: (I - K C) Sigma = Sigma - K (C Sigma), and M (I - K C)^T = M - (M C^T) K^T.
+  const Mat4 m = covariance_ - gain * c_sigma;
+  Mat42 m_ct;
+  m_ct.col(0) = m.col(StateIndex::kX);
+  m_ct.col(1) = m.col(StateIndex::kY);
+  Mat4 updated_cov = m - m_ct * gain.transpose();
+  updated_cov.noalias() += gain * params_.measurement_noise * gain.transpose();
+  symmetrise(updated_cov);
   if (!updated_state.allFinite() || !updated_cov.allFinite()) {
     return FilterStatus::kNotFinite;
   }
@@ -103,7 +134,7 @@ FilterStatus ConstantVelocityFilter::update(const Vec2& z) {
   innovation_.residual = residual;
   innovation_.covariance = innovation_cov;
   // NIS = e^T Sigma_ee^-1 e
-  innovation_.normalised_squared = residual.dot(llt.solve(residual));
+  innovation_.normalised_squared = residual.dot(innovation_inv * residual);
   return FilterStatus::kOk;
 }
 

@@ -12,7 +12,8 @@
 //      ordered by rounding noise: mirror images, and Pythagorean offsets such as (1, 7) and
 //      (5, 5) under an isotropic covariance;
 //   3. ties again: index (ix, iy) ascending, so the order is total and the same everywhere.
-// Sorting is std::sort on fixed arrays: O(n log n), no heap.
+// Merging counts samples in a fixed table over the samples' bounding box of cells (sorting when
+// the box is too large); ordering is std::sort on the cells. No heap.
 
 #include "algorithms/common/fixed_vector.hpp"
 #include "algorithms/common/geometry.hpp"
@@ -92,29 +93,66 @@ template <std::size_t NSamples, std::size_t NCells>
                               static_cast<std::int32_t>(std::round(scaled.y()))};
   }
 
-  // Merge duplicates: sort by index, then one cell per run.
-  std::sort(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(n),
-            [](const detail::CellKey& a, const detail::CellKey& b) {
-              return detail::index_less(a.ix, a.iy, b.ix, b.iy);
-            });
+  // Merge duplicates into counted cells. Samples of one Gaussian span a small box of cells, so
+  // they are counted in a table over that box (O(n), no data-dependent branches); a box larger
+  // than the table, from a pathological spread, falls back to sorting the indices.
   SearchStatus status = SearchStatus::kOk;
-  for (std::size_t k = 0; k < n;) {
-    std::size_t end = k + 1;
-    while (end < n && keys[end].ix == keys[k].ix && keys[end].iy == keys[k].iy) {
-      ++end;
-    }
+  auto emit = [&](std::int32_t ix, std::int32_t iy, std::size_t count) {
     GridCell cell;
-    cell.ix = keys[k].ix;
-    cell.iy = keys[k].iy;
-    cell.count = end - k;
-    const Vec2 offset = pitch * Vec2(static_cast<double>(cell.ix), static_cast<double>(cell.iy));
+    cell.ix = ix;
+    cell.iy = iy;
+    cell.count = count;
+    const Vec2 offset = pitch * Vec2(static_cast<double>(ix), static_cast<double>(iy));
     cell.centre = anchor + offset;
     cell.mahalanobis_squared = offset.dot(llt.solve(offset));
     if (!cells.push_back(cell)) {
-      status = SearchStatus::kCapacityExceeded;
-      break;
+      status = SearchStatus::kCapacityExceeded;  // unreachable: NCells >= NSamples
     }
-    k = end;
+  };
+  std::int32_t min_x = 0;
+  std::int32_t max_x = 0;
+  std::int32_t min_y = 0;
+  std::int32_t max_y = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    min_x = std::min(min_x, keys[k].ix);
+    max_x = std::max(max_x, keys[k].ix);
+    min_y = std::min(min_y, keys[k].iy);
+    max_y = std::max(max_y, keys[k].iy);
+  }
+  const std::int64_t width = std::int64_t{max_x} - min_x + 1;
+  const std::int64_t height = std::int64_t{max_y} - min_y + 1;
+  constexpr std::int64_t kTableCells = 4096;
+  if (n > 0 && NSamples <= 0xffff && width * height <= kTableCells) {
+    std::array<std::uint16_t, kTableCells> table;
+    std::fill(table.begin(), table.begin() + width * height, std::uint16_t{0});
+    for (std::size_t k = 0; k < n; ++k) {
+      ++table[static_cast<std::size_t>((keys[k].iy - min_y) * width + (keys[k].ix - min_x))];
+    }
+    for (std::int64_t row = 0; row < height; ++row) {
+      for (std::int64_t col = 0; col < width; ++col) {
+        const std::uint16_t count = table[static_cast<std::size_t>(row * width + col)];
+        if (count != 0) {
+          emit(static_cast<std::int32_t>(min_x + col), static_cast<std::int32_t>(min_y + row),
+               count);
+        }
+      }
+    }
+  } else {
+    std::sort(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(n),
+              [](const detail::CellKey& a, const detail::CellKey& b) {
+                return detail::index_less(a.ix, a.iy, b.ix, b.iy);
+              });
+    for (std::size_t k = 0; k < n;) {
+      std::size_t end = k + 1;
+      while (end < n && keys[end].ix == keys[k].ix && keys[end].iy == keys[k].iy) {
+        ++end;
+      }
+      emit(keys[k].ix, keys[k].iy, end - k);
+      k = end;
+    }
+  }
+  if (status != SearchStatus::kOk) {
+    return status;
   }
 
   // Most likely first (count, then density, then index).

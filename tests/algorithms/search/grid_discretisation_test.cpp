@@ -177,3 +177,18 @@ SCENARIO("cells at the same exact distance tie on density and fall to the index 
   CHECK(cells[1].ix == 5);
   CHECK(cells[2].ix == 7);
 }
+
+SCENARIO("samples spread wider than the counting table are merged by sorting") {
+  // (0, 0), (100, 100) and (100, 100) again: a 101 x 101 box of cells, over the 4096 table.
+  const auto samples = make_samples<4>({Vec2(0.0, 0.0), Vec2(100 * kGamma, 100 * kGamma),
+                                        Vec2(100 * kGamma + 0.001, 100 * kGamma - 0.001)});
+  FixedVector<GridCell, 4> cells;
+  REQUIRE(fidseek::search::discretise(samples, Vec2::Zero(), Mat2::Identity(), kGamma, cells) ==
+          SearchStatus::kOk);
+  REQUIRE(cells.size() == 2);
+  CHECK(cells[0].ix == 100);
+  CHECK(cells[0].iy == 100);
+  CHECK(cells[0].count == 2);
+  CHECK(cells[1].ix == 0);
+  CHECK(cells[1].count == 1);
+}

@@ -1,0 +1,43 @@
+#pragma once
+// The one scenario every benchmark and its naive twin run: the paper's first fiducial, a base at
+// 2 cm/s predicted 15 s ahead from a 3.3 mm start-pose error, a 0.4 m/s tool.
+
+#include "algorithms/common/geometry.hpp"
+#include "algorithms/estimation/constant_velocity_filter.hpp"
+#include "algorithms/search/constant_speed_motion.hpp"
+
+namespace fidseek::bench {
+
+struct Scenario {
+  Vec2 base_mean;
+  Mat2 base_covariance;
+  Vec2 fiducial = Vec2(0.94, 0.34);
+  Vec2 base_velocity = Vec2(0.02, 0.0);
+  Vec2 spiral_centre = Vec2(0.30, 0.20);
+};
+
+inline Scenario make_scenario() {
+  const double var = 3.3e-3 * 3.3e-3;
+  estimation::ConstantVelocityFilter f(
+      estimation::Vec4(0.34, 0.02, 0.14, 0.0),
+      estimation::Vec4(var, 1e-6, var, 1e-6).asDiagonal().toDenseMatrix());
+  // One 10 s step (fiducial to fiducial at 2 cm/s) with the paper's per-step noise:
+  // variance 1.1e-5 + 1e-6 * 100 + 3e-4 = 4.1e-4 m^2, sigma ~ 20 mm: some 60 cells of 14 mm.
+  (void)f.predict(10.0);
+  Scenario s;
+  s.base_mean = f.position_marginal().mean;
+  s.base_covariance = f.position_marginal().covariance;
+  return s;
+}
+
+inline search::ConstantSpeedParams tool_model() {
+  search::ConstantSpeedParams p;
+  p.start = Vec2(0.3, 0.0);
+  p.speed = 0.4;
+  p.settle_time = 0.2;
+  p.reach_centre = Vec2::Zero();
+  p.reach_radius = 0.45;
+  return p;
+}
+
+}  // namespace fidseek::bench

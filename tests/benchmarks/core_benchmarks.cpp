@@ -1,0 +1,184 @@
+// Fixed-size core against the naive rendering of the same math (naive_reference.hpp).
+// Run: fidseek_benchmarks --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+#include "algorithms/estimation/constant_velocity_filter.hpp"
+#include "algorithms/search/search_plan.hpp"
+#include "tests/benchmarks/benchmark_scenario.hpp"
+#include "tests/benchmarks/naive_reference.hpp"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using fidseek::Vec2;
+using fidseek::Xoshiro256StarStar;
+namespace est = fidseek::estimation;
+namespace search = fidseek::search;
+namespace bench = fidseek::bench;
+
+// One predict(dt) + update(z) of eq. 2-5; z alternates +/- 1 mm about the prediction so the
+// filter stays in its steady state.
+void BM_FilterPredictUpdate(benchmark::State& state) {
+  est::ConstantVelocityFilter f(est::Vec4(0.0, 0.02, 0.0, 0.0),
+                                est::Vec4(1e-5, 1e-6, 1e-5, 1e-6).asDiagonal().toDenseMatrix());
+  double sign = 1.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(f.predict(0.5));
+    const Vec2 z = f.position() + Vec2(1e-3 * sign, -1e-3 * sign);
+    benchmark::DoNotOptimize(f.update(z));
+    benchmark::DoNotOptimize(f.state().data());
+    sign = -sign;
+  }
+}
+BENCHMARK(BM_FilterPredictUpdate);
+
+void BM_FilterPredictUpdate_Naive(benchmark::State& state) {
+  Eigen::VectorXd x0(4);
+  x0 << 0.0, 0.02, 0.0, 0.0;
+  Eigen::VectorXd p_diag(4);
+  p_diag << 1e-5, 1e-6, 1e-5, 1e-6;
+  bench::NaiveFilter f(x0, p_diag.asDiagonal());
+  double sign = 1.0;
+  Eigen::VectorXd z(2);
+  for (auto _ : state) {
+    f.predict(0.5);
+    z << f.state()(0) + 1e-3 * sign, f.state()(2) - 1e-3 * sign;
+    f.update(z);
+    benchmark::DoNotOptimize(f.state().data());
+    sign = -sign;
+  }
+}
+BENCHMARK(BM_FilterPredictUpdate_Naive);
+
+// 256 samples, discretise, order, relative to the base, compensate, 5 retiming iterations.
+void BM_StochasticPlan(benchmark::State& state) {
+  const bench::Scenario s = bench::make_scenario();
+  search::StochasticSearchRequest request;
+  request.base_mean = s.base_mean;
+  request.base_covariance = s.base_covariance;
+  request.fiducial = s.fiducial;
+  request.base_velocity = s.base_velocity;
+  search::ConstantSpeedMotion model(bench::tool_model());
+  Xoshiro256StarStar rng(1);
+  search::StochasticPlan<256> plan;
+  std::size_t cells = 0;
+  std::size_t points = 0;
+  for (auto _ : state) {
+    const search::SearchStatus status =
+        search::plan_stochastic_search(request, search::StochasticSearchParams(), rng, model, plan);
+    benchmark::DoNotOptimize(status);
+    cells += plan.cells.size();
+    points += plan.retimed.points.size();
+  }
+  state.counters["cells"] =
+      benchmark::Counter(static_cast<double>(cells), benchmark::Counter::kAvgIterations);
+  state.counters["points"] =
+      benchmark::Counter(static_cast<double>(points), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_StochasticPlan);
+
+void BM_StochasticPlan_Naive(benchmark::State& state) {
+  const bench::Scenario s = bench::make_scenario();
+  search::ConstantSpeedMotion model(bench::tool_model());
+  Xoshiro256StarStar rng(1);
+  std::size_t cells = 0;
+  for (auto _ : state) {
+    const bench::NaivePlan plan =
+        bench::naive_stochastic_plan(s.base_mean, s.base_covariance, 0.0, s.fiducial,
+                                     s.base_velocity, 256, 0.014, rng, model, 5);
+    benchmark::DoNotOptimize(plan.points.data());
+    cells += plan.cells.size();
+  }
+  state.counters["cells"] =
+      benchmark::Counter(static_cast<double>(cells), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_StochasticPlan_Naive);
+
+// The 34-point default spiral, compensated and retimed 5 times.
+void BM_SpiralPlan(benchmark::State& state) {
+  const bench::Scenario s = bench::make_scenario();
+  search::ConstantSpeedMotion model(bench::tool_model());
+  search::SpiralPlan<64> plan;
+  for (auto _ : state) {
+    const search::SearchStatus status =
+        search::plan_spiral_search(s.spiral_centre, s.base_velocity, search::SpiralParams(),
+                                   search::RetimingParams(), model, plan);
+    benchmark::DoNotOptimize(status);
+    benchmark::DoNotOptimize(plan.retimed.points.data());
+  }
+}
+BENCHMARK(BM_SpiralPlan);
+
+void BM_SpiralPlan_Naive(benchmark::State& state) {
+  const bench::Scenario s = bench::make_scenario();
+  search::ConstantSpeedMotion model(bench::tool_model());
+  for (auto _ : state) {
+    const bench::NaivePlan plan = bench::naive_spiral_plan(s.spiral_centre, s.base_velocity,
+                                                           search::SpiralParams(), model, 5);
+    benchmark::DoNotOptimize(plan.points.data());
+  }
+}
+BENCHMARK(BM_SpiralPlan_Naive);
+
+}  // namespace
+
+namespace {
+
+// The stochastic plan's stages on their own, to see where its time goes.
+void BM_Stage_Sample256(benchmark::State& state) {
+  const bench::Scenario s = bench::make_scenario();
+  const std::optional<fidseek::GaussianSampler2> sampler =
+      fidseek::GaussianSampler2::make(s.base_mean, s.base_covariance);
+  Xoshiro256StarStar rng(1);
+  fidseek::FixedVector<Vec2, 256> samples;
+  for (auto _ : state) {
+    samples.clear();
+    for (int k = 0; k < 256; ++k) {
+      benchmark::DoNotOptimize(samples.push_back(sampler->sample(rng)));
+    }
+    benchmark::DoNotOptimize(samples.data());
+  }
+}
+BENCHMARK(BM_Stage_Sample256);
+
+void BM_Stage_Discretise256(benchmark::State& state) {
+  const bench::Scenario s = bench::make_scenario();
+  const std::optional<fidseek::GaussianSampler2> sampler =
+      fidseek::GaussianSampler2::make(s.base_mean, s.base_covariance);
+  Xoshiro256StarStar rng(1);
+  fidseek::FixedVector<Vec2, 256> samples;
+  for (int k = 0; k < 256; ++k) {
+    benchmark::DoNotOptimize(samples.push_back(sampler->sample(rng)));
+  }
+  fidseek::FixedVector<search::GridCell, 256> cells;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        search::discretise(samples, s.base_mean, s.base_covariance, 0.014, cells));
+    benchmark::DoNotOptimize(cells.data());
+  }
+}
+BENCHMARK(BM_Stage_Discretise256);
+
+void BM_Stage_Retime(benchmark::State& state) {
+  const bench::Scenario s = bench::make_scenario();
+  search::StochasticSearchRequest request;
+  request.base_mean = s.base_mean;
+  request.base_covariance = s.base_covariance;
+  request.fiducial = s.fiducial;
+  request.base_velocity = s.base_velocity;
+  search::ConstantSpeedMotion model(bench::tool_model());
+  Xoshiro256StarStar rng(1);
+  search::StochasticPlan<256> plan;
+  benchmark::DoNotOptimize(
+      search::plan_stochastic_search(request, search::StochasticSearchParams(), rng, model, plan));
+  search::RetimedPlan<256> retimed;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(search::retime(plan.search_points, s.base_velocity, model,
+                                            search::RetimingParams(), retimed));
+    benchmark::DoNotOptimize(retimed.points.data());
+  }
+  state.counters["points_in"] = static_cast<double>(plan.search_points.size());
+}
+BENCHMARK(BM_Stage_Retime);
+
+}  // namespace

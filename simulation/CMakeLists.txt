@@ -2,4 +2,5 @@
 # sources as the firmware and only the drivers' codecs (never their transports).
 add_subdirectory(emulators)
 add_subdirectory(world)
+add_subdirectory(experiment)
 add_subdirectory(cli)

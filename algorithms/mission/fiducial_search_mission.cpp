@@ -220,15 +220,15 @@ bool FiducialSearchMission::handle_edges(const MissionInputs& in, MissionOutputs
     return false;  // the arm is holding after the previous fiducial: not a search
   }
   for (const SensorEdge& edge : in.edges) {
-    if (edge.rising && edge.time >= records_[current_].approach_time) {
-      intercept(edge.time, in, out);
+    if (edge.rising && edge.time >= records_[current_].approach_time &&
+        intercept(edge.time, in, out)) {
       return true;
     }
   }
   return false;
 }
 
-void FiducialSearchMission::intercept(double edge_time, const MissionInputs& in,
+bool FiducialSearchMission::intercept(double edge_time, const MissionInputs& in,
                                       MissionOutputs& out) {
   // The arm is sampled once per step: interpolate its joints to the edge's own timestamp.
   JointVector q = in.arm.joints;
@@ -240,6 +240,10 @@ void FiducialSearchMission::intercept(double edge_time, const MissionInputs& in,
   const Vec2 ground = tool_ground_point(kinematics::tool_pose_in_base(config_.arm, q));
   const double heading = believed_heading(in);
   const Vec2 tool_world = believed_base_position(edge_time, in) + rotate(heading, ground);
+  if ((tool_world - config_.fiducials[current_]).norm() > config_.interception_gate) {
+    emit(out, EventKind::kForeignReflector, edge_time, -1, 0, tool_world);
+    return false;
+  }
 
   FiducialRecord& record = records_[current_];
   record.state = FiducialState::kIntercepted;
@@ -259,6 +263,7 @@ void FiducialSearchMission::intercept(double edge_time, const MissionInputs& in,
   }
   emit(out, EventKind::kIntercepted, edge_time, static_cast<int>(next_waypoint_), 0, tool_world);
   next_fiducial(edge_time, out);
+  return true;
 }
 
 void FiducialSearchMission::miss(double t, MissionOutputs& out) {
@@ -322,7 +327,10 @@ search::SearchStatus FiducialSearchMission::plan_search(const MissionInputs& in)
     if (predicted.predict(t - filter_time_) != estimation::FilterStatus::kOk) {
       return search::SearchStatus::kNotFinite;
     }
-    const estimation::PositionMarginal marginal = predicted.position_marginal();
+    estimation::PositionMarginal marginal = predicted.position_marginal();
+    if (config_.sampling == SamplingCovariance::kPosterior) {
+      marginal.covariance = filter_.position_marginal().covariance;  // eq. 6: Sigma(t|t)
+    }
     search::StochasticSearchRequest request;
     request.base_mean = marginal.mean;
     request.base_covariance = marginal.covariance;
@@ -338,6 +346,7 @@ search::SearchStatus FiducialSearchMission::plan_search(const MissionInputs& in)
     if (status == search::SearchStatus::kOk) {
       load_waypoints(stochastic_plan_.retimed, stochastic_plan_.search_points, t, marginal.mean,
                      in);
+      last_plan_convergence_ = stochastic_plan_.retimed.iteration_rmse;
     }
     return status;
   }
@@ -347,6 +356,7 @@ search::SearchStatus FiducialSearchMission::plan_search(const MissionInputs& in)
   if (status == search::SearchStatus::kOk) {
     load_waypoints(spiral_plan_.retimed, spiral_plan_.search_points, t,
                    believed_base_position(t, in), in);
+    last_plan_convergence_ = spiral_plan_.retimed.iteration_rmse;
   }
   return status;
 }

@@ -92,6 +92,11 @@ class FiducialSearchMission {
   [[nodiscard]] Vec2 believed_base_position(double t, const MissionInputs& in) const;
   [[nodiscard]] double believed_heading(const MissionInputs& in) const;
   [[nodiscard]] const estimation::ConstantVelocityFilter& filter() const { return filter_; }
+  // RMSE between consecutive retiming iterations of the last search plan (paper fig. 3(c)).
+  [[nodiscard]] const FixedVector<double, search::kMaxRetimingIterations>& last_plan_convergence()
+      const {
+    return last_plan_convergence_;
+  }
 
  private:
   enum class Stage : std::uint8_t { kWaitForReach, kApproach, kSearch };
@@ -101,7 +106,8 @@ class FiducialSearchMission {
   void emit(MissionOutputs& out, EventKind kind, double t, int point = -1, int code = 0,
             const Vec2& position = Vec2::Zero());
   [[nodiscard]] bool handle_edges(const MissionInputs& in, MissionOutputs& out);
-  void intercept(double edge_time, const MissionInputs& in, MissionOutputs& out);
+  // False when the edge is outside the interception gate (another fiducial's reflector).
+  [[nodiscard]] bool intercept(double edge_time, const MissionInputs& in, MissionOutputs& out);
   void wait_for_reach(const MissionInputs& in, MissionOutputs& out);
   void follow_plan(const MissionInputs& in, MissionOutputs& out);
   void miss(double t, MissionOutputs& out);
@@ -137,6 +143,7 @@ class FiducialSearchMission {
   FixedVector<Waypoint, kMaxPlanPoints> waypoints_;
   std::size_t next_waypoint_ = 0;
   std::size_t reached_waypoints_ = 0;
+  FixedVector<double, search::kMaxRetimingIterations> last_plan_convergence_;
   double retry_after_ = 0.0;
 
   double sensor_on_since_ = -1.0;

@@ -18,6 +18,17 @@ namespace fidseek::mission {
 
 inline constexpr std::size_t kMaxFiducials = 16;
 
+// Which covariance the stochastic search samples (eq. 6). The mean is always the filter's
+// prediction to the search start.
+enum class SamplingCovariance : std::uint8_t {
+  // Eq. 6 as written, s_k ~ N(x(t|t), Sigma(t|t)): the position covariance of the last update.
+  kPosterior,
+  // The full prediction A Sigma A^T + Sigma_ww to the search start. With the paper's per-step
+  // Sigma_ww (velocity variance 2e-4 (m/s)^2) and ~10 s between fiducials this gives a
+  // position sigma of ~0.15 m, far wider than the arm's 4 cm search: kept to measure it.
+  kPredicted,
+};
+
 enum class SearchMethod : std::uint8_t {
   kStochastic,  // Kalman-predicted, sampled, discretised, ordered, compensated, retimed
   kSpiral,      // spiral about the dead-reckoned expected position, compensated, retimed
@@ -42,6 +53,7 @@ struct MissionConfig {
   estimation::FilterParams filter;
 
   // Stochastic search (sec. 2.1.2-2.1.3).
+  SamplingCovariance sampling = SamplingCovariance::kPosterior;
   std::size_t sample_count = 256;  // n_s
   double grid_pitch = 0.014;       // gamma, m
   // Spiral search (sec. 2.1.1, eq. 1).
@@ -56,6 +68,11 @@ struct MissionConfig {
   kinematics::ArmConfig arm;
   kinematics::PlannerConfig planner;
   kinematics::ReachOptions reach;
+
+  // A rising edge counts as fiducial i only if the tool's believed ground point is within this
+  // distance of p_i; farther, the beam has crossed another fiducial's tube (they stand 0.18 to
+  // 0.25 m apart) and the edge is reported as kForeignReflector, not as a hit.
+  double interception_gate = 0.08;  // m
 
   // A sensor that stays on for longer than this is stuck (a real crossing of a 12.7 mm aperture
   // at search speeds lasts well under a second): the run stops.

@@ -70,14 +70,15 @@ struct ArmCommand {
 
 enum class EventKind : std::uint8_t {
   kRunStarted,
-  kApproach,       // moving to the expected position of a fiducial
-  kSearchStarted,  // a search plan begins (point = number of points)
-  kPointReached,   // the arm is at search point `point`
-  kReplanned,      // a plan was used up in reach: a new one begins
-  kIntercepted,    // the sensor fired: fiducial found
-  kMissed,         // the fiducial left reach without a hit
-  kPlanFailed,     // planning failed (status in `code`)
-  kSensorStuck,    // the sensor stayed on too long: the run stops
+  kApproach,          // moving to the expected position of a fiducial
+  kSearchStarted,     // a search plan begins (point = number of points)
+  kPointReached,      // the arm is at search point `point`
+  kReplanned,         // a plan was used up in reach: a new one begins
+  kIntercepted,       // the sensor fired: fiducial found
+  kForeignReflector,  // the sensor fired far from the fiducial searched for: ignored
+  kMissed,            // the fiducial left reach without a hit
+  kPlanFailed,        // planning failed (status in `code`)
+  kSensorStuck,       // the sensor stayed on too long: the run stops
   kRunFinished,
   kRunAborted,
 };

@@ -19,6 +19,8 @@ const char* to_string(EventKind kind) {
       return "replanned";
     case EventKind::kIntercepted:
       return "intercepted";
+    case EventKind::kForeignReflector:
+      return "foreign_reflector";
     case EventKind::kMissed:
       return "missed";
     case EventKind::kPlanFailed:

@@ -1,0 +1,17 @@
+#pragma once
+// fidseek-sim's subcommands. Each registers its options on the app and runs when chosen.
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace fidseek::sim::cli {
+
+// Options every experiment command shares.
+struct CommonOptions {
+  std::string scenario;  // TOML file; empty: the paper's built-in scenario
+};
+
+void add_run_command(CLI::App& app, const CommonOptions& common);
+void add_sweep_command(CLI::App& app, const CommonOptions& common);
+
+}  // namespace fidseek::sim::cli

@@ -1,0 +1,13 @@
+# Experiments in the simulated world: one mission, sweeps over methods x speeds x repetitions,
+# their statistics and their plain-text outputs.
+add_library(fidseek_experiment STATIC
+  json_writer.cpp
+  mission_from_scenario.cpp
+  mission_run.cpp
+  results.cpp
+  statistics.cpp
+  sweep.cpp)
+target_include_directories(fidseek_experiment PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(Threads REQUIRED)
+target_link_libraries(fidseek_experiment PUBLIC fidseek::world fidseek::algorithms Threads::Threads
+  PRIVATE fidseek::warnings)

@@ -1,0 +1,117 @@
+#include "simulation/experiment/mission_run.hpp"
+
+#include <stdexcept>
+
+#include "algorithms/common/random.hpp"
+#include "simulation/experiment/mission_from_scenario.hpp"
+#include "simulation/world/cyton_tool_kinematics.hpp"
+#include "simulation/world/world.hpp"
+
+namespace fidseek::sim {
+
+std::uint64_t run_seed(std::uint64_t base_seed, std::size_t speed_index, int rep) {
+  // SplitMix64 of a packed key: distinct (speed, repetition) pairs give unrelated streams.
+  SplitMix64 mix(base_seed ^ (static_cast<std::uint64_t>(speed_index) << 32U) ^
+                 static_cast<std::uint64_t>(rep));
+  return mix.next();
+}
+
+kinematics::ReachLimits scenario_reach(const Scenario& scenario) {
+  const mission::MissionConfig config =
+      mission_config_from_scenario(scenario, mission::SearchMethod::kStochastic, 0.01, 1);
+  const kinematics::ToolDownIk ik(config.arm, config.planner.ik);
+  kinematics::ReachOptions options = config.reach;
+  options.tool_height = config.planner.search_height;
+  const kinematics::ReachLimits reach = kinematics::compute_reach(ik, options);
+  if (!reach.valid) {
+    throw std::invalid_argument(scenario.source +
+                                ": the arm cannot reach the search height with the tool down");
+  }
+  return reach;
+}
+
+namespace {
+
+void fill_inputs(const World& world, const StepResult* step, mission::MissionInputs& in) {
+  in.time = world.time();
+  in.base.valid = true;
+  in.base.position = world.odometry().position;
+  in.base.heading = world.odometry().heading;
+  in.base.speed = world.wheel_speed();
+  in.arm.valid = true;
+  in.arm.joints = world.joints();
+  in.edges.clear();
+  if (step != nullptr) {
+    for (const SensorEdge& edge : step->edges) {
+      if (!in.edges.push_back(mission::SensorEdge{edge.time, edge.rising})) {
+        break;  // 16 edges in one 10 ms period: the first ones carry the interception
+      }
+    }
+  }
+  in.sensor_level = world.sensor_output();
+}
+
+}  // namespace
+
+RunResult run_mission(const Scenario& scenario, const RunSpec& spec,
+                      const kinematics::ReachLimits& reach, const RunOptions& options,
+                      const RunObserver& observer) {
+  const std::uint64_t sampler_seed = SplitMix64(spec.seed ^ 0x5eedULL).next();
+  const mission::MissionConfig config =
+      mission_config_from_scenario(scenario, spec.method, spec.speed, sampler_seed);
+  mission::FiducialSearchMission mission(config, reach);
+
+  WorldConfig world_config = scenario.world;
+  const CytonToolKinematics kinematics(config.arm);
+  World world(world_config, kinematics, spec.seed);
+
+  RunResult result;
+  result.spec = spec;
+  result.fiducials.resize(config.fiducials.size());
+
+  mission::MissionInputs in;
+  mission::MissionOutputs out;
+  fill_inputs(world, nullptr, in);
+  while (!mission.done() && world.time() < options.max_time) {
+    mission.step(in, out);
+    world.command_base(out.base.drive ? out.base.speed : 0.0, out.base.heading);
+    if (out.arm.send) {
+      world.command_arm(out.arm.goal, out.arm.speed);
+    }
+    for (const mission::MissionEvent& event : out.events) {
+      if (event.kind == mission::EventKind::kSearchStarted ||
+          event.kind == mission::EventKind::kReplanned) {
+        ++result.plans;
+        const auto& rmse = mission.last_plan_convergence();
+        result.convergence.emplace_back(rmse.begin(), rmse.end());
+      }
+      if (event.kind == mission::EventKind::kIntercepted && event.fiducial >= 0) {
+        const Beam& beam = world.beam();
+        const Vec2 truth = config.fiducials[static_cast<std::size_t>(event.fiducial)];
+        const double to_ground =
+            beam.direction.z() < 0.0 ? -beam.origin.z() / beam.direction.z() : 0.0;
+        const Vec3 ground = beam.origin + to_ground * beam.direction;
+        const Vec2 beam_ground(ground.x(), ground.y());
+        result.fiducials[static_cast<std::size_t>(event.fiducial)].true_miss_distance =
+            (beam_ground - truth).norm();
+      }
+    }
+    if (observer) {
+      observer(world.time(), out, mission);
+    }
+    const StepResult step = world.step(options.control_period);
+    if (step.status == StepStatus::kBadDuration) {
+      throw std::logic_error("run_mission: the world refused the control period");
+    }
+    fill_inputs(world, &step, in);
+  }
+  for (std::size_t i = 0; i < config.fiducials.size(); ++i) {
+    result.fiducials[i].record = mission.records()[i];
+  }
+  result.intercepted = static_cast<int>(mission.intercepted_count());
+  result.simulated_time = world.time();
+  result.phase = mission.phase();
+  return result;
+}
+
+}  // namespace fidseek::sim

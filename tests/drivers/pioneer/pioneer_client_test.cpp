@@ -20,6 +20,7 @@
 #include "simulation/emulators/pioneer/arcos_emulator.hpp"
 #include "simulation/emulators/pioneer/unicycle_base.hpp"
 #include "tests/drivers/pioneer/posix_tty_transport.hpp"
+#include "tests/support/allocation_counter.hpp"
 
 using fidseek::drivers::CommandStatus;
 using fidseek::drivers::PioneerClient;
@@ -426,4 +427,41 @@ SCENARIO("commands outside the p3dx limits or without a session are refused") {
     CHECK(client.step(0.76).fault);
     CHECK(client.counters().connect_attempts == 3);
   }
+}
+
+SCENARIO("step() and the commands make no heap allocation while connected") {
+  UnicycleBase base;
+  ArcosEmulator emulator(base);
+  emulator.start();
+  fidseek::test::PosixTtyTransport tty;
+  PioneerClient client(config_for(emulator.port_path()), &tty);
+  client.start();
+  REQUIRE(step_until(
+      client, [&] { return connected_with_odometry(client); }, 10.0));
+  const std::uint64_t sips_before = client.counters().sips;
+  const std::uint64_t pulses_before = client.counters().pulses;
+  int steps = 0;
+  bool all_sent = true;
+  // 1.2 s: about 12 SIPs, and more than one PULSE interval after the last command.
+  const double until = now_s() + 1.2;
+  const std::size_t allocations = fidseek::test::count_allocations([&] {
+    while (now_s() < until) {
+      static_cast<void>(client.step(now_s()));
+      if (steps == 5) {
+        all_sent = all_sent && client.drive(0.1, 0.0) == CommandStatus::kSent;
+      } else if (steps == 10) {
+        all_sent = all_sent && client.drive_turning(0.1, 0.2) == CommandStatus::kSent;
+      } else if (steps == 15) {
+        all_sent = all_sent && client.stop() == CommandStatus::kSent;
+      }
+      ++steps;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  });
+  CHECK(allocations == 0);
+  CHECK(all_sent);
+  CHECK(steps > 15);
+  CHECK(client.counters().sips >= sips_before + 5);
+  CHECK(client.counters().pulses >= pulses_before + 1);
+  CHECK(client.connected());
 }

@@ -4,7 +4,8 @@ add_executable(fidseek-sim
   main.cpp
   scenario_option.cpp
   command_run.cpp
-  command_sweep.cpp)
+  command_sweep.cpp
+  command_paper.cpp)
 target_include_directories(fidseek-sim PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fidseek-sim PRIVATE fidseek_experiment fidseek::cli11 fidseek::warnings)
 install(TARGETS fidseek-sim RUNTIME DESTINATION bin)

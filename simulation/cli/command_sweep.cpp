@@ -22,6 +22,8 @@ struct SweepOptionsCli {
   unsigned threads = 0;
   std::string csv = "sweep.csv";
   std::string summary = "sweep-summary.json";
+  std::string sampling = "posterior";
+  bool compensate = true;
 };
 
 }  // namespace
@@ -41,6 +43,13 @@ void add_sweep_command(CLI::App& app, const CommonOptions& common) {
   sweep->add_option("--csv", options->csv, "CSV output, one row per fiducial per run")
       ->capture_default_str();
   sweep->add_option("--summary", options->summary, "JSON summary output")->capture_default_str();
+  sweep
+      ->add_option("--sampling", options->sampling,
+                   "stochastic sampling covariance: posterior (eq. 6) or predicted")
+      ->check(CLI::IsMember({"posterior", "predicted"}))
+      ->capture_default_str();
+  sweep->add_flag("!--no-compensation", options->compensate,
+                  "command search points uncompensated (ablation of eq. 7)");
   sweep->callback([options, &common] {
     const Scenario scenario = load_scenario_option(common.scenario);
     SweepSpec spec = sweep_from_scenario(scenario);
@@ -61,6 +70,9 @@ void add_sweep_command(CLI::App& app, const CommonOptions& common) {
       spec.base_seed = options->seed;
     }
     spec.threads = options->threads;
+    spec.run.sampling = options->sampling == "predicted" ? mission::SamplingCovariance::kPredicted
+                                                         : mission::SamplingCovariance::kPosterior;
+    spec.run.compensate_base_motion = options->compensate;
     ProgressBar bar(std::cerr, "sweep");
     const std::vector<RunResult> results = run_sweep(
         scenario, spec, [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });

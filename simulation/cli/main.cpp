@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   add_run_command(app, common);
   add_sweep_command(app, common);
+  add_paper_command(app, common);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

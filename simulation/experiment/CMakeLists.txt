@@ -4,6 +4,7 @@ add_library(fidseek_experiment STATIC
   json_writer.cpp
   mission_from_scenario.cpp
   mission_run.cpp
+  paper_report.cpp
   results.cpp
   statistics.cpp
   sweep.cpp)

@@ -57,8 +57,10 @@ RunResult run_mission(const Scenario& scenario, const RunSpec& spec,
                       const kinematics::ReachLimits& reach, const RunOptions& options,
                       const RunObserver& observer) {
   const std::uint64_t sampler_seed = SplitMix64(spec.seed ^ 0x5eedULL).next();
-  const mission::MissionConfig config =
+  mission::MissionConfig config =
       mission_config_from_scenario(scenario, spec.method, spec.speed, sampler_seed);
+  config.sampling = options.sampling;
+  config.compensate_base_motion = options.compensate_base_motion;
   mission::FiducialSearchMission mission(config, reach);
 
   WorldConfig world_config = scenario.world;

@@ -25,6 +25,9 @@ struct RunOptions {
   double control_period = 0.01;  // s
   // The run ends when the mission does, or after this much simulated time.
   double max_time = 600.0;  // s
+  // Ablations of the method (the defaults are the method as designed).
+  mission::SamplingCovariance sampling = mission::SamplingCovariance::kPosterior;
+  bool compensate_base_motion = true;
 };
 
 struct FiducialOutcome {

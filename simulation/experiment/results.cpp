@@ -187,7 +187,8 @@ void write_run_json(JsonWriter& json, const RunResult& result,
       if (e.kind == mission::EventKind::kPlanFailed) {
         json.key("status").value(search::to_string(static_cast<search::SearchStatus>(e.code)));
       }
-      if (e.kind == mission::EventKind::kIntercepted || e.kind == mission::EventKind::kPointReached) {
+      if (e.kind == mission::EventKind::kIntercepted ||
+          e.kind == mission::EventKind::kPointReached) {
         json.key("x").value(e.position.x());
         json.key("y").value(e.position.y());
       }

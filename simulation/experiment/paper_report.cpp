@@ -1,0 +1,329 @@
+#include "simulation/experiment/paper_report.hpp"
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace fidseek::sim {
+
+namespace {
+
+// The paper's figures (sec. 3.2 and 3.3), averaged over all speeds.
+struct PaperFigures {
+  double intercepted;
+  double search_time;
+};
+constexpr PaperFigures kPaperSimStochastic{4.27, 5.90};
+constexpr PaperFigures kPaperSimSpiral{3.55, 5.67};
+constexpr PaperFigures kPaperHardwareStochastic{4.10, 4.18};
+constexpr PaperFigures kPaperHardwareSpiral{3.86, 5.06};
+
+void make_folder(const std::string& folder) {
+  std::string partial;
+  std::stringstream parts(folder);
+  std::string part;
+  if (!folder.empty() && folder[0] == '/') {
+    partial = "/";
+  }
+  while (std::getline(parts, part, '/')) {
+    if (part.empty()) {
+      continue;
+    }
+    partial += part + "/";
+    if (::mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST) {
+      throw std::runtime_error("cannot create folder " + partial + ": " + std::strerror(errno));
+    }
+  }
+}
+
+std::ofstream open_file(const std::string& path) {
+  std::ofstream out(path);
+  if (!out) {
+    throw std::runtime_error("cannot write " + path);
+  }
+  return out;
+}
+
+const GroupSummary* find_method(const SweepSummary& s, mission::SearchMethod m) {
+  for (const GroupSummary& g : s.by_method) {
+    if (g.method == m) {
+      return &g;
+    }
+  }
+  return nullptr;
+}
+
+std::string fixed(double v, int digits) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", digits, v);
+  return text;
+}
+
+// Box-plot rows: x position (speed in cm/s, methods offset side by side), min, q1, median, q3,
+// max, mean.
+void write_box_data(std::ostream& out, const SweepSummary& s, bool search_time) {
+  out << "# method_index speed_cm_s x min q1 median q3 max mean count\n";
+  for (const GroupSummary& g : s.by_speed) {
+    const Distribution& d = search_time ? g.search_time : g.intercepted;
+    const int m = g.method == mission::SearchMethod::kStochastic ? 0 : 1;
+    const double speed_cm = g.speed * 100.0;
+    const double x = speed_cm + (m == 0 ? -0.05 : 0.05);
+    out << m << ' ' << speed_cm << ' ' << x << ' ' << d.min << ' ' << d.q1 << ' ' << d.median << ' '
+        << d.q3 << ' ' << d.max << ' ' << d.mean << ' ' << d.count << '\n';
+  }
+}
+
+void write_convergence_data(std::ostream& out, const SweepSummary& s) {
+  // One block per method and speed (blank lines separate gnuplot data sets).
+  out << "# iteration rmse_m   (blocks: method, speed)\n";
+  for (const GroupSummary& g : s.by_speed) {
+    out << "# " << mission::to_string(g.method) << ' ' << g.speed * 100.0 << " cm/s\n";
+    for (std::size_t j = 0; j < g.convergence.size(); ++j) {
+      out << j + 1 << ' ' << g.convergence[j] << '\n';
+    }
+    out << "\n\n";
+  }
+}
+
+void write_gnuplot_figures(std::ostream& out, const SweepSummary& s, const char* ext) {
+  out << "ext = \"" << ext << "\"\n";
+  out << R"gp(set grid ytics
+  set key top right
+  set xlabel "base speed (cm/s)"
+  set boxwidth 0.08 absolute
+  set xrange [0.75:3.25]
+  unset logscale y
+  set output "fig4a-intercepted.".ext
+  set title "Intercepted fiducials per run (of 6)"
+  set ylabel "intercepted fiducials"
+  set yrange [-0.2:6.5]
+  plot "fig4-intercepted.dat" using ($1==0?$3:1/0):5:4:8:7 with candlesticks whiskerbars lc rgb "#1f4e9c" title "stochastic", \
+       "" using ($1==0?$3:1/0):6:6:6:6 with candlesticks lc rgb "#c00000" lw 2 notitle, \
+       "" using ($1==0?$3:1/0):9 with linespoints pt 7 ps 0.7 lc rgb "#2a9d2a" title "stochastic mean", \
+       "" using ($1==1?$3:1/0):5:4:8:7 with candlesticks whiskerbars lc rgb "#e08a00" title "spiral", \
+       "" using ($1==1?$3:1/0):6:6:6:6 with candlesticks lc rgb "#c00000" lw 2 notitle, \
+       "" using ($1==1?$3:1/0):9 with linespoints pt 5 ps 0.7 dt 2 lc rgb "#2a9d2a" title "spiral mean"
+
+  set output "fig4b-search-time.".ext
+  set title "Search time t_i per intercepted fiducial"
+  set ylabel "search time (s)"
+  set autoscale y
+  set yrange [0:*]
+  plot "fig4-search-time.dat" using ($1==0?$3:1/0):5:4:8:7 with candlesticks whiskerbars lc rgb "#1f4e9c" title "stochastic", \
+       "" using ($1==0?$3:1/0):6:6:6:6 with candlesticks lc rgb "#c00000" lw 2 notitle, \
+       "" using ($1==0?$3:1/0):9 with linespoints pt 7 ps 0.7 lc rgb "#2a9d2a" title "stochastic mean", \
+       "" using ($1==1?$3:1/0):5:4:8:7 with candlesticks whiskerbars lc rgb "#e08a00" title "spiral", \
+       "" using ($1==1?$3:1/0):6:6:6:6 with candlesticks lc rgb "#c00000" lw 2 notitle, \
+       "" using ($1==1?$3:1/0):9 with linespoints pt 5 ps 0.7 dt 2 lc rgb "#2a9d2a" title "spiral mean"
+
+  set output "fig3c-convergence.".ext
+  set title "Retiming convergence: RMSE between consecutive iterations (alg. 2)"
+  set xlabel "iteration"
+  set ylabel "RMSE (m)"
+  set logscale y
+  set xrange [0.8:*]
+  set autoscale y
+  set key bottom left
+  set xtics 1
+  set multiplot layout 1,2
+)gp";
+  // One line per speed, a panel per method.
+  for (int m = 0; m < 2; ++m) {
+    out << "  set title \"" << (m == 0 ? "stochastic" : "spiral") << "\"\n  plot ";
+    bool first = true;
+    int index = 0;
+    for (const GroupSummary& g : s.by_speed) {
+      const int gm = g.method == mission::SearchMethod::kStochastic ? 0 : 1;
+      if (gm == m && !g.convergence.empty()) {
+        out << (first ? "" : ", \\\n       ") << "\"fig3c-convergence.dat\" index " << index
+            << " using 1:2 with linespoints title \"" << fixed(g.speed * 100.0, 2) << " cm/s\"";
+        first = false;
+      }
+      ++index;
+    }
+    if (first) {
+      out << "1/0 notitle";
+    }
+    out << "\n";
+  }
+  out << "  unset multiplot\n  unset logscale y\n  set xtics autofreq\n\n";
+}
+
+void write_gnuplot_script(std::ostream& out, const SweepSummary& s) {
+  out << "# Plots of the paper experiment; run `gnuplot plots.gp` in this folder.\n"
+         "# Box: quartiles; bar: median; whiskers: min and max; points and line: mean (as the\n"
+         "# paper's fig. 4).\n"
+         "set datafile commentschars \"#\"\n"
+         "set terminal pngcairo size 900,500 font \"sans,11\"\n";
+  write_gnuplot_figures(out, s, "png");
+  out << "set terminal svg size 900,500 dynamic font \"sans,12\"\n";
+  write_gnuplot_figures(out, s, "svg");
+}
+
+double share_found_on_approach(const std::vector<RunResult>& results, mission::SearchMethod m) {
+  int hits = 0;
+  int on_approach = 0;
+  for (const RunResult& r : results) {
+    if (r.spec.method != m) {
+      continue;
+    }
+    for (const FiducialOutcome& f : r.fiducials) {
+      if (f.record.state == mission::FiducialState::kIntercepted) {
+        ++hits;
+        on_approach += f.record.search_time == 0.0 ? 1 : 0;
+      }
+    }
+  }
+  return hits == 0 ? 0.0 : static_cast<double>(on_approach) / hits;
+}
+
+void write_report(std::ostream& out, const PaperReportInputs& in) {
+  const GroupSummary* st = find_method(in.summary, mission::SearchMethod::kStochastic);
+  const GroupSummary* sp = find_method(in.summary, mission::SearchMethod::kSpiral);
+  out << "# fidseek: the paper's simulated experiment\n\n"
+      << "Produced by `" << in.command << "` from scenario `" << in.scenario_name
+      << "`: " << in.results.size() << " missions in " << fixed(in.wall_seconds, 1) << " s wall on "
+      << in.threads << " threads. Every run is reproducible from its seed (runs.csv).\n\n"
+      << "## Our figures beside the paper's\n\n"
+      << "Means over all speeds (1 to 3 cm/s in 0.25 cm/s steps, 10 repetitions each, n_i = "
+         "5).\n\n"
+      << "| | intercepted fiducials (of 6) | search time t_i (s) |\n|---|---|---|\n";
+  if (st != nullptr) {
+    out << "| **fidseek simulation, stochastic** | **" << fixed(st->intercepted.mean, 2)
+        << "** | **" << fixed(st->search_time.mean, 2) << "** |\n";
+  }
+  if (sp != nullptr) {
+    out << "| **fidseek simulation, spiral** | **" << fixed(sp->intercepted.mean, 2) << "** | **"
+        << fixed(sp->search_time.mean, 2) << "** |\n";
+  }
+  out << "| paper simulation (Gazebo), stochastic | " << fixed(kPaperSimStochastic.intercepted, 2)
+      << " | " << fixed(kPaperSimStochastic.search_time, 2) << " |\n"
+      << "| paper simulation (Gazebo), spiral | " << fixed(kPaperSimSpiral.intercepted, 2) << " | "
+      << fixed(kPaperSimSpiral.search_time, 2) << " |\n"
+      << "| paper hardware, stochastic | " << fixed(kPaperHardwareStochastic.intercepted, 2)
+      << " | " << fixed(kPaperHardwareStochastic.search_time, 2) << " |\n"
+      << "| paper hardware, spiral | " << fixed(kPaperHardwareSpiral.intercepted, 2) << " | "
+      << fixed(kPaperHardwareSpiral.search_time, 2) << " |\n\n";
+
+  out << "## Per speed\n\n| speed (cm/s) | method | n_f mean | n_f median | n_f min..max | t_i "
+         "mean (s) "
+         "| t_i median (s) | e_i median (mm) |\n|---|---|---|---|---|---|---|---|\n";
+  for (const GroupSummary& g : in.summary.by_speed) {
+    out << "| " << fixed(g.speed * 100.0, 2) << " | " << mission::to_string(g.method) << " | "
+        << fixed(g.intercepted.mean, 2) << " | " << fixed(g.intercepted.median, 1) << " | "
+        << fixed(g.intercepted.min, 0) << "..";
+    out << fixed(g.intercepted.max, 0) << " | " << fixed(g.search_time.mean, 2) << " | "
+        << fixed(g.search_time.median, 2) << " | " << fixed(g.position_error.median * 1000.0, 1)
+        << " |\n";
+  }
+  out << "\n![intercepted fiducials](fig4a-intercepted.png)\n\n"
+      << "![search time](fig4b-search-time.png)\n\n"
+      << "## Retiming convergence (figure 3(c))\n\n"
+      << "Mean RMSE (mm) between the compensated points of consecutive iterations of alg. 2, "
+         "over all search plans at that speed.\n\n| speed (cm/s) | method |";
+  std::size_t iterations = 0;
+  for (const GroupSummary& g : in.summary.by_speed) {
+    iterations = std::max(iterations, g.convergence.size());
+  }
+  for (std::size_t j = 0; j < iterations; ++j) {
+    out << " it. " << j + 1 << " |";
+  }
+  out << "\n|---|---|";
+  for (std::size_t j = 0; j < iterations; ++j) {
+    out << "---|";
+  }
+  out << '\n';
+  for (const GroupSummary& g : in.summary.by_speed) {
+    out << "| " << fixed(g.speed * 100.0, 2) << " | " << mission::to_string(g.method) << " |";
+    for (std::size_t j = 0; j < iterations; ++j) {
+      out << ' ' << (j < g.convergence.size() ? fixed(g.convergence[j] * 1000.0, 3) : "") << " |";
+    }
+    out << '\n';
+  }
+  out << "\n![retiming convergence](fig3c-convergence.png)\n\n";
+
+  const double st_approach =
+      share_found_on_approach(in.results, mission::SearchMethod::kStochastic);
+  const double sp_approach = share_found_on_approach(in.results, mission::SearchMethod::kSpiral);
+  out << "## Why our figures differ from the paper's\n\n"
+      << "These are what our simulator gives with the scenario's noise values, which follow the "
+         "paper (start-pose error inside 1 cm 99 % of the time) and the hardware (per-run speed "
+         "scale and heading errors, velocity jitter, joint offsets: see the scenario file for "
+         "each value and its source). Nothing was tuned toward the paper's numbers.\n\n"
+      << "- **Fewer searches are needed.** " << fixed(st_approach * 100.0, 0) << " % (stochastic) "
+      << "and " << fixed(sp_approach * 100.0, 0)
+      << " % (spiral) of the intercepted fiducials were hit on the approach move itself "
+         "(t_i = 0). With these motion errors the expected position is usually within the "
+         "12.7 mm aperture, so both methods score higher and search shorter than in the paper, "
+         "whose Gazebo base evidently drifted more (its wheel-ground contact model is not "
+         "published, so its error magnitude cannot be matched; we did not inflate ours).\n"
+      << "- **The spiral is not handicapped here.** Its centre is dead-reckoned from odometry, "
+         "whose error in our base model stays well inside its 4 cm radius over the 2 m artifact, "
+         "so it rarely runs out of points. The paper reports the spiral truncated at high speeds "
+         "by planning difficulties; our retiming drops only points that leave the kinematic "
+         "reach, which the spiral's small radius seldom does.\n"
+      << "- **The stochastic search samples eq. 6 as written** (the posterior covariance of the "
+         "last update, mean predicted to the search start). The paper's Sigma_ww applied per "
+         "prediction, over the ~10 s between fiducials, would give a predicted position sigma "
+         "near 0.15 m: far wider than the arm can search before the fiducial leaves reach "
+         "(`fidseek-sim sweep --sampling predicted` measures that variant).\n"
+      << "- **Retiming convergence.** The paper's RMSE settles after about four iterations. Ours "
+         "falls by one to two orders of magnitude in the first three iterations and then holds "
+         "at "
+         "a few millimetres: the kinematic planner's move time is not a smooth function of the "
+         "target (warm-started IK along the sequence, per-joint trapezoids whose slowest joint "
+         "can change), so the fixed point is approached only to within the time such a switch "
+         "costs at the base speed.\n";
+}
+
+}  // namespace
+
+void write_paper_files(const std::string& folder, const PaperReportInputs& inputs) {
+  make_folder(folder);
+  {
+    std::ofstream csv = open_file(folder + "/runs.csv");
+    write_runs_csv(csv, inputs.results);
+  }
+  {
+    std::ofstream file = open_file(folder + "/summary.json");
+    JsonWriter json(file);
+    write_summary_json(json, inputs.summary);
+  }
+  {
+    std::ofstream file = open_file(folder + "/fig4-intercepted.dat");
+    write_box_data(file, inputs.summary, false);
+  }
+  {
+    std::ofstream file = open_file(folder + "/fig4-search-time.dat");
+    write_box_data(file, inputs.summary, true);
+  }
+  {
+    std::ofstream file = open_file(folder + "/fig3c-convergence.dat");
+    write_convergence_data(file, inputs.summary);
+  }
+  {
+    std::ofstream file = open_file(folder + "/plots.gp");
+    write_gnuplot_script(file, inputs.summary);
+  }
+  std::ofstream report = open_file(folder + "/report.md");
+  write_report(report, inputs);
+}
+
+bool render_plots(const std::string& folder, std::string& error) {
+  const std::string command = "cd '" + folder + "' && gnuplot plots.gp 2> gnuplot.log";
+  const int status = std::system(command.c_str());
+  if (status != 0) {
+    error = "gnuplot failed on " + folder + "/plots.gp (is gnuplot installed? see " + folder +
+            "/gnuplot.log)";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace fidseek::sim

@@ -4,6 +4,13 @@
 
 namespace fidseek::sim {
 
+CytonToolKinematics::CytonToolKinematics(const kinematics::ArmConfig& config)
+    : config_(config), lever_bound_(config.tool_offset.norm()) {
+  for (const kinematics::JointGeometry& joint : config.joints) {
+    lever_bound_ += joint.origin.norm();
+  }
+}
+
 ToolRay CytonToolKinematics::tool_in_base(const JointVector& q) const {
   const kinematics::ToolPose pose = kinematics::tool_pose_in_base(config_, q);
   ToolRay ray;

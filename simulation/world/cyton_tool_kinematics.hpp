@@ -10,16 +10,20 @@ namespace fidseek::sim {
 
 class CytonToolKinematics final : public ToolKinematics {
  public:
-  explicit CytonToolKinematics(const kinematics::ArmConfig& config) : config_(config) {}
+  explicit CytonToolKinematics(const kinematics::ArmConfig& config);
 
   // Tool point and tool axis (column 2 of the tool frame: straight down when the tool points
   // down) in B, through the configured mount.
   [[nodiscard]] ToolRay tool_in_base(const JointVector& q) const override;
+  // The length of the whole chain from the first joint to the tool point (sum of the URDF
+  // offsets): no joint axis is farther from the tool than that.
+  [[nodiscard]] double lever_bound() const override { return lever_bound_; }
 
   [[nodiscard]] const kinematics::ArmConfig& config() const { return config_; }
 
  private:
   kinematics::ArmConfig config_;
+  double lever_bound_;
 };
 
 // The Cyton configuration with the scenario's mount, joint speed and joint acceleration (the

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <limits>
 
 namespace fidseek::sim {
 
@@ -26,6 +27,15 @@ class ToolKinematics {
  public:
   virtual ~ToolKinematics() = default;
   [[nodiscard]] virtual ToolRay tool_in_base(const JointVector& q) const = 0;
+  // An upper bound on how far the tool point moves per unit of motion of any one joint (m/rad
+  // for a revolute joint: the largest distance from its axis to the tool point). The world uses
+  // it to skip the kinematics while the tool is provably far from every fiducial; infinity
+  // (the default) turns that off.
+  [[nodiscard]] virtual double lever_bound() const;
 };
+
+inline double ToolKinematics::lever_bound() const {
+  return std::numeric_limits<double>::infinity();
+}
 
 }  // namespace fidseek::sim

@@ -1,6 +1,8 @@
 #include "simulation/world/world.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -62,9 +64,13 @@ World::World(const WorldConfig& config, const ToolKinematics& kinematics, std::u
       joint_offsets_(static_cast<Eigen::Index>(j + 1)) = config.joint_offset_sigma * n.second;
     }
   }
+  tan_acceptance_ = std::tan(collimator_.acceptance_half_angle());
+  lever_ = kinematics_.lever_bound();
   tool_in_base_ = kinematics_.tool_in_base(arm_.position() + joint_offsets_);
-  update_beam();
+  beam_ = beam_at(base_.true_pose(), tool_in_base_);
   visible_ = visible_fiducial(beam_);
+  gate_budget_ = gate_margin();
+  tool_radius_ = tool_in_base_.position.head<2>().norm();
   if (visible_ >= 0) {
     // A beam on a reflector at power-up: the output follows after the response time.
     condition_fiducial_ = visible_;
@@ -88,16 +94,44 @@ int World::visible_fiducial(const Beam& beam) const {
   return -1;
 }
 
-void World::update_beam() {
-  // Tool ray from B to W at the true base pose: p_W = p_b + R(theta) p_B (xy), z unchanged.
-  const BasePose& pose = base_.true_pose();
+Beam World::beam_at(const BasePose& pose, const ToolRay& tool) const {
+  // Tool ray from B to W at the base pose: p_W = p_b + R(theta) p_B (xy), z unchanged.
   const double c = std::cos(pose.heading);
   const double s = std::sin(pose.heading);
-  const Vec3& p = tool_in_base_.position;
-  const Vec3& a = tool_in_base_.axis;
-  beam_.origin = Vec3(pose.position.x() + c * p.x() - s * p.y(),
-                      pose.position.y() + s * p.x() + c * p.y(), p.z());
-  beam_.direction = Vec3(c * a.x() - s * a.y(), s * a.x() + c * a.y(), a.z());
+  const Vec3& p = tool.position;
+  const Vec3& a = tool.axis;
+  Beam beam;
+  beam.origin = Vec3(pose.position.x() + c * p.x() - s * p.y(),
+                     pose.position.y() + s * p.x() + c * p.y(), p.z());
+  beam.direction = Vec3(c * a.x() - s * a.y(), s * a.x() + c * a.y(), a.z());
+  return beam;
+}
+
+Beam World::beam() const {
+  if (beam_current_) {
+    return beam_;
+  }
+  return beam_at(base_.true_pose(), kinematics_.tool_in_base(arm_.position() + joint_offsets_));
+}
+
+double World::gate_margin() const {
+  // How far the tool point may move before it could enter any fiducial's view (see world.hpp):
+  // not seen while d_h > c + (z - H) T; moving by delta changes d_h and z by at most delta, so
+  // the margin is min_i (d_h,i - c - (z - H) T) / (1 + T). Zero when gating is off.
+  if (!config_.proximity_gating || !std::isfinite(lever_) || visible_ >= 0) {
+    return 0.0;
+  }
+  const double c = collimator_.clearance();
+  const double z_above = beam_.origin.z() - config_.collimator.height;
+  double margin = std::numeric_limits<double>::infinity();
+  for (const Vec2& p : config_.fiducials) {
+    const double dx = beam_.origin.x() - p.x();
+    const double dy = beam_.origin.y() - p.y();
+    const double d = std::sqrt(dx * dx + dy * dy);
+    margin = std::min(margin, (d - c - z_above * tan_acceptance_) / (1.0 + tan_acceptance_));
+  }
+  // A micrometre of slack for rounding in the bound.
+  return margin - 1e-6;
 }
 
 double World::locate_change(const Beam& from, const Beam& to, bool from_visible) const {
@@ -125,29 +159,60 @@ void World::push_edge(StepResult& result, const SensorEdge& edge) {
 void World::substep(double h, StepResult& result) {
   const double t0 = time_;
   const double t1 = t0 + h;
-  const Beam start = beam_;
   const int visible_before = visible_;
+  const BasePose pose_before = base_.true_pose();
+  const JointVector joints_before = arm_.position();
+  const JointVector speeds_before = arm_.velocity();
 
   base_.step(h);
-  if (arm_.step(h)) {
-    tool_in_base_ = kinematics_.tool_in_base(arm_.position() + joint_offsets_);
-  }
-  update_beam();
-  visible_ = visible_fiducial(beam_);
+  const bool arm_moved = arm_.step(h);
   time_ = t1;
 
-  const bool was_visible = visible_before >= 0;
-  const bool is_visible = visible_ >= 0;
-  if (was_visible != is_visible) {
-    const double fraction = locate_change(start, beam_, was_visible);
-    const double t_change = t0 + fraction * h;
-    // The edge of the previous condition (if it had lasted long enough) comes first.
-    const std::optional<OutputEdge> due = sensor_.set_condition(t_change, is_visible);
-    if (due) {
-      push_edge(result, SensorEdge{due->time, due->rising, condition_fiducial_});
+  if (gate_budget_ > 0.0) {
+    // Upper bound on the tool point's motion over the substep: joints (speed at either end
+    // bounds the speed inside, the velocity being monotonic over a step) times the lever
+    // bound, plus the base's translation and its rotation acting on the tool's lever arm.
+    const double joint_travel =
+        h * speeds_before.cwiseAbs().cwiseMax(arm_.velocity().cwiseAbs()).sum();
+    const double arm_travel = lever_ * joint_travel;
+    tool_radius_ += arm_travel;
+    const BasePose& pose = base_.true_pose();
+    const double base_travel = (pose.position - pose_before.position).norm() +
+                               std::abs(pose.heading - pose_before.heading) * tool_radius_;
+    gate_budget_ -= arm_travel + base_travel;
+  }
+  if (gate_budget_ > 0.0) {
+    // The beam cannot have reached any reflector: no optics this substep.
+    beam_current_ = false;
+  } else {
+    if (!beam_current_) {
+      // Back from gating: the start of this substep, exactly as it would have been computed.
+      tool_in_base_ = kinematics_.tool_in_base(joints_before + joint_offsets_);
+      beam_ = beam_at(pose_before, tool_in_base_);
     }
-    if (is_visible) {
-      condition_fiducial_ = visible_;
+    const Beam start = beam_;
+    if (arm_moved || !beam_current_) {
+      tool_in_base_ = kinematics_.tool_in_base(arm_.position() + joint_offsets_);
+    }
+    beam_ = beam_at(base_.true_pose(), tool_in_base_);
+    beam_current_ = true;
+    visible_ = visible_fiducial(beam_);
+    gate_budget_ = gate_margin();
+    tool_radius_ = tool_in_base_.position.head<2>().norm();
+
+    const bool was_visible = visible_before >= 0;
+    const bool is_visible = visible_ >= 0;
+    if (was_visible != is_visible) {
+      const double fraction = locate_change(start, beam_, was_visible);
+      const double t_change = t0 + fraction * h;
+      // The edge of the previous condition (if it had lasted long enough) comes first.
+      const std::optional<OutputEdge> due = sensor_.set_condition(t_change, is_visible);
+      if (due) {
+        push_edge(result, SensorEdge{due->time, due->rising, condition_fiducial_});
+      }
+      if (is_visible) {
+        condition_fiducial_ = visible_;
+      }
     }
   }
   const std::optional<OutputEdge> due = sensor_.advance_to(t1);

@@ -15,6 +15,13 @@
 // A condition that starts and ends inside one substep is not seen; with substeps no longer than
 // the response time such a pulse would not reach the sensor output anyway.
 //
+// Proximity gating (cost only, same results): a seen beam is within alpha_max of vertical and
+// crosses the opening within c = R - r_b of the axis, so its tool point at height z lies within
+// c + (z - H) tan(alpha_max) of the axis horizontally. While the tool is farther than that from
+// every fiducial by a margin, the world only accumulates an upper bound on the tool's motion
+// (base translation and rotation, joint speeds times the kinematics' lever bound) and evaluates
+// the kinematics again when the bound could have used up the margin.
+//
 // Everything random comes from the run's seed, split into independent streams for the base's
 // per-run errors and jitter and the arm's joint offsets: one seed, one byte-identical run.
 // Nothing is allocated after construction.
@@ -48,6 +55,9 @@ struct WorldConfig {
   double joint_offset_sigma = 0.0035;
   JointVector initial_joints = JointVector::Zero();
   double physics_step = 0.001;  // s, the longest substep (1 kHz)
+  // Skip the kinematics and the optics while the tool provably cannot reach any fiducial's
+  // acceptance cone (see world.cpp); the edges are bit-identical either way.
+  bool proximity_gating = true;
 };
 
 struct SensorEdge {
@@ -92,8 +102,8 @@ class World {
   [[nodiscard]] bool arm_moving() const { return arm_.moving(); }
   [[nodiscard]] const JointVector& joint_offsets() const { return joint_offsets_; }
   [[nodiscard]] const BaseRunErrors& base_run_errors() const { return base_.run_errors(); }
-  // The true beam in W now.
-  [[nodiscard]] const Beam& beam() const { return beam_; }
+  // The true beam in W now (computed on demand while gating skips the kinematics).
+  [[nodiscard]] Beam beam() const;
   [[nodiscard]] bool sensor_output() const { return sensor_.output(); }
   [[nodiscard]] const WorldConfig& config() const { return config_; }
   [[nodiscard]] const Collimator& collimator() const { return collimator_; }
@@ -102,7 +112,8 @@ class World {
 
  private:
   void substep(double h, StepResult& result);
-  void update_beam();
+  [[nodiscard]] Beam beam_at(const BasePose& pose, const ToolRay& tool) const;
+  [[nodiscard]] double gate_margin() const;
   [[nodiscard]] double locate_change(const Beam& from, const Beam& to, bool from_visible) const;
   static void push_edge(StepResult& result, const SensorEdge& edge);
 
@@ -118,6 +129,11 @@ class World {
   Beam beam_;
   int visible_ = -1;             // fiducial seen by the optical condition now
   int condition_fiducial_ = -1;  // fiducial of the last condition change to "seen"
+  bool beam_current_ = true;     // tool_in_base_ and beam_ describe the present state
+  double tan_acceptance_ = 0.0;  // tan(alpha_max)
+  double gate_budget_ = 0.0;     // tool motion (m) that cannot yet bring any fiducial in view
+  double lever_ = 0.0;           // m per rad (ToolKinematics::lever_bound)
+  double tool_radius_ = 0.0;     // bound on the tool's horizontal distance from the base origin
 };
 
 }  // namespace fidseek::sim

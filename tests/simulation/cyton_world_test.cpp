@@ -105,3 +105,51 @@ SCENARIO("stepping with the Cyton's forward kinematics allocates nothing") {
   REQUIRE(allocations == 0);
   REQUIRE(world.joints() == goal);
 }
+
+SCENARIO("proximity gating skips work but not edges") {
+  // The paper's six fiducials, paper noise, the base at 3 cm/s and the arm swinging its shoulder
+  // back and forth with the tool low over the row: the tool passes over and between the tubes.
+  const ArmConfig arm;
+  const CytonToolKinematics cyton(arm);
+  const ToolDownIk ik(arm);
+  const Vec3 near_target(0.0, 0.33, 0.1);
+  const IkResult low = ik.solve_in_base(
+      near_target, ik.ready_seed(fidseek::kinematics::base_to_arm(arm.mount, near_target)));
+  REQUIRE(low.ok());
+  JointVector swing = low.joints;
+  swing(0) += 0.4;
+  auto run = [&](bool gating) {
+    WorldConfig config;
+    config.proximity_gating = gating;
+    const double x[] = {0.94, 1.14, 1.37, 1.57, 1.82, 2.00};
+    const double y[] = {0.34, 0.32, 0.37, 0.32, 0.34, 0.32};
+    for (int i = 0; i < 6; ++i) {
+      (void)config.fiducials.push_back(Vec2(x[i] - 0.9, y[i]));
+    }
+    config.initial_joints = low.joints;
+    World world(config, cyton, 21);
+    world.command_base(0.03, 0.0);
+    std::vector<SensorEdge> edges;
+    bool out = true;
+    for (int k = 0; k < 40000; ++k) {
+      if (!world.arm_moving()) {
+        world.command_arm(out ? swing : low.joints, JointVector::Constant(0.3));
+        out = !out;
+      }
+      const StepResult r = world.step(0.001);
+      edges.insert(edges.end(), r.edges.begin(), r.edges.end());
+    }
+    return edges;
+  };
+  const std::vector<SensorEdge> gated = run(true);
+  const std::vector<SensorEdge> ungated = run(false);
+  THEN("the same edges at the same instants") {
+    REQUIRE_FALSE(ungated.empty());
+    REQUIRE(gated.size() == ungated.size());
+    for (std::size_t i = 0; i < gated.size(); ++i) {
+      REQUIRE(gated[i].time == ungated[i].time);
+      REQUIRE(gated[i].rising == ungated[i].rising);
+      REQUIRE(gated[i].fiducial == ungated[i].fiducial);
+    }
+  }
+}

@@ -19,6 +19,8 @@ class GantryKinematics final : public ToolKinematics {
         Vec3(std::sin(q(3)) * std::cos(q(4)), std::sin(q(4)), -std::cos(q(3)) * std::cos(q(4)));
     return ray;
   }
+  // Joints 0-2 move the tool point 1 m per metre; the tilt joints do not move it at all.
+  [[nodiscard]] double lever_bound() const override { return 1.0; }
 };
 
 }  // namespace fidseek::sim::test

@@ -145,9 +145,10 @@ struct Trace {
   std::vector<SensorEdge> edges;
 };
 
-Trace scripted_run(std::uint64_t seed) {
+Trace scripted_run(std::uint64_t seed, bool gating = true) {
   GantryKinematics gantry;
   WorldConfig config;  // paper noise
+  config.proximity_gating = gating;
   (void)config.fiducials.push_back(Vec2(0.05, 0.25));
   (void)config.fiducials.push_back(Vec2(0.30, 0.25));
   World world(config, gantry, seed);
@@ -207,6 +208,9 @@ SCENARIO("one seed gives one run") {
       REQUIRE(identical(first, again));
     }
     THEN("another seed gives another run") { REQUIRE_FALSE(identical(first, other)); }
+    THEN("skipping the optics far from the tubes changes nothing") {
+      REQUIRE(identical(first, scripted_run(42, false)));
+    }
   }
 }
 

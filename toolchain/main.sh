@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# The main job on its default, as README's quick start calls it. Until the simulator's paper
-# experiment lands, that is the algorithm benchmarks (Google Benchmark, medians of repetitions).
-# Usage: toolchain/main.sh [benchmark flags...]
+# The main job on its default, as README's quick start calls it: the paper's simulated
+# experiment (both methods, 1 to 3 cm/s, 10 repetitions) with its plots and report in
+# out/paper/ (report.md, fig4a-intercepted.png, fig4b-search-time.png, fig3c-convergence.png,
+# runs.csv, summary.json). The simulator stands in for the robot.
+# Usage: toolchain/main.sh [fidseek-sim paper options, e.g. --output DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 toolchain/install-deps.sh host
 cmake --preset host-release >/dev/null
-cmake --build --preset host-release --target fidseek_benchmarks
-build/host-release/tests/benchmarks/fidseek_benchmarks \
-  --benchmark_repetitions=5 --benchmark_report_aggregates_only=true "$@"
+cmake --build --preset host-release --target fidseek-sim
+build/host-release/simulation/cli/fidseek-sim paper "$@"

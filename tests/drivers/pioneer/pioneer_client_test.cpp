@@ -327,6 +327,37 @@ SCENARIO("losing the controller is reported by name and reconnection follows its
   }
 }
 
+SCENARIO("SIPs that stop for more than the 0.5 s bound are a lost link") {
+  UnicycleBase base;
+  ArcosEmulator emulator(base);
+  emulator.start();
+  fidseek::test::PosixTtyTransport tty;
+  PioneerConfig config = config_for(emulator.port_path());
+  config.link_timeout_s = 0.5;
+  config.backoff_initial_s = 0.1;
+  PioneerClient client(config, &tty);
+  client.start();
+  REQUIRE(step_until(
+      client, [&] { return connected_with_odometry(client); }, 10.0));
+  // The controller falls silent but its port stays open (a serial cable never hangs up).
+  emulator.stop();
+  const double last_sip = client.odometry().stamp_s;
+  Seen seen;
+  REQUIRE(step_until(
+      client, [&] { return client.fault() == PioneerFault::kLinkLost; }, 10.0, &seen));
+  CHECK(seen.faults == 1);
+  CHECK(now_s() - last_sip > 0.5);
+  CHECK(client.counters().link_losses == 1);
+  const std::string error = client.last_error();
+  CHECK(error.find(emulator.port_path()) != std::string::npos);
+  CHECK(error.find("link lost") != std::string::npos);
+  // It comes back: the client reconnects and opens a new session.
+  emulator.start();
+  REQUIRE(step_until(
+      client, [&] { return connected_with_odometry(client); }, 10.0));
+  CHECK(client.counters().connections == 2);
+}
+
 SCENARIO("a session left open by a dead host is closed before connecting") {
   UnicycleBase base;
   ArcosEmulator emulator(base);

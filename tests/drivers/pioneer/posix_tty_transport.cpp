@@ -100,6 +100,10 @@ long PosixTtyTransport::read_some(std::uint8_t* buffer, std::size_t n, unsigned 
     return -1;
   }
   const ssize_t got = ::read(fd_, buffer, n);
+  if (got == 0 && (pfd.revents & POLLHUP) != 0) {
+    set_error("read failed: the other end hung up", EIO);
+    return -1;
+  }
   if (got < 0) {
     if (errno == EAGAIN || errno == EINTR) {
       return 0;

@@ -127,7 +127,8 @@ class PioneerClient {
   // STOP, CLOSE, close the port; back to kDisconnected.
   void shutdown();
 
-  // VEL v then HEAD heading (absolute, odometric frame): the controller holds both.
+  // VEL v then HEAD heading (absolute, odometric frame): the controller holds both. VEL has
+  // 1 mm/s and HEAD 1 degree resolution on the wire.
   [[nodiscard]] CommandStatus drive(double v_m_s, double heading_rad);
   // VEL v then RVEL w (counter-clockwise positive).
   [[nodiscard]] CommandStatus drive_turning(double v_m_s, double w_rad_s);

@@ -1,6 +1,5 @@
 #include "simulation/world/base_motion.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace fidseek::sim {

@@ -162,18 +162,17 @@ void World::substep(double h, StepResult& result) {
   const int visible_before = visible_;
   const BasePose pose_before = base_.true_pose();
   const JointVector joints_before = arm_.position();
-  const JointVector speeds_before = arm_.velocity();
 
   base_.step(h);
   const bool arm_moved = arm_.step(h);
   time_ = t1;
 
   if (gate_budget_ > 0.0) {
-    // Upper bound on the tool point's motion over the substep: joints (speed at either end
-    // bounds the speed inside, the velocity being monotonic over a step) times the lever
-    // bound, plus the base's translation and its rotation acting on the tool's lever arm.
-    const double joint_travel =
-        h * speeds_before.cwiseAbs().cwiseMax(arm_.velocity().cwiseAbs()).sum();
+    // Upper bound on how far the tool point moves between the substep's ends (the optics are
+    // evaluated there and on the chord between them): |dp| <= lever * sum |dq_i| along the
+    // straight joint-space path, plus the base's translation and its turn acting on the tool's
+    // horizontal lever arm (|2 rho sin(dtheta / 2)| <= rho |dtheta|).
+    const double joint_travel = (arm_.position() - joints_before).cwiseAbs().sum();
     const double arm_travel = lever_ * joint_travel;
     tool_radius_ += arm_travel;
     const BasePose& pose = base_.true_pose();

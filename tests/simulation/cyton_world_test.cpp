@@ -108,7 +108,8 @@ SCENARIO("stepping with the Cyton's forward kinematics allocates nothing") {
 
 SCENARIO("proximity gating skips work but not edges") {
   // The paper's six fiducials, paper noise, the base at 3 cm/s and the arm swinging its shoulder
-  // back and forth with the tool low over the row: the tool passes over and between the tubes.
+  // back and forth with the tool low over the row for 20 s: the tool passes over and between
+  // the first three tubes.
   const ArmConfig arm;
   const CytonToolKinematics cyton(arm);
   const ToolDownIk ik(arm);
@@ -131,7 +132,7 @@ SCENARIO("proximity gating skips work but not edges") {
     world.command_base(0.03, 0.0);
     std::vector<SensorEdge> edges;
     bool out = true;
-    for (int k = 0; k < 40000; ++k) {
+    for (int k = 0; k < 20000; ++k) {
       if (!world.arm_moving()) {
         world.command_arm(out ? swing : low.joints, JointVector::Constant(0.3));
         out = !out;

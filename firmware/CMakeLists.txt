@@ -1,10 +1,31 @@
+# The onboard firmware. fidseek_firmware_core is everything the control loop is made of (config
+# types, loop body, timing, run log, device bindings); the tests link it with fake devices.
+# fidseek_firmware_config is the TOML reader (the only toml++ user, slow to compile).
+add_library(fidseek_firmware_core STATIC
+  control_cycle.cpp
+  control_loop.cpp
+  cycle_statistics.cpp
+  cyton_arm.cpp
+  loop_clock.cpp
+  pioneer_base.cpp
+  run_log.cpp
+  run_record.cpp
+  run_summary.cpp
+  stop_signal.cpp)
+target_include_directories(fidseek_firmware_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fidseek_firmware_core PUBLIC fidseek::algorithms fidseek::drivers PRIVATE fidseek::warnings)
+
+add_library(fidseek_firmware_config STATIC config_file.cpp)
+target_link_libraries(fidseek_firmware_config PUBLIC fidseek_firmware_core PRIVATE fidseek::toml fidseek::warnings)
+
 # The onboard executable. Fully static (FIDSEEK_STATIC) so one file deploys to the robot.
-add_executable(fidseek main.cpp command_line.cpp)
+add_executable(fidseek main.cpp command_line.cpp robot_run.cpp)
 target_include_directories(fidseek PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fidseek PRIVATE fidseek::algorithms fidseek::drivers fidseek::console fidseek::warnings)
+target_link_libraries(fidseek PRIVATE fidseek_firmware_config fidseek_firmware_core fidseek::algorithms fidseek::drivers fidseek::console fidseek::warnings)
 if(FIDSEEK_STATIC)
   target_link_options(fidseek PRIVATE -static)
   # libserialport is linked from its .a: pkg-config names the shared one by default.
   set_target_properties(fidseek PROPERTIES LINK_SEARCH_START_STATIC ON LINK_SEARCH_END_STATIC ON)
 endif()
 install(TARGETS fidseek RUNTIME DESTINATION bin)
+install(FILES fidseek.example.toml DESTINATION share/fidseek)

@@ -1,13 +1,31 @@
 #pragma once
 // The firmware's command line: parsed by hand so the static binary needs no extra library.
+// Values point into argv (no copies).
 
 namespace fidseek::firmware {
 
-enum class CommandKind { kHelp, kVersion, kError };
+enum class CommandKind {
+  kHelp,
+  kVersion,
+  kCheckConfig,  // --check-config FILE
+  kRun,          // --run [--headless] ...
+  kError,
+};
+
+inline constexpr const char* kDefaultConfigPath = "/etc/fidseek/fidseek.toml";
 
 struct Command {
   CommandKind kind = CommandKind::kHelp;
-  const char* bad_argument = nullptr;  // set for kError
+  const char* bad_argument = nullptr;  // kError: the argument at fault
+  const char* error = nullptr;         // kError: what is wrong with it
+  bool headless = false;
+  const char* config_path = kDefaultConfigPath;
+  const char* method = nullptr;
+  double speed_cm_s = -1.0;  // --speed, cm/s; negative: not given
+  const char* pioneer_port = nullptr;
+  const char* cyton_port = nullptr;
+  const char* sensor_socket = nullptr;
+  const char* log_dir = nullptr;
 };
 
 Command parse_command_line(int argc, const char* const* argv);

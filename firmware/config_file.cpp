@@ -1,0 +1,516 @@
+// The only translation unit that includes toml++ (it is slow to compile).
+#include "firmware/config_file.hpp"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "algorithms/mission/fiducial_search_mission.hpp"
+#include "drivers/cyton/joint_calibration.hpp"
+
+namespace fidseek::firmware {
+
+namespace {
+
+const char* describe_type(toml::node_type type) {
+  switch (type) {
+    case toml::node_type::none:
+      return "nothing";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+  }
+  return "an unknown value";
+}
+
+// "found 3", "found \"fast\"", "found a table": what the file holds, for the message.
+std::string found(const toml::node& node) {
+  std::ostringstream out;
+  out << "found ";
+  if (const auto* s = node.as_string()) {
+    out << '"' << s->get() << '"';
+  } else if (const auto* i = node.as_integer()) {
+    out << i->get();
+  } else if (const auto* f = node.as_floating_point()) {
+    out << f->get();
+  } else if (const auto* b = node.as_boolean()) {
+    out << (b->get() ? "true" : "false");
+  } else {
+    out << describe_type(node.type());
+  }
+  return out.str();
+}
+
+struct Bounds {
+  double low = -std::numeric_limits<double>::infinity();
+  double high = std::numeric_limits<double>::infinity();
+  bool low_open = false;  // low itself not allowed
+};
+constexpr Bounds kAny{};
+constexpr Bounds kPositive{0.0, std::numeric_limits<double>::infinity(), true};
+constexpr Bounds kNonNegative{0.0, std::numeric_limits<double>::infinity(), false};
+
+std::string bounds_text(const Bounds& b) {
+  std::ostringstream out;
+  if (std::isinf(b.low) && std::isinf(b.high)) {
+    out << "a finite number";
+  } else if (std::isinf(b.high)) {
+    out << "a number " << (b.low_open ? "> " : ">= ") << b.low;
+  } else {
+    out << "a number from " << b.low << " to " << b.high;
+  }
+  return out.str();
+}
+
+// One table of the file. Remembers the keys it was asked for so the rest can be reported as
+// unknown; every message carries file:line:column and the dotted key.
+class Section {
+ public:
+  Section(const std::string& source, std::string prefix, const toml::table& table,
+          const toml::source_region& where)
+      : source_(source), prefix_(std::move(prefix)), table_(table), where_(where) {}
+
+  [[noreturn]] void fail(const toml::source_region& where, std::string_view key,
+                         const std::string& expectation) const {
+    std::ostringstream out;
+    out << source_ << ':' << where.begin.line << ':' << where.begin.column << ": key '" << prefix_
+        << key << "': " << expectation;
+    throw ConfigError(out.str());
+  }
+  [[noreturn]] void fail(const toml::node& node, std::string_view key,
+                         const std::string& expectation) const {
+    fail(node.source(), key, "expected " + expectation + ", " + found(node));
+  }
+
+  const toml::node* find(std::string_view key) {
+    keys_.emplace_back(key);
+    return table_.get(key);
+  }
+
+  std::optional<Section> section(std::string_view key) {
+    const toml::node* node = find(key);
+    if (node == nullptr) {
+      return std::nullopt;
+    }
+    const toml::table* sub = node->as_table();
+    if (sub == nullptr) {
+      fail(*node, key, "a table");
+    }
+    return Section(source_, prefix_ + std::string(key) + ".", *sub, sub->source());
+  }
+
+  double checked_number(const toml::node& node, std::string_view key, const Bounds& b) const {
+    std::optional<double> value;
+    if (const auto* i = node.as_integer()) {
+      value = static_cast<double>(i->get());
+    } else if (const auto* f = node.as_floating_point()) {
+      value = f->get();
+    }
+    const bool ok = value && std::isfinite(*value) &&
+                    (b.low_open ? *value > b.low : *value >= b.low) && *value <= b.high;
+    if (!ok) {
+      fail(node, key, bounds_text(b));
+    }
+    return *value;
+  }
+
+  void number(std::string_view key, double& out, const Bounds& b = kAny) {
+    if (const toml::node* node = find(key)) {
+      out = checked_number(*node, key, b);
+    }
+  }
+
+  std::int64_t checked_integer(const toml::node& node, std::string_view key, std::int64_t low,
+                               std::int64_t high) const {
+    const auto* i = node.as_integer();
+    if (i == nullptr || i->get() < low || i->get() > high) {
+      fail(node, key, "an integer from " + std::to_string(low) + " to " + std::to_string(high));
+    }
+    return i->get();
+  }
+
+  template <typename Int>
+  void integer(std::string_view key, Int& out, std::int64_t low, std::int64_t high) {
+    if (const toml::node* node = find(key)) {
+      out = static_cast<Int>(checked_integer(*node, key, low, high));
+    }
+  }
+
+  void boolean(std::string_view key, bool& out) {
+    if (const toml::node* node = find(key)) {
+      const auto* b = node->as_boolean();
+      if (b == nullptr) {
+        fail(*node, key, "true or false");
+      }
+      out = b->get();
+    }
+  }
+
+  void text(std::string_view key, std::string& out, std::size_t max_length = 4096) {
+    if (const toml::node* node = find(key)) {
+      const auto* s = node->as_string();
+      if (s == nullptr || s->get().empty() || s->get().size() > max_length) {
+        fail(*node, key,
+             "a non-empty string of at most " + std::to_string(max_length) + " characters");
+      }
+      out = s->get();
+    }
+  }
+
+  // One of `choices`; returns its index, or nullopt when the key is absent.
+  std::optional<std::size_t> choice(std::string_view key,
+                                    std::initializer_list<const char*> choices) {
+    const toml::node* node = find(key);
+    if (node == nullptr) {
+      return std::nullopt;
+    }
+    std::string expectation;
+    std::size_t index = 0;
+    for (const char* c : choices) {
+      if (const auto* s = node->as_string(); s != nullptr && s->get() == c) {
+        return index;
+      }
+      expectation += (index == 0 ? "\"" : " or \"") + std::string(c) + "\"";
+      ++index;
+    }
+    fail(*node, key, expectation);
+  }
+
+  // An array of exactly `size` numbers (size 0: one or more).
+  std::optional<std::vector<double>> numbers(std::string_view key, std::size_t size,
+                                             const Bounds& b = kAny,
+                                             const toml::node** where = nullptr) {
+    const toml::node* node = find(key);
+    if (node == nullptr) {
+      return std::nullopt;
+    }
+    if (where != nullptr) {
+      *where = node;
+    }
+    const toml::array* array = node->as_array();
+    const std::string count = size == 0 ? "one or more" : std::to_string(size);
+    if (array == nullptr || array->empty() || (size != 0 && array->size() != size)) {
+      fail(node->source(), key,
+           "expected an array of " + count + " numbers, found " +
+               (array == nullptr ? found(*node).substr(6)
+                                 : std::to_string(array->size()) + " entries"));
+    }
+    std::vector<double> values;
+    for (const toml::node& element : *array) {
+      values.push_back(checked_number(element, key, b));
+    }
+    return values;
+  }
+
+  std::optional<std::vector<std::int64_t>> integers(std::string_view key, std::size_t size,
+                                                    std::int64_t low, std::int64_t high) {
+    const toml::node* node = find(key);
+    if (node == nullptr) {
+      return std::nullopt;
+    }
+    const toml::array* array = node->as_array();
+    if (array == nullptr || array->size() != size) {
+      fail(node->source(), key,
+           "expected an array of " + std::to_string(size) + " integers, found " +
+               (array == nullptr ? found(*node).substr(6)
+                                 : std::to_string(array->size()) + " entries"));
+    }
+    std::vector<std::int64_t> values;
+    for (const toml::node& element : *array) {
+      values.push_back(checked_integer(element, key, low, high));
+    }
+    return values;
+  }
+
+  void reject_unknown_keys() const {
+    for (const auto& [name, node] : table_) {
+      bool known = false;
+      for (const std::string& k : keys_) {
+        known = known || k == name.str();
+      }
+      if (!known) {
+        static_cast<void>(node);
+        fail(name.source(), name.str(), "no such key here (misspelt?)");
+      }
+    }
+  }
+
+  [[nodiscard]] const toml::source_region& where() const { return where_; }
+
+ private:
+  const std::string& source_;
+  std::string prefix_;
+  const toml::table& table_;
+  toml::source_region where_;
+  std::vector<std::string> keys_;
+};
+
+void read_pioneer(Section& s, PioneerPortConfig& out) {
+  s.text("port", out.port, 127);
+  s.integer("baud", out.baud, 9600, 115200);
+  s.reject_unknown_keys();
+}
+
+void read_cyton(Section& s, drivers::cyton::CytonConfig& out) {
+  s.text("port", out.device, 127);
+  s.integer("baud", out.baud, 9600, 4500000);
+  s.boolean("require_gripper", out.require_gripper);
+  s.integer("reply_timeout_ms", out.reply_timeout_ms, 1, 1000);
+  s.integer("retries", out.retries, 0, 10);
+  if (std::optional<Section> cal = s.section("calibration")) {
+    using drivers::cyton::kJointCount;
+    // Reference "Bus": init / min / max ticks per joint, 0..4095 (MX, 4096 per turn).
+    const auto init = cal->integers("init_ticks", kJointCount, 0, 4095);
+    const auto low = cal->integers("min_ticks", kJointCount, 0, 4095);
+    const auto high = cal->integers("max_ticks", kJointCount, 0, 4095);
+    for (std::size_t j = 0; j < kJointCount; ++j) {
+      if (init) out.joints[j].init = static_cast<std::uint16_t>((*init)[j]);
+      if (low) out.joints[j].min = static_cast<std::uint16_t>((*low)[j]);
+      if (high) out.joints[j].max = static_cast<std::uint16_t>((*high)[j]);
+    }
+    if (const auto g = cal->integers("gripper_ticks", 3, 0, 4095)) {
+      out.gripper = {static_cast<std::uint16_t>((*g)[0]), static_cast<std::uint16_t>((*g)[1]),
+                     static_cast<std::uint16_t>((*g)[2])};
+    }
+    for (std::size_t j = 0; j < kJointCount; ++j) {
+      if (!out.joints[j].valid()) {
+        cal->fail(cal->where(), "init_ticks",
+                  std::string("joint ") + std::to_string(j) + " (" + drivers::cyton::servo_name(j) +
+                      "): expected init between min and max and min != max");
+      }
+    }
+    if (!out.gripper.valid()) {
+      cal->fail(cal->where(), "gripper_ticks", "expected init between min and max");
+    }
+    cal->reject_unknown_keys();
+  }
+  s.reject_unknown_keys();
+}
+
+void read_sensor(Section& s, drivers::SensorInputConfig& out) {
+  if (const auto kind = s.choice("kind", {"gpio", "socket"})) {
+    out.kind = *kind == 0 ? drivers::SensorInputKind::kGpio : drivers::SensorInputKind::kSocket;
+  }
+  double stuck = out.gpio.stuck_after_s;
+  s.number("stuck_after_s", stuck, kPositive);
+  out.gpio.stuck_after_s = stuck;
+  out.socket.stuck_after_s = stuck;
+  if (std::optional<Section> gpio = s.section("gpio")) {
+    gpio->text("chip", out.gpio.chip_path, 127);
+    gpio->integer("line", out.gpio.line_offset, 0, 1023);
+    gpio->boolean("active_low", out.gpio.active_low);
+    gpio->integer("debounce_us", out.gpio.debounce_us, 0, 1000000);
+    gpio->reject_unknown_keys();
+  }
+  if (std::optional<Section> socket = s.section("socket")) {
+    socket->text("path", out.socket.socket_path, 107);  // sockaddr_un.sun_path holds 108
+    socket->reject_unknown_keys();
+  }
+  s.reject_unknown_keys();
+}
+
+void read_arm(Section& s, mission::MissionConfig& m) {
+  const toml::node* mount_node = nullptr;
+  if (const auto mount = s.numbers("mount_m", 3, kAny, &mount_node)) {
+    m.arm.mount.x = (*mount)[0];
+    m.arm.mount.y = (*mount)[1];
+    m.arm.mount.plate_height = (*mount)[2];
+    if (m.arm.mount.plate_height <= 0.0) {
+      s.fail(*mount_node, "mount_m", "a plate height (third entry) > 0");
+    }
+  }
+  s.number("mount_yaw_rad", m.arm.mount.yaw, Bounds{-3.15, 3.15});
+  s.number("search_height_m", m.planner.search_height, kPositive);
+  m.reach.tool_height = m.planner.search_height;
+  s.number("settle_time_s", m.planner.settle_time, kNonNegative);
+  double speed = m.arm.max_speed(0);
+  s.number("joint_speed_rad_s", speed, Bounds{0.0, 6.0, true});
+  m.arm.max_speed.setConstant(speed);
+  double accel = m.arm.max_accel(0);
+  s.number("joint_acceleration_rad_s2", accel, kPositive);
+  m.arm.max_accel.setConstant(accel);
+  s.reject_unknown_keys();
+}
+
+void read_fiducials(Section& s, mission::MissionConfig& m) {
+  const toml::node* where = nullptr;
+  const auto x = s.numbers("x_m", 0, kAny, &where);
+  const auto y = s.numbers("y_m", 0);
+  if (x.has_value() != y.has_value() || (x && x->size() != y->size())) {
+    s.fail(where != nullptr ? where->source() : s.where(), "x_m",
+           "expected x_m and y_m of the same length");
+  }
+  if (x) {
+    if (x->size() > mission::kMaxFiducials) {
+      s.fail(where->source(), "x_m",
+             "expected at most " + std::to_string(mission::kMaxFiducials) + " fiducials, found " +
+                 std::to_string(x->size()));
+    }
+    m.fiducials.clear();
+    for (std::size_t i = 0; i < x->size(); ++i) {
+      static_cast<void>(m.fiducials.push_back(Vec2((*x)[i], (*y)[i])));  // size checked above
+    }
+  }
+  s.reject_unknown_keys();
+}
+
+void read_mission(Section& s, FirmwareConfig& c) {
+  mission::MissionConfig& m = c.mission;
+  if (const auto method = s.choice("method", {"stochastic", "spiral"})) {
+    m.method = *method == 0 ? mission::SearchMethod::kStochastic : mission::SearchMethod::kSpiral;
+  }
+  // The p3dx accepts up to 1 m/s; the paper runs 1 .. 3 cm/s.
+  s.number("speed_m_s", m.base_speed, Bounds{0.0, 1.0, true});
+  s.number("heading_rad", m.base_heading, Bounds{-3.15, 3.15});
+  if (const auto start = s.numbers("start_position_m", 2)) {
+    m.start_position = Vec2((*start)[0], (*start)[1]);
+  }
+  s.number("start_heading_rad", c.start_heading, Bounds{-3.15, 3.15});
+  s.number("start_position_sigma_m", m.start_position_sigma, kPositive);
+  s.number("start_velocity_sigma_m_s", m.start_velocity_sigma, kPositive);
+  if (const auto sampling = s.choice("sampling", {"posterior", "predicted"})) {
+    m.sampling = *sampling == 0 ? mission::SamplingCovariance::kPosterior
+                                : mission::SamplingCovariance::kPredicted;
+  }
+  s.integer("sample_count", m.sample_count, 1,
+            static_cast<std::int64_t>(search::kDefaultSampleCapacity));
+  s.number("grid_pitch_m", m.grid_pitch, kPositive);
+  if (const auto q = s.numbers("process_noise_diag", 4, kPositive)) {
+    m.filter.process_noise = estimation::Vec4((*q)[0], (*q)[1], (*q)[2], (*q)[3]).asDiagonal();
+  }
+  if (const auto r = s.numbers("observation_noise_diag", 2, kPositive)) {
+    m.filter.measurement_noise = Vec2((*r)[0], (*r)[1]).asDiagonal();
+  }
+  s.number("spiral_radius_m", m.spiral.outer_radius, kPositive);
+  s.number("spiral_angle_step_rad", m.spiral.angle_step, kPositive);
+  s.number("spiral_pitch_m", m.spiral.pitch, kPositive);
+  s.integer("planning_iterations", m.retiming.iterations, 0,
+            static_cast<std::int64_t>(search::kMaxRetimingIterations));
+  s.boolean("compensate_base_motion", m.compensate_base_motion);
+  s.number("interception_gate_m", m.interception_gate, kPositive);
+  s.number("sensor_stuck_after_s", m.sensor_stuck_after, kPositive);
+  s.integer("seed", m.seed, 0, std::numeric_limits<std::int64_t>::max());
+  s.reject_unknown_keys();
+}
+
+void read_control(Section& s, ControlConfig& out) {
+  s.number("rate_hz", out.rate_hz, Bounds{1.0, 1000.0});
+  s.number("stall_after_s", out.stall_after_s, kPositive);
+  s.number("startup_timeout_s", out.startup_timeout_s, kPositive);
+  s.number("max_run_s", out.max_run_s, kPositive);
+  if (out.stall_after_s <= 1.0 / out.rate_hz) {
+    s.fail(s.where(), "stall_after_s", "expected more than one control period");
+  }
+  s.reject_unknown_keys();
+}
+
+}  // namespace
+
+FirmwareConfig load_config_text(std::string_view text, const std::string& source) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream out;
+    out << source << ':' << e.source().begin.line << ':' << e.source().begin.column
+        << ": not valid TOML: " << e.description();
+    throw ConfigError(out.str());
+  }
+  FirmwareConfig config;
+  config.source = source;
+  // The fiducial layout is the artifact's, not the firmware's: no built-in default (paper table
+  // 1 is in the example file).
+  config.mission.fiducials.clear();
+  Section top(config.source, "", root, root.source());
+  if (std::optional<Section> s = top.section("pioneer")) read_pioneer(*s, config.pioneer);
+  if (std::optional<Section> s = top.section("cyton")) read_cyton(*s, config.cyton);
+  if (std::optional<Section> s = top.section("sensor")) read_sensor(*s, config.sensor);
+  if (std::optional<Section> s = top.section("arm")) read_arm(*s, config.mission);
+  if (std::optional<Section> s = top.section("fiducials")) read_fiducials(*s, config.mission);
+  if (std::optional<Section> s = top.section("mission")) read_mission(*s, config);
+  if (std::optional<Section> s = top.section("control")) read_control(*s, config.control);
+  if (std::optional<Section> s = top.section("log")) {
+    s->text("dir", config.log.dir);
+    s->reject_unknown_keys();
+  }
+  top.reject_unknown_keys();
+  if (config.mission.fiducials.empty()) {
+    throw ConfigError(source + ":1:1: key 'fiducials.x_m': expected the fiducial layout " +
+                      "([fiducials] x_m and y_m), found none");
+  }
+  return config;
+}
+
+FirmwareConfig load_config_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw ConfigError(path + ": cannot open the configuration file");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return load_config_text(text.str(), path);
+}
+
+void apply_overrides(const ConfigOverrides& o, FirmwareConfig& config) {
+  if (!o.pioneer_port.empty()) config.pioneer.port = o.pioneer_port;
+  if (!o.cyton_port.empty()) config.cyton.device = o.cyton_port;
+  if (!o.sensor_socket.empty()) {
+    if (o.sensor_socket.size() > 107) {
+      throw ConfigError("--sensor-socket: expected a path of at most 107 characters");
+    }
+    config.sensor.kind = drivers::SensorInputKind::kSocket;
+    config.sensor.socket.socket_path = o.sensor_socket;
+  }
+  if (!o.log_dir.empty()) config.log.dir = o.log_dir;
+  if (!o.method.empty()) {
+    if (o.method == "stochastic") {
+      config.mission.method = mission::SearchMethod::kStochastic;
+    } else if (o.method == "spiral") {
+      config.mission.method = mission::SearchMethod::kSpiral;
+    } else {
+      throw ConfigError("--method: expected \"stochastic\" or \"spiral\", found \"" + o.method +
+                        "\"");
+    }
+  }
+  if (o.speed_m_s >= 0.0) {
+    if (!(o.speed_m_s > 0.0 && o.speed_m_s <= 1.0)) {
+      throw ConfigError("--speed: expected a speed > 0 and at most 100 cm/s");
+    }
+    config.mission.base_speed = o.speed_m_s;
+  }
+}
+
+void check_assembled(const FirmwareConfig& config) {
+  try {
+    drivers::cyton::validate(config.cyton);
+    const mission::FiducialSearchMission probe(config.mission);
+    static_cast<void>(probe);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(config.source + ": " + e.what());
+  }
+}
+
+}  // namespace fidseek::firmware

@@ -1,0 +1,60 @@
+#pragma once
+// Everything the firmware is told at start-up, read from one TOML file (config_file.hpp) and
+// the command line: device ports, servo calibration, the mission (algorithm 1 and its
+// parameters), the control loop and the run-log folder. A plain value built once at start-up;
+// std::string is fine here (configuration edge, never on the control-loop path).
+
+#include <string>
+
+#include "algorithms/mission/mission_config.hpp"
+#include "drivers/cyton/cyton_config.hpp"
+#include "drivers/sensor/sensor_input.hpp"
+
+namespace fidseek::firmware {
+
+struct PioneerPortConfig {
+  std::string port = "/dev/ttyS0";  // the HOST serial port (reference/pioneer-arcos.md)
+  int baud = 9600;                  // ARCOS default, 9600 8N1
+};
+
+// The control loop (control_loop.hpp explains the rate).
+struct ControlConfig {
+  double rate_hz = 100.0;
+  // A cycle that starts this much later than scheduled is a stalled loop: safe stop.
+  double stall_after_s = 0.1;
+  // Devices must be up (base connected with odometry, arm initialised, sensor healthy) within
+  // this time at start-up, else the run does not start.
+  double startup_timeout_s = 15.0;
+  // The longest a run may take (a mission that never ends is a fault): s.
+  double max_run_s = 900.0;
+};
+
+struct LogConfig {
+  std::string dir = "/var/log/fidseek";  // one sub-folder per run
+};
+
+struct FirmwareConfig {
+  std::string source;  // the file it came from ("" for built-in defaults)
+  PioneerPortConfig pioneer;
+  drivers::cyton::CytonConfig cyton;
+  drivers::SensorInputConfig sensor;
+  mission::MissionConfig mission;
+  // Where the robot starts in W and its heading there: the odometry (reset at start-up with
+  // SETO) is mapped into W by this pose. The mission's start_position is the same point.
+  double start_heading = 0.0;  // rad, W
+  ControlConfig control;
+  LogConfig log;
+};
+
+// Values given on the command line override the file's (fidseek-sim serve hands out the device
+// paths it created; a script chooses method and speed per run). Empty / negative = not given.
+struct ConfigOverrides {
+  std::string pioneer_port;
+  std::string cyton_port;
+  std::string sensor_socket;  // also switches the sensor to kind "socket"
+  std::string log_dir;
+  std::string method;     // "stochastic" or "spiral"
+  double speed_m_s = -1;  // from --speed in cm/s
+};
+
+}  // namespace fidseek::firmware

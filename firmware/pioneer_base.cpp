@@ -1,0 +1,105 @@
+#include "firmware/pioneer_base.hpp"
+
+#include <cstdio>
+
+#include "firmware/message_text.hpp"
+
+#include "firmware/loop_clock.hpp"
+
+namespace fidseek::firmware {
+
+drivers::PioneerConfig pioneer_client_config(const PioneerPortConfig& port) {
+  drivers::PioneerConfig config;
+  config.set_device(port.port.c_str());
+  config.baud = port.baud;
+  return config;
+}
+
+PioneerBase::PioneerBase(const PioneerPortConfig& port, drivers::ByteTransport* transport)
+    : client_(pioneer_client_config(port), transport) {}
+
+bool PioneerBase::connect(double timeout_s) {
+  MonotonicClock clock;
+  const double start = clock.now();
+  double next = start;
+  client_.start();
+  bool reset_sent = false;
+  double reset_time = 0.0;
+  std::uint64_t sips_at_reset = 0;
+  while (clock.now() - start < timeout_s) {
+    const double now = clock.now();
+    const drivers::PioneerStepResult result = client_.step(now);
+    static_cast<void>(result);
+    if (client_.connected() && client_.has_odometry() && !reset_sent) {
+      if (client_.reset_odometry() == drivers::CommandStatus::kSent) {
+        reset_sent = true;
+        reset_time = now;
+        sips_at_reset = client_.odometry().sequence;
+      }
+    }
+    // SIPs keep their SETO-relative positions once the client's settle time after SETO is over.
+    if (reset_sent && client_.connected() && now - reset_time > 0.6 &&
+        client_.odometry().sequence > sips_at_reset + 2) {
+      message_[0] = '\0';
+      return true;
+    }
+    next += 0.01;
+    clock.sleep_until(next);
+  }
+  format_message(message_.data(), message_.size(), "%s: no %s within %.1f s (state %s)%s%s",
+                 client_.config().device.data(),
+                 reset_sent ? "odometry after SETO" : "ARCOS connection", timeout_s,
+                 drivers::to_string(client_.state()), client_.last_error()[0] != '\0' ? ": " : "",
+                 client_.last_error());
+  return false;
+}
+
+BaseReading PioneerBase::update(double now_s) {
+  const drivers::PioneerStepResult result = client_.step(now_s);
+  BaseReading reading;
+  reading.has_odometry = client_.has_odometry();
+  reading.odometry_updated = result.odometry_updated;
+  const drivers::arcos::BaseOdometry& odo = client_.odometry().base;
+  reading.x = odo.x_m;
+  reading.y = odo.y_m;
+  reading.heading = odo.theta_rad;
+  reading.speed = odo.v_m_s;
+  const char* port = client_.config().device.data();
+  if (result.fault || !client_.connected()) {
+    reading.fault = true;
+    format_message(message_.data(), message_.size(), "%s",
+                   client_.last_error()[0] != '\0' ? client_.last_error() : "not connected");
+  } else if (result.host_stall_stop) {
+    reading.fault = true;
+    format_message(message_.data(), message_.size(),
+                   "%s: the client sent STOP because the control loop stalled", port);
+  } else if (odo.e_stop) {
+    reading.fault = true;
+    format_message(message_.data(), message_.size(), "%s: the controller reports its e-stop", port);
+  } else if (odo.left_stalled || odo.right_stalled) {
+    reading.fault = true;
+    format_message(message_.data(), message_.size(), "%s: %s wheel stalled", port,
+                   odo.left_stalled ? (odo.right_stalled ? "left and right" : "left") : "right");
+  }
+  return reading;
+}
+
+DeviceStatus PioneerBase::check(drivers::CommandStatus status, const char* what) {
+  if (status == drivers::CommandStatus::kSent) {
+    return DeviceStatus::kOk;
+  }
+  format_message(message_.data(), message_.size(), "%s: %s failed: %s%s%s",
+                 client_.config().device.data(), what, drivers::to_string(status),
+                 client_.last_error()[0] != '\0' ? ": " : "", client_.last_error());
+  return DeviceStatus::kFault;
+}
+
+DeviceStatus PioneerBase::drive(double speed_m_s, double heading_rad) {
+  return check(client_.drive(speed_m_s, heading_rad), "VEL/HEAD");
+}
+
+DeviceStatus PioneerBase::stop() { return check(client_.stop(), "STOP"); }
+
+DeviceStatus PioneerBase::emergency_stop() { return check(client_.emergency_stop(), "E_STOP"); }
+
+}  // namespace fidseek::firmware

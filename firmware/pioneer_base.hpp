@@ -1,0 +1,43 @@
+#pragma once
+// BaseDevice over the Pioneer 3-DX client (drivers/pioneer): the robot's base as the control
+// loop sees it. A fault is anything after which the base cannot be trusted to do what the
+// mission asked: the link lost or the port failing (the client's supervision), a STOP the
+// client sent because the host stalled, the controller's e-stop, a stalled wheel.
+
+#include <array>
+
+#include "drivers/pioneer/pioneer_client.hpp"
+#include "firmware/device_interfaces.hpp"
+#include "firmware/firmware_config.hpp"
+
+namespace fidseek::firmware {
+
+[[nodiscard]] drivers::PioneerConfig pioneer_client_config(const PioneerPortConfig& port);
+
+class PioneerBase final : public BaseDevice {
+ public:
+  // `transport` as for PioneerClient (null: its own serial port).
+  explicit PioneerBase(const PioneerPortConfig& port, drivers::ByteTransport* transport = nullptr);
+
+  // Start-up: connects (SYNC, OPEN, ENABLE), resets the odometry (SETO) and waits for SIPs
+  // after it, stepping the client every 10 ms for at most timeout_s. False with message() set.
+  [[nodiscard]] bool connect(double timeout_s);
+  // STOP, CLOSE, port closed.
+  void shutdown() { client_.shutdown(); }
+
+  [[nodiscard]] BaseReading update(double now_s) override;
+  [[nodiscard]] DeviceStatus drive(double speed_m_s, double heading_rad) override;
+  [[nodiscard]] DeviceStatus stop() override;
+  [[nodiscard]] DeviceStatus emergency_stop() override;
+  [[nodiscard]] const char* message() const override { return message_.data(); }
+
+  [[nodiscard]] const drivers::PioneerClient& client() const { return client_; }
+
+ private:
+  [[nodiscard]] DeviceStatus check(drivers::CommandStatus status, const char* what);
+
+  drivers::PioneerClient client_;
+  std::array<char, drivers::PioneerClient::kMaxErrorLength + 64> message_{};
+};
+
+}  // namespace fidseek::firmware

@@ -1,0 +1,146 @@
+#include "firmware/config_file.hpp"
+
+#include <catch2/catch.hpp>
+#include <string>
+
+using fidseek::firmware::apply_overrides;
+using fidseek::firmware::ConfigError;
+using fidseek::firmware::ConfigOverrides;
+using fidseek::firmware::FirmwareConfig;
+using fidseek::firmware::load_config_file;
+using fidseek::firmware::load_config_text;
+
+namespace {
+
+// A layout line every test file needs (the fiducials have no default).
+const std::string kLayout = "[fiducials]\nx_m = [0.5]\ny_m = [0.3]\n";
+
+// The message load_config_text throws for `text`, or "" if it parsed.
+std::string error_for(const std::string& text) {
+  try {
+    static_cast<void>(load_config_text(text, "bad.toml"));
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+SCENARIO("the example configuration parses with the documented values") {
+  const FirmwareConfig c = load_config_file(FIDSEEK_SOURCE_DIR "/firmware/fidseek.example.toml");
+  // Reference values: reference/pioneer-arcos.md and reference/cyton-dynamixel.md ("Bus"),
+  // paper table 1.
+  CHECK(c.pioneer.port == "/dev/ttyS0");
+  CHECK(c.pioneer.baud == 9600);
+  CHECK(c.cyton.device == "/dev/ttyUSB0");
+  CHECK(c.cyton.baud == 1000000);
+  CHECK(c.cyton.joints[0].init == 2037);
+  CHECK(c.cyton.joints[0].min == 323);
+  CHECK(c.cyton.joints[0].max == 3751);
+  CHECK(c.cyton.joints[6].init == 2040);
+  CHECK(c.cyton.gripper.init == 1902);
+  CHECK(c.sensor.kind == fidseek::drivers::SensorInputKind::kGpio);
+  CHECK(c.sensor.gpio.chip_path == "/dev/gpiochip0");
+  REQUIRE(c.mission.fiducials.size() == 6);
+  CHECK(c.mission.fiducials[0].x() == 0.94);
+  CHECK(c.mission.fiducials[2].y() == 0.37);
+  CHECK(c.mission.fiducials[5].x() == 2.00);
+  CHECK(c.mission.method == fidseek::mission::SearchMethod::kStochastic);
+  CHECK(c.mission.base_speed == 0.02);
+  CHECK(c.mission.filter.process_noise(1, 1) == 2.0e-4);
+  CHECK(c.mission.filter.measurement_noise(0, 0) == 1.8e-4);
+  CHECK(c.mission.arm.mount.y == 0.10);
+  CHECK(c.control.rate_hz == 100.0);
+  CHECK(c.log.dir == "/var/log/fidseek");
+}
+
+SCENARIO("the simulator configuration parses and uses the sensor socket") {
+  const FirmwareConfig c = load_config_file(FIDSEEK_SOURCE_DIR "/firmware/fidseek.sim.toml");
+  CHECK(c.sensor.kind == fidseek::drivers::SensorInputKind::kSocket);
+  CHECK(c.sensor.socket.socket_path == "/tmp/fidseek-sim/sensor.sock");
+  CHECK(c.pioneer.port == "/tmp/fidseek-sim/pioneer");
+}
+
+SCENARIO("each kind of bad input names file:line:column, the key and the expectation") {
+  // Columns are counted by hand: 'baud = ' is 7 characters, so a value starts in column 8.
+  GIVEN("a string where an integer belongs") {
+    CHECK(error_for("[pioneer]\nbaud = \"fast\"\n" + kLayout) ==
+          "bad.toml:2:8: key 'pioneer.baud': expected an integer from 9600 to 115200, found "
+          "\"fast\"");
+  }
+  GIVEN("an integer out of range") {
+    CHECK(error_for("[cyton]\nbaud = 12\n" + kLayout) ==
+          "bad.toml:2:8: key 'cyton.baud': expected an integer from 9600 to 4500000, found 12");
+  }
+  GIVEN("a misspelt key") {
+    CHECK(error_for("[pioneer]\nbuad = 9600\n" + kLayout) ==
+          "bad.toml:2:1: key 'pioneer.buad': no such key here (misspelt?)");
+  }
+  GIVEN("a method that does not exist") {
+    CHECK(error_for(kLayout + "[mission]\nmethod = \"random\"\n") ==
+          "bad.toml:5:10: key 'mission.method': expected \"stochastic\" or \"spiral\", found "
+          "\"random\"");
+  }
+  GIVEN("a negative speed") {
+    CHECK(error_for(kLayout + "[mission]\nspeed_m_s = -0.02\n") ==
+          "bad.toml:5:13: key 'mission.speed_m_s': expected a number from 0 to 1, found -0.02");
+  }
+  GIVEN("a calibration array of the wrong length") {
+    CHECK(error_for("[cyton.calibration]\ninit_ticks = [1, 2]\n" + kLayout) ==
+          "bad.toml:2:14: key 'cyton.calibration.init_ticks': expected an array of 7 integers, "
+          "found 2 entries");
+  }
+  GIVEN("a tick outside 0 .. 4095") {
+    CHECK(error_for("[cyton.calibration]\ngripper_ticks = [1902, 360, 5000]\n" + kLayout) ==
+          "bad.toml:2:29: key 'cyton.calibration.gripper_ticks': expected an integer from 0 to "
+          "4095, found 5000");
+  }
+  GIVEN("fiducial coordinates of different lengths") {
+    CHECK(error_for("[fiducials]\nx_m = [0.5, 0.7]\ny_m = [0.3]\n") ==
+          "bad.toml:2:7: key 'fiducials.x_m': expected x_m and y_m of the same length");
+  }
+  GIVEN("no fiducial layout") {
+    CHECK(error_for("[pioneer]\nbaud = 9600\n") ==
+          "bad.toml:1:1: key 'fiducials.x_m': expected the fiducial layout ([fiducials] x_m and "
+          "y_m), found none");
+  }
+  GIVEN("a sensor kind that does not exist") {
+    CHECK(error_for("[sensor]\nkind = \"usb\"\n" + kLayout) ==
+          "bad.toml:2:8: key 'sensor.kind': expected \"gpio\" or \"socket\", found \"usb\"");
+  }
+  GIVEN("a section that is a value") {
+    CHECK(error_for("log = 3\n" + kLayout) == "bad.toml:1:7: key 'log': expected a table, found 3");
+  }
+  GIVEN("text that is not TOML") {
+    const std::string message = error_for("[pioneer\n");
+    CHECK(message.rfind("bad.toml:1:", 0) == 0);
+    CHECK(message.find("not valid TOML") != std::string::npos);
+  }
+  GIVEN("a file that does not exist") {
+    CHECK_THROWS_WITH(load_config_file("/nonexistent/fidseek.toml"),
+                      "/nonexistent/fidseek.toml: cannot open the configuration file");
+  }
+}
+
+SCENARIO("the command line's device paths and run choices override the file") {
+  FirmwareConfig c = load_config_text(kLayout, "ok.toml");
+  ConfigOverrides o;
+  o.pioneer_port = "/dev/pts/7";
+  o.cyton_port = "/dev/pts/8";
+  o.sensor_socket = "/tmp/s.sock";
+  o.method = "spiral";
+  o.speed_m_s = 0.015;
+  apply_overrides(o, c);
+  CHECK(c.pioneer.port == "/dev/pts/7");
+  CHECK(c.cyton.device == "/dev/pts/8");
+  CHECK(c.sensor.kind == fidseek::drivers::SensorInputKind::kSocket);
+  CHECK(c.sensor.socket.socket_path == "/tmp/s.sock");
+  CHECK(c.mission.method == fidseek::mission::SearchMethod::kSpiral);
+  CHECK(c.mission.base_speed == 0.015);
+
+  ConfigOverrides bad;
+  bad.method = "random";
+  CHECK_THROWS_WITH(apply_overrides(bad, c),
+                    "--method: expected \"stochastic\" or \"spiral\", found \"random\"");
+}

@@ -11,10 +11,13 @@
 //   std::optional<GaussianSampler2> g = GaussianSampler2::make(mean, cov);
 //   if (g) { Vec2 s = g->sample(rng); }     // N(mean, cov)
 //
-// Portability: the 64-bit integer stream is bit-identical on every platform. The deviates use
-// only +, *, sqrt (correctly rounded by IEEE 754) and std::log, so they are bit-identical wherever
-// std::log is (glibc on x86_64 and aarch64 share its implementation) and floating-point
-// contraction is off (the C++17 ISO mode this project builds in).
+// Portability: the 64-bit integer stream is bit-identical on every platform, and so are the
+// deviates: they use only +, *, / and sqrt, which IEEE 754 rounds exactly, and a logarithm
+// written here (std::log differs in the last bit between glibc's x86_64 and armhf builds:
+// measured). No product may be fused into a following addition either: GCC emits FMAs on
+// aarch64 by default (-ffp-contract=fast, even in ISO C++ mode), so every such product goes
+// through fp_barrier() below. Checked: one million deviates and 2-D samples hash equal on x86_64
+// (with and without FMA), aarch64 and armhf.
 // Nothing here allocates.
 
 #include "algorithms/common/geometry.hpp"
@@ -27,6 +30,52 @@
 #include <optional>
 
 namespace fidseek {
+
+// Returns x after forcing it to be rounded to a double, so that the compiler cannot fuse the
+// product that produced it into a later addition (an empty asm the optimiser cannot see
+// through; no instruction is emitted).
+inline double fp_barrier(double x) {
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+  __asm__("" : "+x"(x));
+#elif defined(__GNUC__) && (defined(__aarch64__) || (defined(__arm__) && defined(__ARM_FP)))
+  __asm__("" : "+w"(x));
+#elif defined(__GNUC__)
+  __asm__("" : "+m"(x));
+#endif
+  return x;
+}
+
+// Natural logarithm of a positive finite x, the same bits on every IEEE 754 platform (std::log
+// is accurate but its last bit is implementation-specific). Within ~2 ulp of the exact value.
+//   x = m 2^e with m in [sqrt(1/2), sqrt(2)) (frexp and a doubling, both exact),
+//   ln x = e ln 2 + 2 atanh(f),  f = (m - 1) / (m + 1),  |f| <= 0.1716,
+//   2 atanh(f) = 2 f (1 + f^2/3 + ... + f^18/19), the next term f^20/21 < 2.3e-17 (0.2 ulp)
+// with ln 2 split in a part whose products with e are exact and a correction (Cody and Waite).
+// Returns NaN for x <= 0 or not finite; the polar method only calls it on (0, 1).
+inline double deterministic_log(double x) {
+  if (!(x > 0.0) || !std::isfinite(x)) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  int e = 0;
+  double m = std::frexp(x, &e);
+  constexpr double kSqrtHalf = 0.70710678118654752440;
+  if (m < kSqrtHalf) {
+    m *= 2.0;
+    e -= 1;
+  }
+  const double f = (m - 1.0) / (m + 1.0);
+  const double f2 = fp_barrier(f * f);
+  double p = 1.0 / 19.0;
+  for (int k = 17; k >= 1; k -= 2) {
+    p = 1.0 / static_cast<double>(k) + fp_barrier(f2 * p);
+  }
+  // 2 f p, p = 1 + f^2/3 + f^4/5 + ...
+  const double series = fp_barrier(fp_barrier(2.0 * f) * p);
+  constexpr double kLn2High = 6.93147180369123816490e-01;  // ln 2 to 32 bits: e * it is exact
+  constexpr double kLn2Low = 1.90821492927058770002e-10;   // ln 2 - kLn2High
+  const double ed = static_cast<double>(e);
+  return fp_barrier(ed * kLn2High) + (fp_barrier(ed * kLn2Low) + series);
+}
 
 // SplitMix64 (Steele, Lea and Flood 2014, in the form Vigna recommends for seeding xoshiro): a
 // 64-bit counter stepped by the golden-ratio increment and passed through a mixing function.
@@ -118,9 +167,9 @@ inline NormalPair standard_normal_pair(Xoshiro256StarStar& rng) {
   for (;;) {
     const double u = 2.0 * rng.uniform01() - 1.0;
     const double v = 2.0 * rng.uniform01() - 1.0;
-    const double s = u * u + v * v;
+    const double s = fp_barrier(u * u) + fp_barrier(v * v);
     if (s > 0.0 && s < 1.0) {
-      const double factor = std::sqrt(-2.0 * std::log(s) / s);
+      const double factor = std::sqrt(-2.0 * deterministic_log(s) / s);
       return NormalPair{u * factor, v * factor};
     }
   }
@@ -155,9 +204,13 @@ class GaussianSampler2 {
     return GaussianSampler2(mean, lower);
   }
 
+  // mean + L n, written out so that each product is rounded before it is added (fp_barrier).
   Vec2 sample(Xoshiro256StarStar& rng) const {
     const NormalPair n = standard_normal_pair(rng);
-    return mean_ + lower_ * Vec2(n.first, n.second);
+    const double x = mean_.x() + fp_barrier(lower_(0, 0) * n.first);
+    const double y =
+        mean_.y() + (fp_barrier(lower_(1, 0) * n.first) + fp_barrier(lower_(1, 1) * n.second));
+    return Vec2(x, y);
   }
 
   [[nodiscard]] const Vec2& mean() const { return mean_; }

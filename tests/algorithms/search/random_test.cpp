@@ -93,6 +93,74 @@ SCENARIO("identical seeds give identical streams, different seeds different ones
   CHECK(equal_ac == 0);
 }
 
+SCENARIO("deterministic_log agrees with std::log to 2 ulp") {
+  GIVEN("exact cases") {
+    CHECK(fidseek::deterministic_log(1.0) == 0.0);
+    CHECK(fidseek::deterministic_log(std::exp(1.0)) == Approx(1.0).epsilon(1e-15));
+    CHECK(fidseek::deterministic_log(0.25) == Approx(-2.0 * 0.69314718055994530942).epsilon(1e-15));
+    CHECK(std::isnan(fidseek::deterministic_log(0.0)));
+    CHECK(std::isnan(fidseek::deterministic_log(-1.0)));
+    CHECK(std::isnan(fidseek::deterministic_log(std::nan(""))));
+    CHECK(std::isnan(fidseek::deterministic_log(HUGE_VAL)));
+  }
+  GIVEN("1e5 uniform draws on (0, 1), as the polar method uses, and 1e4 over 1e-300 .. 1e300") {
+    Xoshiro256StarStar rng(3);
+    int worse = 0;
+    double worst_ulps = 0.0;
+    auto check = [&](double x) {
+      const double expected = std::log(x);
+      const double ulp = std::nextafter(std::abs(expected), HUGE_VAL) - std::abs(expected);
+      const double ulps =
+          expected == 0.0 ? 0.0 : std::abs(fidseek::deterministic_log(x) - expected) / ulp;
+      worst_ulps = std::max(worst_ulps, ulps);
+      worse += ulps <= 2.0 ? 0 : 1;
+    };
+    for (int i = 0; i < 100000; ++i) {
+      const double x = rng.uniform01();
+      if (x > 0.0) {
+        check(x);
+      }
+    }
+    for (int i = 0; i < 10000; ++i) {
+      check(std::pow(10.0, 600.0 * rng.uniform01() - 300.0));
+    }
+    CAPTURE(worst_ulps);
+    CHECK(worse == 0);
+  }
+}
+
+SCENARIO("standard_normal is the polar method with every operation rounded on its own") {
+  // The same uniforms through the polar method with each intermediate stored to a volatile, so
+  // no multiply-add can be fused: equal bits here on every platform means standard_normal is
+  // not fused either (GCC fuses by default on aarch64).
+  Xoshiro256StarStar a(2718);
+  Xoshiro256StarStar b(2718);
+  int differing = 0;
+  for (int i = 0; i < 10000; ++i) {
+    const fidseek::NormalPair pair = fidseek::standard_normal_pair(a);
+    for (;;) {
+      volatile double u = 2.0 * b.uniform01();
+      u = u - 1.0;
+      volatile double v = 2.0 * b.uniform01();
+      v = v - 1.0;
+      volatile double uu = u * u;
+      volatile double vv = v * v;
+      volatile double s = uu + vv;
+      if (s > 0.0 && s < 1.0) {
+        volatile double l = fidseek::deterministic_log(s);
+        volatile double q = -2.0 * l;
+        q = q / s;
+        volatile double factor = std::sqrt(q);
+        volatile double first = u * factor;
+        volatile double second = v * factor;
+        differing += (first == pair.first && second == pair.second) ? 0 : 1;
+        break;
+      }
+    }
+  }
+  CHECK(differing == 0);
+}
+
 SCENARIO("standard_normal has the moments and tail mass of N(0, 1)") {
   // n = 1e5 draws. Bounds are 5 standard errors: mean SE = 1/sqrt(n); variance SE = sqrt(2/n);
   // P(|X| < 1) = erf(1/sqrt 2) = 0.682689..., SE = sqrt(p (1 - p) / n).

@@ -1,6 +1,17 @@
-# The ncurses operator console, linked into the firmware.
+# The ncurses operator console, linked into the firmware. Everything but console_screen.cpp is
+# terminal-free (the view model, the text layout), so tests drive it without a terminal.
 add_library(fidseek_console STATIC)
 add_library(fidseek::console ALIAS fidseek_console)
 target_include_directories(fidseek_console PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fidseek_console PUBLIC fidseek::algorithms fidseek::curses PRIVATE fidseek::warnings)
-target_sources(fidseek_console PRIVATE terminal_info.cpp)
+target_sources(fidseek_console PRIVATE
+  terminal_info.cpp
+  number_text.cpp
+  fiducial_table.cpp
+  event_text.cpp
+  console_model.cpp
+  text_grid.cpp
+  top_down_view.cpp
+  console_layout.cpp
+  snapshot_from_mission.cpp
+  console_screen.cpp)

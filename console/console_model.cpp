@@ -1,0 +1,330 @@
+#include "console/console_model.hpp"
+
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+#include "console/console_keys.hpp"
+#include "console/display_units.hpp"
+#include "console/event_text.hpp"
+
+namespace fidseek::console {
+namespace {
+
+using mission::SearchMethod;
+
+// A speed given in m/s as a whole number of steps; false when it is not one (to 1e-6 of a
+// step, far below any speed the base can tell apart).
+bool whole_steps(double speed, double step, int& steps) {
+  const double ratio = speed / step;
+  const double rounded = std::round(ratio);
+  if (std::fabs(ratio - rounded) > 1e-6 || std::fabs(rounded) > 1e6) {
+    return false;
+  }
+  steps = static_cast<int>(rounded);
+  return true;
+}
+
+bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
+
+const char* method_name(SearchMethod method) { return mission::to_string(method); }
+
+}  // namespace
+
+const char* to_string(LinkState state) {
+  switch (state) {
+    case LinkState::kConnecting:
+      return "connecting";
+    case LinkState::kConnected:
+      return "connected";
+    case LinkState::kLost:
+      return "lost";
+    case LinkState::kFault:
+      return "fault";
+  }
+  return "?";
+}
+
+const char* to_string(IntentKind kind) {
+  switch (kind) {
+    case IntentKind::kNone:
+      return "none";
+    case IntentKind::kEmergencyStop:
+      return "emergency_stop";
+    case IntentKind::kAbort:
+      return "abort";
+    case IntentKind::kQuit:
+      return "quit";
+    case IntentKind::kStartRun:
+      return "start_run";
+  }
+  return "?";
+}
+
+bool LinkStatus::set_message(const char* text) {
+  if (text == nullptr) {
+    message[0] = '\0';
+    return true;
+  }
+  const std::size_t length = std::strlen(text);
+  const std::size_t kept = length < kLinkMessageCapacity - 1 ? length : kLinkMessageCapacity - 1;
+  std::memcpy(message, text, kept);
+  message[kept] = '\0';
+  return kept == length;
+}
+
+ConsoleModel::ConsoleModel(const ConsoleConfig& config) : config_(config) {
+  if (!positive_finite(config.speed_step)) {
+    throw std::invalid_argument("console: speed_step must be positive and finite");
+  }
+  if (!positive_finite(config.min_speed) || !positive_finite(config.max_speed) ||
+      config.min_speed > config.max_speed) {
+    throw std::invalid_argument("console: need 0 < min_speed <= max_speed, both finite (m/s)");
+  }
+  if (!whole_steps(config.min_speed, config.speed_step, min_speed_steps_) ||
+      !whole_steps(config.max_speed, config.speed_step, max_speed_steps_)) {
+    throw std::invalid_argument("console: min_speed and max_speed must be multiples of speed_step");
+  }
+  if (!std::isfinite(config.initial_speed)) {
+    throw std::invalid_argument("console: initial_speed must be finite");
+  }
+  if (!positive_finite(config.base_length) || !positive_finite(config.base_width) ||
+      !positive_finite(config.cell_aspect) || !positive_finite(config.search_view_half_size)) {
+    throw std::invalid_argument(
+        "console: base_length, base_width, cell_aspect and search_view_half_size must be "
+        "positive");
+  }
+  const double initial = std::round(config.initial_speed / config.speed_step);
+  const double clamped = std::fmin(std::fmax(initial, static_cast<double>(min_speed_steps_)),
+                                   static_cast<double>(max_speed_steps_));
+  speed_steps_ = static_cast<int>(clamped);
+  selected_method_ = config.initial_method;
+}
+
+double ConsoleModel::selected_speed() const { return speed_steps_ * config_.speed_step; }
+
+bool ConsoleModel::run_active() const {
+  return snapshot_.phase == mission::MissionPhase::kRunning || start_pending_;
+}
+
+void ConsoleModel::update(const ConsoleSnapshot& snapshot) {
+  const bool first = !has_snapshot_;
+  // Compare the links before the copy overwrites the previous states.
+  if (!first) {
+    log_link_change(snapshot.time, "base", snapshot_.base_link, snapshot.base_link);
+    log_link_change(snapshot.time, "arm", snapshot_.arm_link, snapshot.arm_link);
+    log_link_change(snapshot.time, "sensor", snapshot_.sensor_link, snapshot.sensor_link);
+  }
+  const bool was_stopped = snapshot_.emergency_stopped;
+  snapshot_ = snapshot;
+  has_snapshot_ = true;
+  if (first) {
+    log_line(snapshot.time, "base %s, arm %s, sensor %s", to_string(snapshot.base_link.state),
+             to_string(snapshot.arm_link.state), to_string(snapshot.sensor_link.state));
+  }
+  if (snapshot.emergency_stopped && !was_stopped) {
+    log_line(snapshot.time, "E-STOP active: base stopped, arm holding");
+  } else if (!snapshot.emergency_stopped && was_stopped) {
+    log_line(snapshot.time, "e-stop released");
+  }
+  for (const mission::MissionEvent& event : snapshot.events) {
+    log_event(event);
+  }
+  if (snapshot.events_overflowed) {
+    log_line(snapshot.time, "more than %zu events this cycle: some not shown",
+             mission::kMaxEventsPerStep);
+  }
+}
+
+void ConsoleModel::log_link_change(double time, const char* name, const LinkStatus& before,
+                                   const LinkStatus& now) {
+  if (before.state == now.state) {
+    return;
+  }
+  if (now.message[0] != '\0') {
+    log_line(time, "%s %s: %s", name, to_string(now.state), now.message);
+  } else {
+    log_line(time, "%s %s", name, to_string(now.state));
+  }
+}
+
+void ConsoleModel::log_event(const mission::MissionEvent& event) {
+  if (event.kind == mission::EventKind::kPointReached && !config_.log_points_reached) {
+    return;
+  }
+  char text[kLogLineLength];
+  format_event(event, snapshot_, text, sizeof text);  // a truncated line is still shown
+  log_line(event.time, "%s", text);
+}
+
+KeyOutcome ConsoleModel::handle_key(int key) {
+  // The e-stop first: it must act in every state of the screen.
+  if (key == keys::kEmergencyStop || key == keys::kEmergencyStopAlt || key == 'E') {
+    return request_emergency_stop();
+  }
+  if (quit_confirmation_) {
+    quit_confirmation_ = false;
+    if (key == keys::kConfirm || key == 'Y') {
+      quit_pending_ = true;
+      log_line(snapshot_.time, "operator: quit during a run");
+      set_notice("quitting: the run is stopped first");
+      return KeyOutcome::kAccepted;
+    }
+    set_notice("quit cancelled");
+    return KeyOutcome::kAccepted;
+  }
+  switch (key) {
+    case keys::kStartRun:
+    case 'R':
+      return request_start();
+    case keys::kToggleMethod:
+    case 'M':
+      selected_method_ = selected_method_ == SearchMethod::kStochastic ? SearchMethod::kSpiral
+                                                                       : SearchMethod::kStochastic;
+      set_notice("next run: %s", method_name(selected_method_));
+      return KeyOutcome::kAccepted;
+    case keys::kFaster:
+    case '=':
+      return change_speed(+1);
+    case keys::kSlower:
+    case '_':
+      return change_speed(-1);
+    case keys::kAbort:
+    case 'A':
+      abort_pending_ = true;
+      start_pending_ = false;  // an abort wins over a start typed just before it
+      log_line(snapshot_.time, "operator: abort");
+      set_notice(run_active() ? "abort sent" : "abort sent (no run seems active)");
+      return KeyOutcome::kAccepted;
+    case keys::kQuit:
+    case 'Q':
+      return request_quit();
+    case keys::kHelp:
+    case '?':
+      help_visible_ = !help_visible_;
+      return KeyOutcome::kAccepted;
+    case keys::kEscape:
+      help_visible_ = false;
+      return KeyOutcome::kAccepted;
+    case keys::kZoom:
+    case 'Z':
+      view_mode_ = view_mode_ == ViewMode::kLayout ? ViewMode::kSearch : ViewMode::kLayout;
+      set_notice(view_mode_ == ViewMode::kLayout ? "view: whole layout"
+                                                 : "view: around the current fiducial");
+      return KeyOutcome::kAccepted;
+    default:
+      break;
+  }
+  if (key > 32 && key < 127) {
+    set_notice("key '%c' does nothing: h shows the keys", key);
+  } else {
+    set_notice("that key does nothing: h shows the keys");
+  }
+  return KeyOutcome::kUnknown;
+}
+
+KeyOutcome ConsoleModel::request_emergency_stop() {
+  emergency_stop_pending_ = true;
+  quit_confirmation_ = false;
+  if (start_pending_) {
+    start_pending_ = false;
+    log_line(snapshot_.time, "operator: E-STOP (the start just requested is cancelled)");
+  } else {
+    log_line(snapshot_.time, "operator: E-STOP");
+  }
+  set_notice("E-STOP sent");
+  return KeyOutcome::kAccepted;
+}
+
+KeyOutcome ConsoleModel::request_start() {
+  if (run_active()) {
+    set_notice("a run is active: a aborts it");
+    return KeyOutcome::kRefused;
+  }
+  start_intent_.kind = IntentKind::kStartRun;
+  start_intent_.method = selected_method_;
+  start_intent_.speed = selected_speed();
+  start_pending_ = true;
+  log_line(snapshot_.time, "operator: start %s at %.2f cm/s", method_name(selected_method_),
+           metres_per_second_to_cm_per_second(selected_speed()));
+  set_notice("start requested: %s at %.2f cm/s", method_name(selected_method_),
+             metres_per_second_to_cm_per_second(selected_speed()));
+  return KeyOutcome::kAccepted;
+}
+
+KeyOutcome ConsoleModel::change_speed(int steps) {
+  const int wanted = speed_steps_ + steps;
+  if (wanted > max_speed_steps_) {
+    set_notice("speed already at the maximum, %.2f cm/s",
+               metres_per_second_to_cm_per_second(selected_speed()));
+    return KeyOutcome::kRefused;
+  }
+  if (wanted < min_speed_steps_) {
+    set_notice("speed already at the minimum, %.2f cm/s",
+               metres_per_second_to_cm_per_second(selected_speed()));
+    return KeyOutcome::kRefused;
+  }
+  speed_steps_ = wanted;
+  set_notice("next run: %.2f cm/s", metres_per_second_to_cm_per_second(selected_speed()));
+  return KeyOutcome::kAccepted;
+}
+
+KeyOutcome ConsoleModel::request_quit() {
+  if (run_active()) {
+    quit_confirmation_ = true;
+    set_notice("A RUN IS ACTIVE: y quits (the run is stopped), any other key stays");
+    return KeyOutcome::kAccepted;
+  }
+  quit_pending_ = true;
+  log_line(snapshot_.time, "operator: quit");
+  set_notice("quitting");
+  return KeyOutcome::kAccepted;
+}
+
+OperatorIntent ConsoleModel::poll_intent() {
+  OperatorIntent intent;
+  if (emergency_stop_pending_) {
+    emergency_stop_pending_ = false;
+    intent.kind = IntentKind::kEmergencyStop;
+  } else if (abort_pending_) {
+    abort_pending_ = false;
+    intent.kind = IntentKind::kAbort;
+  } else if (quit_pending_) {
+    quit_pending_ = false;
+    intent.kind = IntentKind::kQuit;
+  } else if (start_pending_) {
+    start_pending_ = false;
+    intent = start_intent_;
+  }
+  return intent;
+}
+
+bool ConsoleModel::note(const char* text) {
+  char line[kLogLineLength];
+  const int written = std::snprintf(line, sizeof line, "%7.2f %s", snapshot_.time, text);
+  log_.push(line);
+  return written >= 0 && static_cast<std::size_t>(written) < sizeof line;
+}
+
+void ConsoleModel::set_notice(const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(notice_, sizeof notice_, format, args);
+  va_end(args);
+}
+
+void ConsoleModel::log_line(double time, const char* format, ...) {
+  char line[kLogLineLength];
+  const int stamp = std::snprintf(line, sizeof line, "%7.2f ", time);
+  if (stamp > 0 && static_cast<std::size_t>(stamp) < sizeof line) {
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(line + stamp, sizeof line - static_cast<std::size_t>(stamp), format, args);
+    va_end(args);
+  }
+  log_.push(line);
+}
+
+}  // namespace fidseek::console

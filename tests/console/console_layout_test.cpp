@@ -1,0 +1,187 @@
+// The whole screen as text: where things are for a given size, derived from the layout rules
+// in console_layout.hpp by hand, and the "too small" screen.
+
+#include <catch2/catch.hpp>
+#include <memory>
+#include <string>
+
+#include "console/console_layout.hpp"
+
+using fidseek::Vec2;
+using fidseek::console::ConsoleConfig;
+using fidseek::console::ConsoleModel;
+using fidseek::console::ConsoleSnapshot;
+using fidseek::console::render_console;
+using fidseek::console::TextGrid;
+using fidseek::mission::MissionPhase;
+
+namespace {
+
+std::string row_text(const TextGrid& grid, std::size_t row) {
+  char line[TextGrid::kMaxColumns + 1];
+  grid.copy_row(row, line, sizeof line);
+  return line;
+}
+
+bool screen_contains(const TextGrid& grid, const std::string& text) {
+  for (std::size_t r = 0; r < grid.rows(); ++r) {
+    if (row_text(grid, r).find(text) != std::string::npos) {
+      return true;
+    }
+  }
+  return false;
+}
+
+ConsoleSnapshot two_fiducials() {
+  ConsoleSnapshot s;
+  static_cast<void>(s.fiducials.push_back(Vec2(0.0, 0.0)));
+  static_cast<void>(s.fiducials.push_back(Vec2(1.14, 0.06)));
+  return s;
+}
+
+}  // namespace
+
+SCENARIO("The smallest screen, 64 x 20, puts each part where the layout rules say") {
+  ConsoleModel model{ConsoleConfig{}};
+  model.update(two_fiducials());
+  auto grid = std::make_unique<TextGrid>(64, 20);
+  render_console(model, *grid);
+
+  // R = 20 - 5 = 15 body rows; L = min(max(2 + 1, 15 / 2), 15 - 6) = 7; the map box takes
+  // rows 3..10, its inside rows 4..9 and columns 1..62 (62 x 6 cells); the lower section rows
+  // 11..17; the notice row 18, the keys row 19.
+  THEN("the frame's corners are at (0, 3) and (63, 10)") {
+    CHECK(grid->ascii_at(0, 3) == '+');
+    CHECK(grid->ascii_at(63, 3) == '+');
+    CHECK(grid->ascii_at(0, 10) == '+');
+    CHECK(grid->ascii_at(63, 10) == '+');
+    CHECK(grid->ascii_at(0, 5) == '|');
+  }
+  THEN("the fiducials are where the fitted mapping puts them") {
+    // Content bounds with the 0.05 m margin: x [-0.05, 1.19], y [-0.05, 0.11].
+    // w = max(1.24 / 62, 0.16 / (6 x 2)) = 0.02 m, h = 0.04 m,
+    // x_left = 0.57 - 31 x 0.02 = -0.05, y_top = 0.03 + 3 x 0.04 = 0.15.
+    // (0, 0): column floor(0.05 / 0.02) = 2, row floor(0.15 / 0.04) = 3 -> grid (3, 7).
+    // (1.14, 0.06): column floor(1.19 / 0.02) = 59, row floor(0.09 / 0.04) = 2 -> grid (60, 6).
+    CHECK(grid->ascii_at(3, 7) == 'O');
+    CHECK(grid->ascii_at(60, 6) == 'O');
+  }
+  THEN("the table starts at row 11 with its header, one row per fiducial below") {
+    CHECK(row_text(*grid, 11).substr(1, 39) == " #   x m   y m state      t s  e mm pts");
+    CHECK(row_text(*grid, 12).substr(1, 39) == " 1  0.00  0.00 pending      -     -   -");
+    CHECK(row_text(*grid, 13).substr(1, 39) == " 2  1.14  0.06 pending      -     -   -");
+  }
+  THEN("the log pane starts at column 43 behind a separator at column 41") {
+    CHECK(grid->ascii_at(41, 11) == '|');
+    CHECK(row_text(*grid, 11).substr(43, 3) == "log");
+    CHECK(row_text(*grid, 12).substr(43, 8) == "   0.00 ");
+  }
+  THEN("the last row starts with the e-stop key") {
+    CHECK(row_text(*grid, 19).substr(0, 14) == "SPACE/e E-STOP");
+  }
+  THEN("the header names the program, the phase and the next run") {
+    CHECK(row_text(*grid, 0).substr(0, 15) == "fidseek  IDLE  ");
+    CHECK(screen_contains(*grid, "next stochastic 2.00 cm/s"));
+  }
+}
+
+SCENARIO("An 80 x 24 terminal (a default tmux pane) shows every key on one line") {
+  ConsoleModel model{ConsoleConfig{}};
+  ConsoleSnapshot s = two_fiducials();
+  s.phase = MissionPhase::kRunning;
+  s.commanded_speed = 0.0175;
+  s.method = fidseek::mission::SearchMethod::kSpiral;
+  s.loop.period = 0.01;
+  s.loop.jitter = 0.00012;
+  s.loop.worst_case = 0.01135;
+  s.base_link.state = fidseek::console::LinkState::kConnected;
+  s.arm_link.state = fidseek::console::LinkState::kFault;
+  static_cast<void>(s.arm_link.set_message("overload j3"));
+  model.update(s);
+  auto grid = std::make_unique<TextGrid>(80, 24);
+  render_console(model, *grid);
+  THEN("the keys row names them all, the e-stop first") {
+    CHECK(row_text(*grid, 23).substr(0, 75) ==
+          "SPACE/e E-STOP  r run  m method  +/- speed  a abort  z zoom  h help  q quit");
+  }
+  THEN("the run, the links and the loop timing are in the header") {
+    CHECK(row_text(*grid, 0).substr(0, 48) == "fidseek  RUNNING  run spiral 1.75 cm/s  next sto");
+    CHECK(row_text(*grid, 1).substr(0, 14) == "base connected");
+    // The arm's slot starts at 80 / 3 = 26.
+    CHECK(row_text(*grid, 1).substr(26, 21) == "arm fault overload j3");
+    CHECK(row_text(*grid, 2).substr(0, 39) == "loop 10.00 ms  jitter 0.12  worst 11.35");
+  }
+  WHEN("q is pressed during the run") {
+    model.handle_key('q');
+    render_console(model, *grid);
+    THEN("the notice row asks for y") {
+      CHECK(row_text(*grid, 22).find("y quits") != std::string::npos);
+    }
+  }
+  WHEN("h is pressed") {
+    model.handle_key('h');
+    render_console(model, *grid);
+    THEN("the help overlay lists the keys with the speed range") {
+      CHECK(screen_contains(*grid, "SPACE or e   E-STOP: base stopped, arm holding"));
+      CHECK(screen_contains(*grid, "speed in 0.25 cm/s steps, 1.00 to 3.00 cm/s"));
+    }
+  }
+}
+
+SCENARIO("A terminal below 64 x 20 gets a message, not a garbled screen") {
+  ConsoleModel model{ConsoleConfig{}};
+  model.update(two_fiducials());
+  auto grid = std::make_unique<TextGrid>(80, 24);
+  render_console(model, *grid);
+  REQUIRE_FALSE(screen_contains(*grid, "too small"));
+  WHEN("it is resized to 40 x 5") {
+    grid->resize(40, 5);
+    render_console(model, *grid);
+    THEN("it says what it needs and still names the e-stop key") {
+      CHECK(row_text(*grid, 0) == "terminal too small: need 64x20          ");
+      CHECK(row_text(*grid, 1).substr(0, 15) == "SPACE/e: E-STOP");
+      CHECK(row_text(*grid, 2) == std::string(40, ' '));
+    }
+  }
+  WHEN("only one dimension is short") {
+    const std::size_t sizes[2][2] = {{63, 20}, {64, 19}};
+    THEN("it is too small either way") {
+      for (const auto& size : sizes) {
+        grid->resize(size[0], size[1]);
+        render_console(model, *grid);
+        CHECK(row_text(*grid, 0).substr(0, 18) == "terminal too small");
+      }
+    }
+  }
+  WHEN("it is resized to a single cell") {
+    grid->resize(1, 1);
+    render_console(model, *grid);
+    THEN("nothing is drawn outside it") { CHECK(row_text(*grid, 0) == "t"); }
+  }
+}
+
+SCENARIO("The search view zooms on the fiducial being worked on") {
+  ConsoleModel model{ConsoleConfig{}};
+  ConsoleSnapshot s = two_fiducials();
+  s.current_fiducial = 1;
+  model.update(s);
+  model.handle_key('z');
+  // 65 x 22: R = 17, L = min(max(3, 8), 11) = 8, map box rows 3..11, inside 63 x 7 cells at
+  // rows 4..10, columns 1..63 (odd sizes, so the centre of the view is a cell's centre).
+  auto grid = std::make_unique<TextGrid>(65, 22);
+  render_console(model, *grid);
+  THEN("the fiducial is in the middle cell (31, 3) of the view, grid (32, 7)") {
+    // A 0.16 m square about (1.14, 0.06): w = max(0.16 / 63, 0.16 / (7 x 2)) = 0.16 / 14,
+    // centred, so (1.14, 0.06) is at (31.5, 3.5) cells from the view's corner.
+    CHECK(grid->ascii_at(32, 7) == '@');
+  }
+  THEN("the other fiducial, 1.14 m away, is outside the view") {
+    std::size_t others = 0;
+    for (std::size_t r = 4; r <= 10; ++r) {
+      for (std::size_t c = 1; c <= 63; ++c) {
+        others += grid->ascii_at(c, r) == 'O' ? 1 : 0;
+      }
+    }
+    CHECK(others == 0);
+  }
+}

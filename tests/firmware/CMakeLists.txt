@@ -21,3 +21,10 @@ fidseek_add_test(NAME firmware_tests
   SOURCES config_file_test.cpp cycle_statistics_test.cpp run_log_test.cpp control_cycle_test.cpp
   LIBS fidseek_firmware_config fidseek_firmware_core)
 target_compile_definitions(firmware_tests PRIVATE FIDSEEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The real device bindings against the simulator's emulators (host only).
+if(FIDSEEK_BUILD_SIMULATOR)
+  fidseek_add_test(NAME firmware_emulator_tests
+    SOURCES devices_against_emulators_test.cpp
+    LIBS fidseek_firmware_core fidseek_pioneer_emulator fidseek_dynamixel_emulator fidseek_sensor_emulator)
+endif()

@@ -1,6 +1,6 @@
 #pragma once
 // The one scenario every benchmark and its naive twin run: the paper's first fiducial, a base at
-// 2 cm/s predicted 15 s ahead from a 3.3 mm start-pose error, a 0.4 m/s tool.
+// 2 cm/s predicted 10 s ahead from a 3.3 mm start-pose error, a 0.4 m/s tool.
 
 #include "algorithms/common/geometry.hpp"
 #include "algorithms/estimation/constant_velocity_filter.hpp"
@@ -19,10 +19,12 @@ struct Scenario {
 inline Scenario make_scenario() {
   const double var = 3.3e-3 * 3.3e-3;
   estimation::ConstantVelocityFilter f(
-      estimation::Vec4(0.34, 0.02, 0.14, 0.0),
+      estimation::Vec4(0.44, 0.02, 0.14, 0.0),
       estimation::Vec4(var, 1e-6, var, 1e-6).asDiagonal().toDenseMatrix());
-  // One 10 s step (fiducial to fiducial at 2 cm/s) with the paper's per-step noise:
-  // variance 1.1e-5 + 1e-6 * 100 + 3e-4 = 4.1e-4 m^2, sigma ~ 20 mm: some 60 cells of 14 mm.
+  // Expected at (0.64, 0.14) after 10 s, so the fiducial is 0.30 m ahead and 0.20 m to the left,
+  // inside the 0.45 m reach like the spiral centre. One 10 s step (fiducial to fiducial at 2 cm/s)
+  // with the paper's per-step noise: variance 1.1e-5 + 1e-6 * 100 + 3e-4 = 4.1e-4 m^2, sigma ~ 20
+  // mm: some 60 cells of 14 mm.
   (void)f.predict(10.0);
   Scenario s;
   s.base_mean = f.position_marginal().mean;

@@ -139,7 +139,9 @@ long SerialPort::read_some(std::uint8_t* buffer, std::size_t n, unsigned timeout
     return -1;
   }
   errno = 0;
-  const sp_return got = sp_blocking_read_next(port_, buffer, n, timeout_ms);
+  // libserialport reads a timeout of 0 as "wait forever": 0 here means "do not wait".
+  const sp_return got = timeout_ms == 0 ? sp_nonblocking_read(port_, buffer, n)
+                                        : sp_blocking_read_next(port_, buffer, n, timeout_ms);
   if (got < 0) {
     set_error("read failed");
     return -1;

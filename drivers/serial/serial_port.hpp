@@ -38,7 +38,8 @@ class SerialPort {
   // Changes the baud rate of the open port (HOSTBAUD-style renegotiation).
   [[nodiscard]] bool set_baud(int baud);
 
-  // Waits up to timeout_ms for at least one byte, then returns what is available (at most n).
+  // Waits up to timeout_ms for at least one byte (0: does not wait), then returns what is
+  // available (at most n).
   // Returns the byte count (0 on timeout) or -1 on error (port gone: see last_error()).
   [[nodiscard]] long read_some(std::uint8_t* buffer, std::size_t n, unsigned timeout_ms);
 

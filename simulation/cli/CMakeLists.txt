@@ -5,7 +5,9 @@ add_executable(fidseek-sim
   scenario_option.cpp
   command_run.cpp
   command_sweep.cpp
-  command_paper.cpp)
+  command_paper.cpp
+  command_serve.cpp)
 target_include_directories(fidseek-sim PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fidseek-sim PRIVATE fidseek_experiment fidseek::cli11 fidseek::warnings)
+target_link_libraries(fidseek-sim PRIVATE fidseek_experiment fidseek_pioneer_emulator
+  fidseek_dynamixel_emulator fidseek_sensor_emulator fidseek::cli11 fidseek::warnings)
 install(TARGETS fidseek-sim RUNTIME DESTINATION bin)

@@ -14,5 +14,6 @@ struct CommonOptions {
 void add_run_command(CLI::App& app, const CommonOptions& common);
 void add_sweep_command(CLI::App& app, const CommonOptions& common);
 void add_paper_command(CLI::App& app, const CommonOptions& common);
+void add_serve_command(CLI::App& app, const CommonOptions& common);
 
 }  // namespace fidseek::sim::cli

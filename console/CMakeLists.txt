@@ -15,3 +15,9 @@ target_sources(fidseek_console PRIVATE
   console_layout.cpp
   snapshot_from_mission.cpp
   console_screen.cpp)
+
+# A development aid, not part of the firmware: the console against an ideal robot.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_executable(fidseek-console-demo demo/console_demo.cpp)
+  target_link_libraries(fidseek-console-demo PRIVATE fidseek_console fidseek::warnings)
+endif()

@@ -198,7 +198,7 @@ void draw_log(const ConsoleModel& model, const ConsoleLayout& layout, TextGrid& 
   for (std::size_t r = top; r < top + layout.lower.height; ++r) {
     grid.put(kSeparatorColumn, r, glyph::kVertical, Style::kDim);
   }
-  const std::size_t width = grid.columns() > kLogColumn + 1 ? grid.columns() - kLogColumn - 1 : 0;
+  const std::size_t width = grid.columns() > kLogColumn ? grid.columns() - kLogColumn : 0;
   const ConsoleLog& log = model.log();
   char heading[64];
   if (log.dropped() > 0) {

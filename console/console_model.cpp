@@ -29,6 +29,15 @@ bool whole_steps(double speed, double step, int& steps) {
 
 bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
 
+// Appends `text` to the NUL-terminated `out`, cutting it at out_size - 1 characters.
+void append_text(char* out, std::size_t out_size, const char* text) {
+  std::size_t n = std::strlen(out);
+  for (; *text != '\0' && n + 1 < out_size; ++text, ++n) {
+    out[n] = *text;
+  }
+  out[n] = '\0';
+}
+
 const char* method_name(SearchMethod method) { return mission::to_string(method); }
 
 }  // namespace
@@ -121,11 +130,13 @@ void ConsoleModel::update(const ConsoleSnapshot& snapshot) {
   snapshot_ = snapshot;
   has_snapshot_ = true;
   if (first) {
-    log_line(snapshot.time, "base %s, arm %s, sensor %s", to_string(snapshot.base_link.state),
-             to_string(snapshot.arm_link.state), to_string(snapshot.sensor_link.state));
+    const LinkStatus none;  // the first snapshot reports every link as a change
+    log_link_change(snapshot.time, "base", none, snapshot.base_link, true);
+    log_link_change(snapshot.time, "arm", none, snapshot.arm_link, true);
+    log_link_change(snapshot.time, "sensor", none, snapshot.sensor_link, true);
   }
   if (snapshot.emergency_stopped && !was_stopped) {
-    log_line(snapshot.time, "E-STOP active: base stopped, arm holding");
+    log_line(snapshot.time, "E-STOP: base stopped, arm held");
   } else if (!snapshot.emergency_stopped && was_stopped) {
     log_line(snapshot.time, "e-stop released");
   }
@@ -133,14 +144,13 @@ void ConsoleModel::update(const ConsoleSnapshot& snapshot) {
     log_event(event);
   }
   if (snapshot.events_overflowed) {
-    log_line(snapshot.time, "more than %zu events this cycle: some not shown",
-             mission::kMaxEventsPerStep);
+    log_line(snapshot.time, "events lost: >%zu in a cycle", mission::kMaxEventsPerStep);
   }
 }
 
 void ConsoleModel::log_link_change(double time, const char* name, const LinkStatus& before,
-                                   const LinkStatus& now) {
-  if (before.state == now.state) {
+                                   const LinkStatus& now, bool always) {
+  if (before.state == now.state && !always) {
     return;
   }
   if (now.message[0] != '\0') {
@@ -168,7 +178,7 @@ KeyOutcome ConsoleModel::handle_key(int key) {
     quit_confirmation_ = false;
     if (key == keys::kConfirm || key == 'Y') {
       quit_pending_ = true;
-      log_line(snapshot_.time, "operator: quit during a run");
+      log_line(snapshot_.time, "quit key, run active");
       set_notice("quitting: the run is stopped first");
       return KeyOutcome::kAccepted;
     }
@@ -195,7 +205,7 @@ KeyOutcome ConsoleModel::handle_key(int key) {
     case 'A':
       abort_pending_ = true;
       start_pending_ = false;  // an abort wins over a start typed just before it
-      log_line(snapshot_.time, "operator: abort");
+      log_line(snapshot_.time, "abort key");
       set_notice(run_active() ? "abort sent" : "abort sent (no run seems active)");
       return KeyOutcome::kAccepted;
     case keys::kQuit:
@@ -230,9 +240,9 @@ KeyOutcome ConsoleModel::request_emergency_stop() {
   quit_confirmation_ = false;
   if (start_pending_) {
     start_pending_ = false;
-    log_line(snapshot_.time, "operator: E-STOP (the start just requested is cancelled)");
+    log_line(snapshot_.time, "E-STOP key, start cancelled");
   } else {
-    log_line(snapshot_.time, "operator: E-STOP");
+    log_line(snapshot_.time, "E-STOP key");
   }
   set_notice("E-STOP sent");
   return KeyOutcome::kAccepted;
@@ -247,7 +257,7 @@ KeyOutcome ConsoleModel::request_start() {
   start_intent_.method = selected_method_;
   start_intent_.speed = selected_speed();
   start_pending_ = true;
-  log_line(snapshot_.time, "operator: start %s at %.2f cm/s", method_name(selected_method_),
+  log_line(snapshot_.time, "start: %s %.2f cm/s", method_name(selected_method_),
            metres_per_second_to_cm_per_second(selected_speed()));
   set_notice("start requested: %s at %.2f cm/s", method_name(selected_method_),
              metres_per_second_to_cm_per_second(selected_speed()));
@@ -278,7 +288,7 @@ KeyOutcome ConsoleModel::request_quit() {
     return KeyOutcome::kAccepted;
   }
   quit_pending_ = true;
-  log_line(snapshot_.time, "operator: quit");
+  log_line(snapshot_.time, "quit key");
   set_notice("quitting");
   return KeyOutcome::kAccepted;
 }
@@ -302,10 +312,8 @@ OperatorIntent ConsoleModel::poll_intent() {
 }
 
 bool ConsoleModel::note(const char* text) {
-  char line[kLogLineLength];
-  const int written = std::snprintf(line, sizeof line, "%7.2f %s", snapshot_.time, text);
-  log_.push(line);
-  return written >= 0 && static_cast<std::size_t>(written) < sizeof line;
+  log_line(snapshot_.time, "%s", text);
+  return std::strlen(text) + 8 < kLogLineLength;  // "%6.1f " and the NUL
 }
 
 void ConsoleModel::set_notice(const char* format, ...) {
@@ -316,15 +324,29 @@ void ConsoleModel::set_notice(const char* format, ...) {
 }
 
 void ConsoleModel::log_line(double time, const char* format, ...) {
-  char line[kLogLineLength];
-  const int stamp = std::snprintf(line, sizeof line, "%7.2f ", time);
-  if (stamp > 0 && static_cast<std::size_t>(stamp) < sizeof line) {
-    va_list args;
-    va_start(args, format);
-    std::vsnprintf(line + stamp, sizeof line - static_cast<std::size_t>(stamp), format, args);
-    va_end(args);
+  char body[kLogLineLength];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(body, sizeof body, format, args);
+  va_end(args);
+  // A line like the one before (a plan retried every cycle) is counted, not repeated, so it
+  // cannot push everything else out of the pane.
+  const bool repeated = !log_.empty() && std::strcmp(body, last_body_) == 0;
+  repeats_ = repeated ? repeats_ + 1 : 1;
+  if (!repeated) {
+    std::memcpy(last_body_, body, sizeof body);
   }
-  log_.push(line);
+  char line[kLogLineLength];
+  std::snprintf(line, sizeof line, "%6.1f ", time);
+  append_text(line, sizeof line, body);
+  if (repeated) {
+    char count[24];
+    std::snprintf(count, sizeof count, " (x%d)", repeats_);
+    append_text(line, sizeof line, count);
+    log_.replace_newest(line);
+  } else {
+    log_.push(line);
+  }
 }
 
 }  // namespace fidseek::console

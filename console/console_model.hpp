@@ -97,7 +97,7 @@ class ConsoleModel {
   void set_notice(const char* format, ...) __attribute__((format(printf, 2, 3)));
   void log_line(double time, const char* format, ...) __attribute__((format(printf, 3, 4)));
   void log_link_change(double time, const char* name, const LinkStatus& before,
-                       const LinkStatus& now);
+                       const LinkStatus& now, bool always = false);
   void log_event(const mission::MissionEvent& event);
 
   ConsoleConfig config_;
@@ -120,6 +120,8 @@ class ConsoleModel {
   ViewMode view_mode_ = ViewMode::kLayout;
 
   ConsoleLog log_;
+  char last_body_[kLogLineLength] = {};  // the newest line without its time stamp
+  int repeats_ = 0;
   char notice_[kNoticeLength] = {};
 };
 

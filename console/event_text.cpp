@@ -45,10 +45,10 @@ bool format_event(const mission::MissionEvent& event, const ConsoleSnapshot& sna
       if (known) {
         const mission::FiducialRecord& record =
             snapshot.records[static_cast<std::size_t>(event.fiducial)];
-        written = std::snprintf(out, out_size, "f%d intercepted t_i %.2f s e_i %.1f mm", f,
+        written = std::snprintf(out, out_size, "f%d hit t_i %.2f s e_i %.1f mm", f,
                                 record.search_time, metres_to_millimetres(record.position_error));
       } else {
-        written = std::snprintf(out, out_size, "f%d intercepted", f);
+        written = std::snprintf(out, out_size, "f%d hit", f);
       }
       break;
     }
@@ -59,7 +59,7 @@ bool format_event(const mission::MissionEvent& event, const ConsoleSnapshot& sna
       written = std::snprintf(out, out_size, "f%d MISSED", f);
       break;
     case EventKind::kPlanFailed:
-      written = std::snprintf(out, out_size, "f%d plan failed: %s", f,
+      written = std::snprintf(out, out_size, "f%d no plan: %s", f,
                               search::to_string(static_cast<search::SearchStatus>(event.code)));
       break;
     case EventKind::kSensorStuck:

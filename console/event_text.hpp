@@ -1,5 +1,6 @@
 #pragma once
-// One log-pane line per mission event, e.g. "f2 intercepted  t_i 1.23 s  e_i 4.5 mm".
+// One log-pane line per mission event, e.g. "f2 hit t_i 1.23 s e_i 4.6 mm": short, so that
+// with its time stamp it fits the log pane of an 80-column screen (37 columns).
 // Fiducials are numbered from 1, as in the paper's table 1 and the fiducial table.
 
 #include <cstddef>

@@ -36,6 +36,19 @@ class LogRing {
     return kept == length;
   }
 
+  // Replaces the newest line (pushes when empty). Returns false when truncated.
+  bool replace_newest(const char* text) {
+    if (count_ == 0) {
+      return push(text);
+    }
+    char* slot = lines_[(first_ + count_ - 1) % Capacity].data();
+    const std::size_t length = std::strlen(text);
+    const std::size_t kept = length < LineLength - 1 ? length : LineLength - 1;
+    std::memcpy(slot, text, kept);
+    slot[kept] = '\0';
+    return kept == length;
+  }
+
   void clear() {
     first_ = 0;
     count_ = 0;

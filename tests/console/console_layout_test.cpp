@@ -74,7 +74,8 @@ SCENARIO("The smallest screen, 64 x 20, puts each part where the layout rules sa
   THEN("the log pane starts at column 43 behind a separator at column 41") {
     CHECK(grid->ascii_at(41, 11) == '|');
     CHECK(row_text(*grid, 11).substr(43, 3) == "log");
-    CHECK(row_text(*grid, 12).substr(43, 8) == "   0.00 ");
+    // 64 - 43 = 21 columns: the first log line, "   0.0 base connecting", loses its last g.
+    CHECK(row_text(*grid, 12).substr(43) == "   0.0 base connectin");
   }
   THEN("the last row starts with the e-stop key") {
     CHECK(row_text(*grid, 19).substr(0, 14) == "SPACE/e E-STOP");

@@ -79,19 +79,19 @@ SCENARIO("Mission events become log lines with their time") {
     static_cast<void>(s.events.push_back(event(EventKind::kIntercepted, 12.5, 1)));
     model.update(s);
     THEN("the line numbers it 2, as the paper's table 1 does") {
-      CHECK(newest(model) == "  12.50 f2 intercepted t_i 1.23 s e_i 4.6 mm");
+      CHECK(newest(model) == "  12.5 f2 hit t_i 1.23 s e_i 4.6 mm");
     }
   }
   GIVEN("a search of 17 points for the first fiducial, and a miss") {
     ConsoleSnapshot s = two_fiducials(3.0);
-    static_cast<void>(s.events.push_back(event(EventKind::kSearchStarted, 2.75, 0, 17)));
+    static_cast<void>(s.events.push_back(event(EventKind::kSearchStarted, 2.7, 0, 17)));
     static_cast<void>(s.events.push_back(event(EventKind::kMissed, 3.0, 0)));
     model.update(s);
     THEN("both lines are there in order") {
       const auto& log = model.log();
       REQUIRE(log.size() >= 2);
-      CHECK(std::string(log.line(log.size() - 2)) == "   2.75 f1 search, 17 points");
-      CHECK(std::string(log.line(log.size() - 1)) == "   3.00 f1 MISSED");
+      CHECK(std::string(log.line(log.size() - 2)) == "   2.7 f1 search, 17 points");
+      CHECK(std::string(log.line(log.size() - 1)) == "   3.0 f1 MISSED");
     }
   }
   GIVEN("a failed plan with status kNoReachablePoint") {
@@ -100,8 +100,24 @@ SCENARIO("Mission events become log lines with their time") {
         event(EventKind::kPlanFailed, 4.0, 1, -1,
               static_cast<int>(fidseek::search::SearchStatus::kNoReachablePoint))));
     model.update(s);
-    THEN("the status is named") {
-      CHECK(newest(model) == "   4.00 f2 plan failed: no reachable point");
+    THEN("the status is named") { CHECK(newest(model) == "   4.0 f2 no plan: no reachable point"); }
+  }
+  GIVEN("the same failure three cycles running, then something else") {
+    for (const double t : {7.0, 7.1, 7.2}) {
+      ConsoleSnapshot s = two_fiducials(t);
+      static_cast<void>(s.events.push_back(
+          event(EventKind::kPlanFailed, t, 0, -1,
+                static_cast<int>(fidseek::search::SearchStatus::kInvalidParameters))));
+      model.update(s);
+    }
+    const std::size_t lines = model.log().size();
+    THEN("one line counts them, stamped with the latest time") {
+      CHECK(newest(model) == "   7.2 f1 no plan: invalid parameters (x3)");
+      ConsoleSnapshot s = two_fiducials(7.3);
+      static_cast<void>(s.events.push_back(event(EventKind::kMissed, 7.3, 0)));
+      model.update(s);
+      CHECK(model.log().size() == lines + 1);
+      CHECK(newest(model) == "   7.3 f1 MISSED");
     }
   }
   GIVEN("a point reached (not logged by default)") {
@@ -119,7 +135,7 @@ SCENARIO("Mission events become log lines with their time") {
     static_cast<void>(s.events.push_back(event(EventKind::kPointReached, 5.0, 0, 2)));
     verbose.update(s);
     THEN("point index 2 is the third point") {
-      CHECK(newest(verbose) == "   5.00 f1 point 3 reached");
+      CHECK(newest(verbose) == "   5.0 f1 point 3 reached");
     }
   }
   GIVEN("a cycle whose events overflowed") {
@@ -127,7 +143,7 @@ SCENARIO("Mission events become log lines with their time") {
     s.events_overflowed = true;
     model.update(s);
     THEN("the log says some were lost") {
-      CHECK(newest(model) == "   6.00 more than 16 events this cycle: some not shown");
+      CHECK(newest(model) == "   6.0 events lost: >16 in a cycle");
     }
   }
 }
@@ -136,8 +152,11 @@ SCENARIO("Link changes and the e-stop are logged once, when they happen") {
   ConsoleModel model{ConsoleConfig{}};
   ConsoleSnapshot s;
   model.update(s);
-  THEN("the first snapshot logs the three links") {
-    CHECK(newest(model) == "   0.00 base connecting, arm connecting, sensor connecting");
+  THEN("the first snapshot logs the three links, one line each") {
+    REQUIRE(model.log().size() == 3);
+    CHECK(std::string(model.log().line(0)) == "   0.0 base connecting");
+    CHECK(std::string(model.log().line(1)) == "   0.0 arm connecting");
+    CHECK(std::string(model.log().line(2)) == "   0.0 sensor connecting");
   }
   WHEN("the base connects") {
     s.time = 0.1;
@@ -145,7 +164,7 @@ SCENARIO("Link changes and the e-stop are logged once, when they happen") {
     CHECK(s.base_link.set_message("/dev/ttyS0"));
     model.update(s);
     THEN("one line names it with its message") {
-      CHECK(newest(model) == "   0.10 base connected: /dev/ttyS0");
+      CHECK(newest(model) == "   0.1 base connected: /dev/ttyS0");
     }
     AND_WHEN("the same state comes again with another message") {
       const std::size_t before = model.log().total();
@@ -159,14 +178,14 @@ SCENARIO("Link changes and the e-stop are logged once, when they happen") {
     s.time = 7.0;
     s.arm_link.state = LinkState::kLost;
     model.update(s);
-    THEN("the line says so") { CHECK(newest(model) == "   7.00 arm lost"); }
+    THEN("the line says so") { CHECK(newest(model) == "   7.0 arm lost"); }
   }
   WHEN("the firmware reports an e-stop") {
     s.time = 8.0;
     s.emergency_stopped = true;
     model.update(s);
     THEN("it is logged once") {
-      CHECK(newest(model) == "   8.00 E-STOP active: base stopped, arm holding");
+      CHECK(newest(model) == "   8.0 E-STOP: base stopped, arm held");
       const std::size_t before = model.log().total();
       model.update(s);
       CHECK(model.log().total() == before);
@@ -176,7 +195,7 @@ SCENARIO("Link changes and the e-stop are logged once, when they happen") {
     s.time = 9.5;
     model.update(s);
     CHECK(model.note("config loaded"));
-    THEN("it carries the snapshot's time") { CHECK(newest(model) == "   9.50 config loaded"); }
+    THEN("it carries the snapshot's time") { CHECK(newest(model) == "   9.5 config loaded"); }
   }
 }
 

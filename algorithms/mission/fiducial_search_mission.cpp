@@ -379,7 +379,8 @@ void FiducialSearchMission::load_waypoints(const search::RetimedPlan<N>& retimed
     }
     Waypoint w;
     w.target_base = retimed.points[k];
-    w.planned_world = base_at_t0 + rotate(heading, planned[retimed.source_index[k]]);
+    w.planned_base = planned[retimed.source_index[k]];
+    w.planned_world = base_at_t0 + rotate(heading, w.planned_base);
     w.joints = planner_.joints();
     w.speed = planner_.last_move().cruise_speed().cwiseMax(kMinJointSpeed);
     w.start = t0 + (k == 0 ? 0.0 : retimed.arrival_times[k - 1]);

@@ -56,7 +56,8 @@ inline constexpr std::size_t kMaxPlanPoints = search::kDefaultSampleCapacity;
 // One arm move of the plan being executed, on the mission clock.
 struct Waypoint {
   Vec2 target_base = Vec2::Zero();    // compensated ground point, B at arrival
-  Vec2 planned_world = Vec2::Zero();  // the uncompensated search point in W (what is searched)
+  Vec2 planned_base = Vec2::Zero();   // the uncompensated search point s_k, B at the plan's t0
+  Vec2 planned_world = Vec2::Zero();  // the same point in W (what is searched)
   JointVector joints = JointVector::Zero();
   JointVector speed = JointVector::Zero();
   double start = 0.0;    // move starts

@@ -6,6 +6,7 @@ add_executable(fidseek-sim
   command_run.cpp
   command_sweep.cpp
   command_paper.cpp
+  command_samples.cpp
   command_serve.cpp)
 target_include_directories(fidseek-sim PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fidseek-sim PRIVATE fidseek_experiment fidseek_pioneer_emulator

@@ -2,8 +2,10 @@
 // The seam between the search's iterative retiming (paper alg. 2) and a motion planner.
 //
 // A motion-time model answers, point by point along a planned sequence, how long the arm takes
-// to move the tool from the previous point to the next one and settle there. Points are on the
-// search plane, in the base frame B at the plan's start time t0 (metres). The retiming loop
+// to move the tool from the previous point to the next one and settle there. Points are ground
+// points in the base frame B (metres): after compensation (eq. 7) they are arm targets relative
+// to the base at the time the arm arrives there, which is what the arm is commanded to. The
+// retiming loop
 // calls, once per pass over the sequence:
 //
 //   model.begin();                        // back to the arm's configuration at t0

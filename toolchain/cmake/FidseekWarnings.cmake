@@ -6,6 +6,10 @@ target_compile_options(fidseek_warnings INTERFACE
   -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wformat-truncation=1 -Wimplicit-fallthrough -Wmisleading-indentation)
 add_library(fidseek::warnings ALIAS fidseek_warnings)
 
+# No fused multiply-add contraction: aarch64 GCC fuses by default and then rounds differently
+# from x86-64, so a run logged on the robot would not replay bit for bit on the host.
+add_compile_options(-ffp-contract=off)
+
 if(FIDSEEK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

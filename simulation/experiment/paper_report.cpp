@@ -183,6 +183,22 @@ double share_found_on_approach(const std::vector<RunResult>& results, mission::S
   return hits == 0 ? 0.0 : static_cast<double>(on_approach) / hits;
 }
 
+int count_runs(const std::vector<RunResult>& results, mission::SearchMethod m) {
+  int n = 0;
+  for (const RunResult& r : results) {
+    n += r.spec.method == m ? 1 : 0;
+  }
+  return n;
+}
+
+int count_poor_runs(const std::vector<RunResult>& results, mission::SearchMethod m) {
+  int n = 0;
+  for (const RunResult& r : results) {
+    n += r.spec.method == m && r.intercepted <= 3 ? 1 : 0;
+  }
+  return n;
+}
+
 void write_report(std::ostream& out, const PaperReportInputs& in) {
   const GroupSummary* st = find_method(in.summary, mission::SearchMethod::kStochastic);
   const GroupSummary* sp = find_method(in.summary, mission::SearchMethod::kSpiral);
@@ -264,10 +280,19 @@ void write_report(std::ostream& out, const PaperReportInputs& in) {
          "whose Gazebo base evidently drifted more (its wheel-ground contact model is not "
          "published, so its error magnitude cannot be matched; we did not inflate ours).\n"
       << "- **The spiral is not handicapped here.** Its centre is dead-reckoned from odometry, "
-         "whose error in our base model stays well inside its 4 cm radius over the 2 m artifact, "
-         "so it rarely runs out of points. The paper reports the spiral truncated at high speeds "
-         "by planning difficulties; our retiming drops only points that leave the kinematic "
-         "reach, which the spiral's small radius seldom does.\n"
+         "whose error in our base model stays well inside its 4 cm radius over the 2 m artifact. "
+         "The paper reports the spiral truncated at high speeds by planning difficulties; our "
+         "retiming drops only points that leave the kinematic reach.\n"
+      << "- **The stochastic search's failure mode is its filter.** In "
+      << count_poor_runs(in.results, mission::SearchMethod::kStochastic) << " of "
+      << count_runs(in.results, mission::SearchMethod::kStochastic)
+      << " stochastic runs (spiral: " << count_poor_runs(in.results, mission::SearchMethod::kSpiral)
+      << ") at most 3 fiducials were found. The paper's filter predicts the base with a "
+         "constant-velocity model and corrects it only at interceptions; each interception "
+         "measures the base position to within the aperture radius plus the arm's joint offsets "
+         "(several mm), and with the paper's velocity noise the filter turns such an error into a "
+         "velocity error that carries later searches off the fiducial. Odometry, which the "
+         "spiral uses, is not in the paper's filter.\n"
       << "- **The stochastic search samples eq. 6 as written** (the posterior covariance of the "
          "last update, mean predicted to the search start). The paper's Sigma_ww applied per "
          "prediction, over the ~10 s between fiducials, would give a predicted position sigma "
@@ -276,7 +301,8 @@ void write_report(std::ostream& out, const PaperReportInputs& in) {
       << "- **Retiming convergence.** The paper's RMSE settles after about four iterations. Ours "
          "falls by one to two orders of magnitude in the first three iterations and then holds "
          "at "
-         "a few millimetres: the kinematic planner's move time is not a smooth function of the "
+         "a few millimetres. We have not isolated the cause yet; the likely one is that the "
+         "kinematic planner's move time is not a smooth function of the "
          "target (warm-started IK along the sequence, per-joint trapezoids whose slowest joint "
          "can change), so the fixed point is approached only to within the time such a switch "
          "costs at the base speed.\n";

@@ -18,10 +18,14 @@ target_link_libraries(fidseek_firmware_core PUBLIC fidseek::algorithms fidseek::
 add_library(fidseek_firmware_config STATIC config_file.cpp)
 target_link_libraries(fidseek_firmware_config PUBLIC fidseek_firmware_core PRIVATE fidseek::toml fidseek::warnings)
 
+# The console hookup: the firmware's OperatorConsole over console/'s model and screen.
+add_library(fidseek_firmware_console STATIC console_operator.cpp)
+target_link_libraries(fidseek_firmware_console PUBLIC fidseek_firmware_core fidseek::console PRIVATE fidseek::warnings)
+
 # The onboard executable. Fully static (FIDSEEK_STATIC) so one file deploys to the robot.
 add_executable(fidseek main.cpp command_line.cpp robot_run.cpp)
 target_include_directories(fidseek PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fidseek PRIVATE fidseek_firmware_config fidseek_firmware_core fidseek::algorithms fidseek::drivers fidseek::console fidseek::warnings)
+target_link_libraries(fidseek PRIVATE fidseek_firmware_config fidseek_firmware_console fidseek_firmware_core fidseek::algorithms fidseek::drivers fidseek::console fidseek::warnings)
 if(FIDSEEK_STATIC)
   target_link_options(fidseek PRIVATE -static)
   # libserialport is linked from its .a: pkg-config names the shared one by default.

@@ -25,6 +25,7 @@ Command error(Command command, const char* argument, const char* what) {
 
 Command parse_command_line(int argc, const char* const* argv) {
   Command command;
+  command.kind = CommandKind::kRun;
   bool run = false;
   const char* check = nullptr;
   for (int i = 1; i < argc; ++i) {
@@ -84,9 +85,10 @@ Command parse_command_line(int argc, const char* const* argv) {
     command.config_path = check;
     return command;
   }
-  if (run || command.headless) {
-    command.kind = CommandKind::kRun;
-  }
+  // Anything else runs: the console, or one mission with --headless. A bare `fidseek` is the
+  // operator's console with the installed configuration.
+  static_cast<void>(run);
+  command.kind = CommandKind::kRun;
   return command;
 }
 
@@ -99,7 +101,7 @@ void print_help(const char* program) {
       "  %s --check-config FILE           validate a configuration file and exit\n"
       "  %s --headless --run [OPTION]...  run one mission without the console, print the\n"
       "                                   summary as JSON; exit 0 when the mission completed\n"
-      "  %s [--run] [OPTION]...           the operator console\n"
+      "  %s [--run] [OPTION]...           the operator console (the default)\n"
       "\n"
       "Options:\n"
       "  -h, --help            show this help and exit\n"

@@ -54,9 +54,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (!command.headless) {
-    // The console (console/) has no API to hook up yet: see firmware/README.md.
-    std::fprintf(stderr, "fidseek: this build has no operator console yet; use --headless --run\n");
-    return kExitUsage;
+    return run_console_session(config);
   }
   return run_on_robot(config, nullptr, stdout);
 }

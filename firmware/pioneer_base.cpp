@@ -5,6 +5,7 @@
 #include "firmware/message_text.hpp"
 
 #include "firmware/loop_clock.hpp"
+#include "firmware/stop_signal.hpp"
 
 namespace fidseek::firmware {
 
@@ -19,18 +20,33 @@ PioneerBase::PioneerBase(const PioneerPortConfig& port, drivers::ByteTransport* 
     : client_(pioneer_client_config(port), transport) {}
 
 bool PioneerBase::connect(double timeout_s) {
+  client_.start();
+  return wait_for_odometry(timeout_s, false);
+}
+
+bool PioneerBase::prepare_run(double timeout_s) { return wait_for_odometry(timeout_s, true); }
+
+bool PioneerBase::wait_for_odometry(double timeout_s, bool enable_first) {
   MonotonicClock clock;
   const double start = clock.now();
   double next = start;
-  client_.start();
+  bool enabled = !enable_first;
   bool reset_sent = false;
   double reset_time = 0.0;
   std::uint64_t sips_at_reset = 0;
   while (clock.now() - start < timeout_s) {
+    if (stop_requested()) {
+      format_message(message_.data(), message_.size(), "%s: start-up interrupted by a signal",
+                     client_.config().device.data());
+      return false;
+    }
     const double now = clock.now();
     const drivers::PioneerStepResult result = client_.step(now);
     static_cast<void>(result);
-    if (client_.connected() && client_.has_odometry() && !reset_sent) {
+    if (client_.connected() && !enabled) {
+      enabled = client_.enable_motors(true) == drivers::CommandStatus::kSent;
+    }
+    if (client_.connected() && client_.has_odometry() && enabled && !reset_sent) {
       if (client_.reset_odometry() == drivers::CommandStatus::kSent) {
         reset_sent = true;
         reset_time = now;

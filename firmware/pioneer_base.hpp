@@ -22,6 +22,9 @@ class PioneerBase final : public BaseDevice {
   // Start-up: connects (SYNC, OPEN, ENABLE), resets the odometry (SETO) and waits for SIPs
   // after it, stepping the client every 10 ms for at most timeout_s. False with message() set.
   [[nodiscard]] bool connect(double timeout_s);
+  // Before a further run: motors on (they are off after an e-stop), SETO, fresh SIPs. Same
+  // waiting and failure reporting as connect().
+  [[nodiscard]] bool prepare_run(double timeout_s);
   // STOP, CLOSE, port closed.
   void shutdown() { client_.shutdown(); }
 
@@ -35,6 +38,8 @@ class PioneerBase final : public BaseDevice {
 
  private:
   [[nodiscard]] DeviceStatus check(drivers::CommandStatus status, const char* what);
+  // Steps the client every 10 ms until connected, then SETO and SIPs after it.
+  [[nodiscard]] bool wait_for_odometry(double timeout_s, bool enable_first);
 
   drivers::PioneerClient client_;
   std::array<char, drivers::PioneerClient::kMaxErrorLength + 64> message_{};

@@ -24,4 +24,10 @@ enum ExitCode : int {
 [[nodiscard]] int run_on_robot(const FirmwareConfig& config, OperatorConsole* console,
                                std::FILE* summary_out);
 
+// The operator console session: devices up once, then runs started from the console ('r', with
+// the method and speed chosen there) until the operator quits or a signal arrives. Between runs
+// the links are kept alive and shown. Each run has its own run log and summary. kExitCompleted
+// when the session ended by the operator's quit, else as run_on_robot().
+[[nodiscard]] int run_console_session(const FirmwareConfig& config);
+
 }  // namespace fidseek::firmware

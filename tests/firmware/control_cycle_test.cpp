@@ -260,3 +260,48 @@ SCENARIO("the loop body allocates nothing over many cycles") {
   CHECK(rig.log.text().find("search_started") != std::string::npos);
   CHECK(allocations == 0);
 }
+
+SCENARIO("a logged run replays through an unchanged mission to the same decisions") {
+  GIVEN("a run whose sensor fires over the fiducial during the search") {
+    Rig rig;
+    REQUIRE(rig.run(0, 250) == RunOutcome::kRunning);
+    rig.sensor.add_edge(fidseek::drivers::EdgeKind::kFired, kEpoch + 2.495);
+    rig.sensor.add_edge(fidseek::drivers::EdgeKind::kCleared, kEpoch + 2.4995);
+    REQUIRE(rig.run(250, 1000) == RunOutcome::kRunning);
+    const std::string log = rig.log.text();
+
+    WHEN("its I records are stepped through a fresh mission of the same configuration") {
+      mission::FiducialSearchMission replay(test_mission_config(), test_reach());
+      mission::MissionOutputs out;
+      std::string events;
+      std::string recorded;
+      std::size_t start = 0;
+      int inputs = 0;
+      char buffer[kMaxRecordLength];
+      while (start < log.size()) {
+        const std::size_t end = log.find('\n', start);
+        const std::string line = log.substr(start, end - start + 1);
+        start = end + 1;
+        if (line[0] == 'E') {
+          recorded += line;
+        }
+        std::uint64_t cycle = 0;
+        mission::MissionInputs in;
+        if (!parse_inputs(line.c_str(), cycle, in)) {
+          continue;
+        }
+        ++inputs;
+        replay.step(in, out);
+        for (const mission::MissionEvent& e : out.events) {
+          events += std::string(buffer, format_event(cycle, e, buffer, sizeof buffer));
+        }
+      }
+      THEN("every event comes out again, in order, with the same numbers") {
+        CHECK(inputs == 1250);
+        CHECK(recorded.find("intercepted") != std::string::npos);
+        CHECK(events == recorded);
+        CHECK(replay.intercepted_count() == rig.mission.intercepted_count());
+      }
+    }
+  }
+}

@@ -34,6 +34,13 @@ Vec3 KinematicMotionPlanner::tool_target(const Vec2& target_base) const {
 
 MoveTime KinematicMotionPlanner::next(const Vec2& target_base) {
   const ArmConfig& arm = ik_.config();
+  if (config_.reach.valid && !within_reach(config_.reach, arm.mount, target_base)) {
+    last_ik_ = IkResult{};
+    last_ik_.status = IkStatus::kOutOfReach;
+    last_ik_.joints = current_;
+    last_move_ = SynchronizedMove();
+    return MoveTime{false, 0.0};
+  }
   const Vec3 target_arm = base_to_arm(arm.mount, tool_target(target_base));
   last_ik_ = ik_.solve(target_arm, current_);
   if (!last_ik_.ok() && last_ik_.status != IkStatus::kOutOfReach) {

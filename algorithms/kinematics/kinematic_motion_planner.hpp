@@ -24,6 +24,7 @@
 #include "algorithms/kinematics/inverse_kinematics.hpp"
 #include "algorithms/kinematics/joint_trapezoid.hpp"
 #include "algorithms/kinematics/joint_vector.hpp"
+#include "algorithms/kinematics/reach.hpp"
 
 namespace fidseek::kinematics {
 
@@ -35,6 +36,10 @@ struct PlannerConfig {
   // moving base and for the sensor's response. Re-measure on the robot.
   double settle_time = 0.10;
   IkOptions ik;
+  // When valid, targets outside this reach (reach.hpp: the annulus and bearing sector the
+  // mission's reach test uses) are refused without an IK solve: algorithm 1 only searches
+  // where the fiducial is in reach, and a failing IK is the planner's most expensive call.
+  ReachLimits reach;
 };
 
 class KinematicMotionPlanner {

@@ -61,6 +61,14 @@ Vec2 tool_ground_point(const kinematics::ToolPose& tool) {
   return Vec2(tool.position.x(), tool.position.y());
 }
 
+// The planner refuses points outside the mission's reach without solving IK for them.
+kinematics::PlannerConfig planner_with_reach(const kinematics::PlannerConfig& planner,
+                                             const kinematics::ReachLimits& reach) {
+  kinematics::PlannerConfig with_reach = planner;
+  with_reach.reach = reach;
+  return with_reach;
+}
+
 }  // namespace
 
 FiducialSearchMission::FiducialSearchMission(const MissionConfig& config)
@@ -70,7 +78,7 @@ FiducialSearchMission::FiducialSearchMission(const MissionConfig& config,
                                              const kinematics::ReachLimits& reach)
     : config_(config),
       reach_(reach),
-      planner_(config.arm, config.planner),
+      planner_(config.arm, planner_with_reach(config.planner, reach)),
       filter_(estimation::Vec4::Zero(), estimation::Mat4::Identity(), config.filter),
       rng_(config.seed) {
   check_config(config);

@@ -32,8 +32,15 @@ kin::JointVector start_joints(const kin::KinematicMotionPlanner& planner) {
   return planner.ik().ready_seed(target);
 }
 
+// The planner as the mission configures it: refusing points outside the reach without IK.
+kin::PlannerConfig mission_planner_config() {
+  kin::PlannerConfig config;
+  config.reach = kin::compute_reach(kin::ToolDownIk(kin::ArmConfig{}));
+  return config;
+}
+
 void BM_StochasticPlan_KinematicPlanner(benchmark::State& state) {
-  kin::KinematicMotionPlanner planner(kin::ArmConfig{}, kin::PlannerConfig{});
+  kin::KinematicMotionPlanner planner(kin::ArmConfig{}, mission_planner_config());
   planner.set_start(start_joints(planner));
   search::StochasticSearchParams params;  // 256 samples, gamma 14 mm, n_i = 5
   search::StochasticPlan<256> plan;
@@ -56,7 +63,7 @@ void BM_StochasticPlan_KinematicPlanner(benchmark::State& state) {
 BENCHMARK(BM_StochasticPlan_KinematicPlanner)->Unit(benchmark::kMicrosecond);
 
 void BM_SpiralPlan_KinematicPlanner(benchmark::State& state) {
-  kin::KinematicMotionPlanner planner(kin::ArmConfig{}, kin::PlannerConfig{});
+  kin::KinematicMotionPlanner planner(kin::ArmConfig{}, mission_planner_config());
   planner.set_start(start_joints(planner));
   search::SpiralPlan<64> plan;
   for (auto _ : state) {

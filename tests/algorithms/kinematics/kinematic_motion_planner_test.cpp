@@ -207,3 +207,27 @@ SCENARIO("nonsense planner values are refused at construction") {
   config.settle_time = -0.1;
   CHECK_THROWS_AS(KinematicMotionPlanner(ArmConfig{}, config), std::invalid_argument);
 }
+
+SCENARIO("a planner given the mission's reach refuses targets outside it without solving IK") {
+  const ArmConfig arm;
+  PlannerConfig config;
+  config.reach = compute_reach(ToolDownIk(arm));
+  REQUIRE(config.reach.valid);
+  KinematicMotionPlanner planner(arm, config);
+  const Vec2 axis = mount_axis_in_base(arm.mount);
+  // Straight out to +y of the mount axis (bearing 90 deg, inside the sector).
+  const Vec2 inside = axis + Vec2(0.0, config.reach.outer_radius - 0.005);
+  const Vec2 outside = axis + Vec2(0.0, config.reach.outer_radius + 0.005);
+  planner.begin();
+  const MoveTime in = planner.next(inside);
+  const JointVector after_inside = planner.joints();
+  const MoveTime out = planner.next(outside);
+  THEN("the target inside is planned and the one outside refused, the joints unchanged") {
+    REQUIRE(in.reachable);
+    REQUIRE(in.seconds > config.settle_time);
+    REQUIRE_FALSE(out.reachable);
+    REQUIRE(planner.last_ik().status == IkStatus::kOutOfReach);
+    REQUIRE(planner.last_ik().iterations == 0);  // refused before any IK iteration
+    REQUIRE(planner.joints() == after_inside);
+  }
+}

@@ -138,10 +138,20 @@ template <std::size_t NSamples, std::size_t NCells>
       }
     }
   } else {
+    // GCC 12 for armhf at -O3 reports array-bounds inside std::sort's insertion step for small
+    // capacities (n <= NSamples always holds: keys has NSamples elements and n counts into it);
+    // the warning is a false positive, silenced for this call only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Warray-bounds"
+#endif
     std::sort(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(n),
               [](const detail::CellKey& a, const detail::CellKey& b) {
                 return detail::index_less(a.ix, a.iy, b.ix, b.iy);
               });
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
     for (std::size_t k = 0; k < n;) {
       std::size_t end = k + 1;
       while (end < n && keys[end].ix == keys[k].ix && keys[end].iy == keys[k].iy) {

@@ -204,8 +204,6 @@ class ScriptedClock final : public LoopClock {
   int sleeps = 0;
   int late_at = -1;
   double late_by = 0.0;
-
- private:
   double now_ = kEpoch;
 };
 
@@ -304,4 +302,19 @@ SCENARIO("a logged run replays through an unchanged mission to the same decision
       }
     }
   }
+}
+
+SCENARIO("the whole loop, timing and statistics included, allocates nothing") {
+  Rig rig;
+  REQUIRE(rig.run(0, 5) == RunOutcome::kRunning);  // the mission's first steps
+  ScriptedClock clock;
+  clock.now_ = kEpoch + 5 * kPeriod;
+  g_cycles_before_signal = 2000;
+  ControlConfig control;
+  ControlLoop loop(rig.cycle, control, clock, nullptr, &rig.log, &fake_signal);
+  RunOutcome outcome = RunOutcome::kRunning;
+  const std::size_t allocations = fidseek::test::count_allocations([&] { outcome = loop.run(); });
+  CHECK(outcome == RunOutcome::kSignalled);
+  CHECK(loop.statistics().cycles() == 2000);
+  CHECK(allocations == 0);
 }

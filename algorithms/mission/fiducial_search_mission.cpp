@@ -166,6 +166,7 @@ void FiducialSearchMission::start(const MissionInputs& in, MissionOutputs& out) 
   const estimation::Mat4 p0 = estimation::Vec4(var_p, var_v, var_p, var_v).asDiagonal();
   filter_ = estimation::ConstantVelocityFilter(x0, p0, config_.filter);
   filter_time_ = in.time;
+  pending_ = PendingObservation{};
   start_time_ = in.time;
   previous_time_ = in.time;
   previous_joints_ = in.arm.joints;
@@ -207,6 +208,9 @@ void FiducialSearchMission::step(const MissionInputs& in, MissionOutputs& out) {
       }
     }
   }
+  if (phase_ != MissionPhase::kIdle) {
+    settle_observation(in);
+  }
   if (phase_ == MissionPhase::kRunning && !handle_edges(in, out)) {
     if (stage_ == Stage::kWaitForReach) {
       wait_for_reach(in, out);
@@ -236,8 +240,7 @@ bool FiducialSearchMission::handle_edges(const MissionInputs& in, MissionOutputs
   return false;
 }
 
-bool FiducialSearchMission::intercept(double edge_time, const MissionInputs& in,
-                                      MissionOutputs& out) {
+Vec2 FiducialSearchMission::ground_point_at(double edge_time, const MissionInputs& in) const {
   // The arm is sampled once per step: interpolate its joints to the edge's own timestamp.
   JointVector q = in.arm.joints;
   const double span = in.time - previous_time_;
@@ -245,7 +248,43 @@ bool FiducialSearchMission::intercept(double edge_time, const MissionInputs& in,
     const double w = std::clamp((edge_time - previous_time_) / span, 0.0, 1.0);
     q = previous_joints_ + w * (in.arm.joints - previous_joints_);
   }
-  const Vec2 ground = tool_ground_point(kinematics::tool_pose_in_base(config_.arm, q));
+  return tool_ground_point(kinematics::tool_pose_in_base(config_.arm, q));
+}
+
+void FiducialSearchMission::update_filter(double t, const Vec2& z) {
+  if (filter_.predict(t - filter_time_) == estimation::FilterStatus::kOk) {
+    filter_time_ = t;
+    static_cast<void>(filter_.update(z));  // a rejected update keeps the prediction
+  }
+}
+
+void FiducialSearchMission::settle_observation(const MissionInputs& in) {
+  if (!pending_.active) {
+    return;
+  }
+  for (const SensorEdge& edge : in.edges) {
+    if (!edge.rising && edge.time >= pending_.rising_time) {
+      // The beam crossed the opening along a chord: its midpoint in time is where the beam was
+      // nearest the tube's axis along the relative motion, so the entry bias cancels.
+      const Vec2 ground_falling = ground_point_at(edge.time, in);
+      const Vec2 mid = 0.5 * (pending_.rising_ground + ground_falling);
+      const double t_mid = 0.5 * (pending_.rising_time + edge.time);
+      update_filter(t_mid, pending_.fiducial - rotate(pending_.heading, mid));
+      pending_.active = false;
+      return;
+    }
+  }
+  if (in.time - pending_.rising_time > config_.observation_timeout) {
+    // No falling edge (the arm came to rest over the opening): the rising edge is all there is.
+    update_filter(pending_.rising_time,
+                  pending_.fiducial - rotate(pending_.heading, pending_.rising_ground));
+    pending_.active = false;
+  }
+}
+
+bool FiducialSearchMission::intercept(double edge_time, const MissionInputs& in,
+                                      MissionOutputs& out) {
+  const Vec2 ground = ground_point_at(edge_time, in);
   const double heading = believed_heading(in);
   const Vec2 tool_world = believed_base_position(edge_time, in) + rotate(heading, ground);
   if ((tool_world - config_.fiducials[current_]).norm() > config_.interception_gate) {
@@ -262,11 +301,17 @@ bool FiducialSearchMission::intercept(double edge_time, const MissionInputs& in,
   record.believed_tool_point = tool_world;
 
   if (config_.method == SearchMethod::kStochastic) {
-    // DESIGN.md "Observation": the hit says where the base was, z = p_i - R(theta) g.
-    const Vec2 z = config_.fiducials[current_] - rotate(heading, ground);
-    if (filter_.predict(edge_time - filter_time_) == estimation::FilterStatus::kOk) {
-      filter_time_ = edge_time;
-      static_cast<void>(filter_.update(z));  // a rejected update keeps the prediction
+    // DESIGN.md "Observation": the hit says where the base was, z = p_i - R(theta) g. The
+    // rising edge comes as the beam enters the opening, up to its radius before the axis along
+    // the motion; the observation waits for the falling edge (settle_observation).
+    pending_.active = true;
+    pending_.fiducial = config_.fiducials[current_];
+    pending_.rising_time = edge_time;
+    pending_.rising_ground = ground;
+    pending_.heading = heading;
+    if (!config_.observe_at_chord_midpoint) {
+      update_filter(edge_time, pending_.fiducial - rotate(heading, ground));
+      pending_.active = false;
     }
   }
   emit(out, EventKind::kIntercepted, edge_time, static_cast<int>(next_waypoint_), 0, tool_world);

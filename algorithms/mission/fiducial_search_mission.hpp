@@ -109,6 +109,9 @@ class FiducialSearchMission {
   [[nodiscard]] bool handle_edges(const MissionInputs& in, MissionOutputs& out);
   // False when the edge is outside the interception gate (another fiducial's reflector).
   [[nodiscard]] bool intercept(double edge_time, const MissionInputs& in, MissionOutputs& out);
+  [[nodiscard]] Vec2 ground_point_at(double edge_time, const MissionInputs& in) const;
+  void update_filter(double t, const Vec2& z);
+  void settle_observation(const MissionInputs& in);
   void wait_for_reach(const MissionInputs& in, MissionOutputs& out);
   void follow_plan(const MissionInputs& in, MissionOutputs& out);
   void miss(double t, MissionOutputs& out);
@@ -146,6 +149,16 @@ class FiducialSearchMission {
   std::size_t reached_waypoints_ = 0;
   FixedVector<double, search::kMaxRetimingIterations> last_plan_convergence_;
   double retry_after_ = 0.0;
+
+  // An interception's filter observation, waiting for the falling edge (stochastic method).
+  struct PendingObservation {
+    bool active = false;
+    Vec2 fiducial = Vec2::Zero();
+    double rising_time = 0.0;
+    Vec2 rising_ground = Vec2::Zero();  // tool ground point in B at the rising edge
+    double heading = 0.0;
+  };
+  PendingObservation pending_;
 
   double sensor_on_since_ = -1.0;
   double previous_time_ = 0.0;

@@ -69,6 +69,13 @@ struct MissionConfig {
   kinematics::PlannerConfig planner;
   kinematics::ReachOptions reach;
 
+  // The filter's observation of an interception (stochastic): the tool's ground point halfway
+  // (in time) between the rising and the falling edge, the chord's midpoint, rather than at
+  // the rising edge, which is biased by up to the aperture radius along the motion. Falls back
+  // to the rising edge when no falling edge comes within observation_timeout.
+  bool observe_at_chord_midpoint = true;
+  double observation_timeout = 2.0;  // s
+
   // A rising edge counts as fiducial i only if the tool's believed ground point is within this
   // distance of p_i; farther, the beam has crossed another fiducial's tube (they stand 0.18 to
   // 0.25 m apart) and the edge is reported as kForeignReflector, not as a hit.

@@ -288,10 +288,13 @@ void write_report(std::ostream& out, const PaperReportInputs& in) {
       << count_runs(in.results, mission::SearchMethod::kStochastic)
       << " stochastic runs (spiral: " << count_poor_runs(in.results, mission::SearchMethod::kSpiral)
       << ") at most 3 fiducials were found. The paper's filter predicts the base with a "
-         "constant-velocity model and corrects it only at interceptions; each interception "
-         "measures the base position to within the aperture radius plus the arm's joint offsets "
-         "(several mm), and with the paper's velocity noise the filter turns such an error into a "
-         "velocity error that carries later searches off the fiducial. Odometry, which the "
+         "constant-velocity model and corrects it only at interceptions. Each interception "
+         "measures the base position (we take the tool's ground point halfway between the rising "
+         "and the falling edge, which removes the entry bias of up to the aperture radius; the "
+         "rising edge alone lost 8 of 90 runs) to within the chord's offset from the tube axis "
+         "plus the arm's joint offsets, and with the paper's velocity noise the filter turns such "
+         "an error into a velocity error that can carry later searches off the fiducial. "
+         "Odometry, which the "
          "spiral uses, is not in the paper's filter.\n"
       << "- **The stochastic search samples eq. 6 as written** (the posterior covariance of the "
          "last update, mean predicted to the search start). The paper's Sigma_ww applied per "

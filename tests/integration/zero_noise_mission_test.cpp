@@ -16,11 +16,7 @@ SCENARIO("a mission with zero noise intercepts every fiducial at its first point
   scenario.world.base_errors = fidseek::sim::BaseErrorModel{0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 2.0};
   scenario.world.joint_offset_sigma = 0.0;
   const fidseek::kinematics::ReachLimits reach = fidseek::sim::scenario_reach(scenario);
-  // The spiral only: the stochastic search does not pass this yet. Its filter is updated with the
-  // tool position at the rising edge, which comes as the beam enters the opening (up to 5 mm
-  // before the tube's axis, along the arm's motion), and the paper's velocity noise turns that
-  // bias into a velocity error that sends later searches off target (a known defect, to fix).
-  for (const SearchMethod method : {SearchMethod::kSpiral}) {
+  for (const SearchMethod method : {SearchMethod::kSpiral, SearchMethod::kStochastic}) {
     for (const double speed : {0.01, 0.02, 0.03}) {
       fidseek::sim::RunSpec spec;
       spec.method = method;

@@ -183,11 +183,14 @@ SCENARIO("an interception updates the filter with the base position it implies")
   world.true_fiducials.push_back(Vec2(0.90, 0.34));
   world.base_start = Vec2(-0.008, 0.0);
   const EventTally tally = run(mission, world, 120.0);
-  THEN("both are intercepted and the filter's position error is within the aperture") {
+  THEN("both are intercepted and the filter's belief is within the aperture of the truth") {
     REQUIRE(tally.intercepts == 2);
-    const double believed_x = mission.filter().x();
-    const double true_x_at_update = -0.008 + 0.02 * mission.records()[1].intercept_time;
-    REQUIRE(std::abs(believed_x - true_x_at_update) <= world.aperture + 1e-3);
+    // The first hit corrected the filter (observed at the chord's midpoint once the beam left
+    // the opening); its constant-velocity prediction now tracks the true base, which started
+    // 8 mm behind the dead reckoning.
+    MissionInputs no_odometry;
+    const Vec2 believed = mission.believed_base_position(world.time, no_odometry);
+    REQUIRE(std::abs(believed.x() - world.base_position().x()) <= world.aperture + 1e-3);
   }
 }
 

@@ -301,14 +301,16 @@ void write_report(std::ostream& out, const PaperReportInputs& in) {
          "prediction, over the ~10 s between fiducials, would give a predicted position sigma "
          "near 0.15 m: far wider than the arm can search before the fiducial leaves reach "
          "(`fidseek-sim sweep --sampling predicted` measures that variant).\n"
-      << "- **Retiming convergence.** The paper's RMSE settles after about four iterations. Ours "
-         "falls by one to two orders of magnitude in the first three iterations and then holds "
-         "at "
-         "a few millimetres. We have not isolated the cause yet; the likely one is that the "
-         "kinematic planner's move time is not a smooth function of the "
-         "target (warm-started IK along the sequence, per-joint trapezoids whose slowest joint "
-         "can change), so the fixed point is approached only to within the time such a switch "
-         "costs at the base speed.\n";
+      << "- **Retiming convergence.** The paper's RMSE settles after about four iterations; ours "
+         "falls by one to two orders of magnitude in the first two and then more slowly. Each "
+         "iteration contracts the error by the base speed times the slope of the move time "
+         "against the target's position. With the arm's joint trapezoids that slope grows for "
+         "short moves (T = 2 sqrt(D/a) below the cruise distance), and adjacent grid cells are "
+         "only 14 mm apart, so the faster speeds converge slowly. Also, a point dropped as "
+         "unreachable in a later iteration shifts the arrival times of every point after it, "
+         "which shows as a step in the mean. One spiral plan at 2 cm/s gives 1.3e-1, 4.6e-3, "
+         "4.7e-3 (a point dropped), 2.9e-4 and 9.3e-5 m over the five iterations, and 5e-7 m by "
+         "the eighth.\n";
 }
 
 }  // namespace

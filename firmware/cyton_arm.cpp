@@ -6,7 +6,7 @@
 
 namespace fidseek::firmware {
 
-CytonArm::CytonArm(const drivers::cyton::CytonConfig& config, drivers::cyton::ByteLink* link)
+CytonArm::CytonArm(const drivers::cyton::CytonConfig& config, drivers::ByteStream* link)
     : client_(link == nullptr ? drivers::cyton::CytonClient(config)
                               : drivers::cyton::CytonClient(config, *link)) {}
 

@@ -14,8 +14,7 @@ class CytonArm final : public ArmDevice {
  public:
   // `link` as for CytonClient (null: its own serial port). Throws std::invalid_argument for a
   // bad configuration (start-up).
-  explicit CytonArm(const drivers::cyton::CytonConfig& config,
-                    drivers::cyton::ByteLink* link = nullptr);
+  explicit CytonArm(const drivers::cyton::CytonConfig& config, drivers::ByteStream* link = nullptr);
 
   // Start-up: open, scan and check the servos, torque on, one read. False with message() set.
   [[nodiscard]] bool connect();

@@ -16,8 +16,8 @@ drivers::PioneerConfig pioneer_client_config(const PioneerPortConfig& port) {
   return config;
 }
 
-PioneerBase::PioneerBase(const PioneerPortConfig& port, drivers::ByteTransport* transport)
-    : client_(pioneer_client_config(port), transport) {}
+PioneerBase::PioneerBase(const PioneerPortConfig& port, drivers::ByteStream* stream)
+    : client_(pioneer_client_config(port), stream) {}
 
 bool PioneerBase::connect(double timeout_s) {
   client_.start();

@@ -16,8 +16,8 @@ namespace fidseek::firmware {
 
 class PioneerBase final : public BaseDevice {
  public:
-  // `transport` as for PioneerClient (null: its own serial port).
-  explicit PioneerBase(const PioneerPortConfig& port, drivers::ByteTransport* transport = nullptr);
+  // `stream` as for PioneerClient (null: its own serial port).
+  explicit PioneerBase(const PioneerPortConfig& port, drivers::ByteStream* stream = nullptr);
 
   // Start-up: connects (SYNC, OPEN, ENABLE), resets the odometry (SETO) and waits for SIPs
   // after it, stepping the client every 10 ms for at most timeout_s. False with message() set.

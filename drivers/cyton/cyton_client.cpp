@@ -115,7 +115,7 @@ std::size_t format_faults(const std::array<std::uint8_t, kJointCount>& error, ch
 
 CytonClient::CytonClient(CytonConfig config) : config_(std::move(config)) { validate(config_); }
 
-CytonClient::CytonClient(CytonConfig config, ByteLink& link)
+CytonClient::CytonClient(CytonConfig config, ByteStream& link)
     : config_(std::move(config)), link_(&link) {
   validate(config_);
 }

@@ -16,10 +16,11 @@
 #include <cstdint>
 
 #include "algorithms/common/fixed_vector.hpp"
-#include "drivers/cyton/byte_link.hpp"
 #include "drivers/cyton/cyton_config.hpp"
 #include "drivers/cyton/protocol1_codec.hpp"
 #include "drivers/cyton/protocol1_decoder.hpp"
+#include "drivers/serial/byte_stream.hpp"
+#include "drivers/serial/serial_port.hpp"
 
 namespace fidseek::drivers::cyton {
 
@@ -82,11 +83,11 @@ class CytonClient {
  public:
   static constexpr std::size_t kMaxErrorLength = 320;
 
-  // Talks through its own SerialLink (drivers/serial's SerialPort). Throws std::invalid_argument
-  // for a bad configuration (start-up only).
+  // Talks through its own SerialPort (drivers/serial: real adapters and the bus emulator's
+  // pseudo-terminal alike). Throws std::invalid_argument for a bad configuration (start-up only).
   explicit CytonClient(CytonConfig config);
   // Talks through `link`, which must outlive the client.
-  CytonClient(CytonConfig config, ByteLink& link);
+  CytonClient(CytonConfig config, ByteStream& link);
   CytonClient(const CytonClient&) = delete;
   CytonClient& operator=(const CytonClient&) = delete;
 
@@ -138,8 +139,8 @@ class CytonClient {
   void set_error(const char* format, ...) __attribute__((format(printf, 2, 3)));
 
   CytonConfig config_;
-  SerialLink serial_;
-  ByteLink* link_ = &serial_;
+  SerialPort serial_;
+  ByteStream* link_ = &serial_;
   dynamixel::protocol1::Decoder decoder_;
   dynamixel::protocol1::PacketBytes request_;
   dynamixel::protocol1::Packet reply_;

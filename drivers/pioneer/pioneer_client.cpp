@@ -71,8 +71,8 @@ const char* to_string(CommandStatus status) {
   return "unknown command status";
 }
 
-PioneerClient::PioneerClient(const PioneerConfig& config, ByteTransport* transport)
-    : config_(config), port_(transport != nullptr ? transport : &own_port_) {
+PioneerClient::PioneerClient(const PioneerConfig& config, ByteStream* stream)
+    : config_(config), port_(stream != nullptr ? stream : &own_port_) {
   config_.device.back() = '\0';
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // Pioneer 3-DX client over ARCOS: connects (SYNC0-2, OPEN, ENABLE), keeps the link alive, turns
 // SIPs into SI odometry, supervises the link and the host's own control loop, reconnects with
-// backoff. Owns its serial port (SerialPort through SerialPortTransport) unless the caller hands
-// it another ByteTransport (see byte_transport.hpp for why a pseudo-terminal needs one).
+// backoff. Owns its serial port (drivers/serial's SerialPort, which opens real adapters and the
+// emulators' pseudo-terminals alike) unless the caller hands it another ByteStream.
 //
 // The control loop calls step(now) every cycle with steady-clock seconds; nothing here reads a
 // clock. step() and the command calls never allocate: errors go to a fixed buffer.
@@ -27,8 +27,9 @@
 #include "drivers/pioneer/arcos_protocol.hpp"
 #include "drivers/pioneer/arcos_units.hpp"
 #include "drivers/pioneer/base_odometry.hpp"
-#include "drivers/pioneer/byte_transport.hpp"
 #include "drivers/pioneer/robot_identity.hpp"
+#include "drivers/serial/byte_stream.hpp"
+#include "drivers/serial/serial_port.hpp"
 
 namespace fidseek::drivers {
 
@@ -113,8 +114,8 @@ class PioneerClient {
  public:
   static constexpr std::size_t kMaxErrorLength = 320;
 
-  // `transport` (optional, not owned, must outlive the client) replaces the own serial port.
-  explicit PioneerClient(const PioneerConfig& config, ByteTransport* transport = nullptr);
+  // `stream` (optional, not owned, must outlive the client) replaces the own serial port.
+  explicit PioneerClient(const PioneerConfig& config, ByteStream* stream = nullptr);
   // Sends STOP and CLOSE if a session is open.
   ~PioneerClient();
   PioneerClient(const PioneerClient&) = delete;
@@ -176,8 +177,8 @@ class PioneerClient {
   [[nodiscard]] CommandStatus send_plain(arcos::Command command);
 
   PioneerConfig config_;
-  SerialPortTransport own_port_;
-  ByteTransport* port_;
+  SerialPort own_port_;
+  ByteStream* port_;
   arcos::PacketDecoder decoder_;
   arcos::OdometryTracker tracker_;
   arcos::RobotIdentity identity_{};

@@ -6,22 +6,25 @@
 // Pseudo-terminals (the simulator's device emulators) go through plain termios instead
 // (posix_tty.hpp): libserialport 0.1.1 looks every port up under /sys/class/tty, where they have
 // no entry, and refuses them.
+//
+// SerialPort is the ByteStream (byte_stream.hpp) the device clients own by default.
 
 #include <cstddef>
 #include <cstdint>
 
+#include "drivers/serial/byte_stream.hpp"
 #include "drivers/serial/posix_tty.hpp"
 
 struct sp_port;
 
 namespace fidseek::drivers {
 
-class SerialPort {
+class SerialPort final : public ByteStream {
  public:
   static constexpr std::size_t kMaxErrorLength = 192;
 
   SerialPort() = default;
-  ~SerialPort();
+  ~SerialPort() override;
   SerialPort(const SerialPort&) = delete;
   SerialPort& operator=(const SerialPort&) = delete;
   SerialPort(SerialPort&& other) noexcept;
@@ -29,9 +32,9 @@ class SerialPort {
 
   // Opens `device` (e.g. "/dev/ttyUSB0" or a pseudo-terminal) at `baud` 8N1. Closes any port
   // already open. Returns false and sets last_error() on failure.
-  [[nodiscard]] bool open(const char* device, int baud);
-  void close();
-  [[nodiscard]] bool is_open() const { return port_ != nullptr || tty_.is_open(); }
+  [[nodiscard]] bool open(const char* device, int baud) override;
+  void close() override;
+  [[nodiscard]] bool is_open() const override { return port_ != nullptr || tty_.is_open(); }
   // True when the port is a pseudo-terminal driven through termios rather than libserialport.
   [[nodiscard]] bool is_pseudo_terminal() const { return tty_.is_open(); }
 
@@ -41,16 +44,17 @@ class SerialPort {
   // Waits up to timeout_ms for at least one byte (0: does not wait), then returns what is
   // available (at most n).
   // Returns the byte count (0 on timeout) or -1 on error (port gone: see last_error()).
-  [[nodiscard]] long read_some(std::uint8_t* buffer, std::size_t n, unsigned timeout_ms);
+  [[nodiscard]] long read_some(std::uint8_t* buffer, std::size_t n, unsigned timeout_ms) override;
 
   // Writes all n bytes within timeout_ms, or fails (partial writes are an error, not a retry).
-  [[nodiscard]] bool write_all(const std::uint8_t* data, std::size_t n, unsigned timeout_ms);
+  [[nodiscard]] bool write_all(const std::uint8_t* data, std::size_t n,
+                               unsigned timeout_ms) override;
 
   // Drops bytes received but not yet read.
-  void discard_input();
+  void discard_input() override;
 
   [[nodiscard]] const char* device() const { return device_; }
-  [[nodiscard]] const char* last_error() const { return error_; }
+  [[nodiscard]] const char* last_error() const override { return error_; }
 
  private:
   void set_error(const char* what);

@@ -1,16 +1,16 @@
 #pragma once
-// Test-only ByteLink over plain POSIX termios, so the client can be driven over the emulator's
+// Test-only ByteStream over plain POSIX termios, so the client can be driven over the emulator's
 // pseudo-terminal: libserialport 0.1.1 (behind SerialPort) refuses /dev/pts/N outright. Raw 8N1,
 // poll() for timeouts, error text naming the device. Allocation-free after open().
 
 #include <cstddef>
 #include <cstdint>
 
-#include "drivers/cyton/byte_link.hpp"
+#include "drivers/serial/byte_stream.hpp"
 
 namespace fidseek::test {
 
-class PosixTtyLink final : public drivers::cyton::ByteLink {
+class PosixTtyLink final : public drivers::ByteStream {
  public:
   PosixTtyLink() = default;
   ~PosixTtyLink() override;

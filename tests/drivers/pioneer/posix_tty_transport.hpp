@@ -1,16 +1,16 @@
 #pragma once
-// Test-side ByteTransport over plain POSIX termios, so the Pioneer client can talk to the
+// Test-side ByteStream over plain POSIX termios, so the Pioneer client can talk to the
 // emulator's pseudo-terminal, which libserialport 0.1.1 (behind SerialPort) refuses. Raw 8N1,
 // poll() for timeouts, errors naming the device; no heap after open().
 
 #include <cstddef>
 #include <cstdint>
 
-#include "drivers/pioneer/byte_transport.hpp"
+#include "drivers/serial/byte_stream.hpp"
 
 namespace fidseek::test {
 
-class PosixTtyTransport final : public drivers::ByteTransport {
+class PosixTtyTransport final : public drivers::ByteStream {
  public:
   PosixTtyTransport() = default;
   ~PosixTtyTransport() override;

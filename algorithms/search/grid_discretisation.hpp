@@ -79,7 +79,8 @@ template <std::size_t NSamples, std::size_t NCells>
   }
 
   // sec. 2.1.3: index = round((s - mean) / gamma) per axis.
-  std::array<detail::CellKey, NSamples> keys;
+  // Left uninitialised on purpose: the first n entries are written before any is read.
+  std::array<detail::CellKey, NSamples> keys;  // NOLINT(cppcoreguidelines-pro-type-member-init)
   const std::size_t n = samples.size();
   for (std::size_t k = 0; k < n; ++k) {
     if (!samples[k].allFinite()) {
@@ -123,7 +124,8 @@ template <std::size_t NSamples, std::size_t NCells>
   const std::int64_t height = std::int64_t{max_y} - min_y + 1;
   constexpr std::int64_t kTableCells = 4096;
   if (n > 0 && NSamples <= 0xffff && width * height <= kTableCells) {
-    std::array<std::uint16_t, kTableCells> table;
+    // Only the width * height cells used are zeroed (below), not all 4096.
+    std::array<std::uint16_t, kTableCells> table;  // NOLINT(cppcoreguidelines-pro-type-member-init)
     std::fill(table.begin(), table.begin() + width * height, std::uint16_t{0});
     for (std::size_t k = 0; k < n; ++k) {
       ++table[static_cast<std::size_t>((keys[k].iy - min_y) * width + (keys[k].ix - min_x))];

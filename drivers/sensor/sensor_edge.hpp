@@ -39,6 +39,9 @@ struct SensorEdge {
   return static_cast<double>(nanoseconds) / 1e9;
 }
 [[nodiscard]] constexpr std::uint64_t nanoseconds_from_seconds(double seconds) {
+  // Positive only (guarded), so + 0.5 then truncation rounds half up; std::llround is not
+  // constexpr in C++17.
+  // NOLINTNEXTLINE(bugprone-incorrect-roundings)
   return seconds <= 0.0 ? 0U : static_cast<std::uint64_t>(seconds * 1e9 + 0.5);
 }
 

@@ -22,11 +22,27 @@ if [[ $quick -eq 1 ]]; then toolchain/install-deps.sh host; else toolchain/insta
 presets=(host-release)
 [[ $quick -eq 1 ]] || presets+=(host-debug cross-aarch64 cross-armhf)
 
+passed=0
+failed=0
 for preset in "${presets[@]}"; do
   section "$preset: configure, build, test"
   cmake --preset "$preset" >/dev/null
   cmake --build --preset "$preset"
-  ctest --preset "$preset" -j2
+  log="build/$preset/ctest-summary.log"
+  status=0
+  ctest --preset "$preset" -j2 | tee "$log" || status=$?
+  # ctest's closing line: "100% tests passed, 0 tests failed out of N" (or "NN% ... M failed").
+  if summary=$(grep -E 'tests passed, [0-9]+ tests? failed out of [0-9]+' "$log" | tail -n 1); then
+    total=$(sed -E 's/.* out of ([0-9]+).*/\1/' <<<"$summary")
+    bad=$(sed -E 's/.*passed, ([0-9]+) tests? failed.*/\1/' <<<"$summary")
+    passed=$((passed + total - bad))
+    failed=$((failed + bad))
+  fi
+  if [[ $status -ne 0 ]]; then
+    echo "test.sh: $preset: $failed failed"
+    echo "test: $passed passed, $failed failed"
+    exit "$status"
+  fi
 done
 
 if [[ $quick -eq 0 ]]; then
@@ -42,3 +58,4 @@ if [[ $quick -eq 0 ]]; then
 fi
 
 section "all passed in $(( $(date +%s) - started )) s"
+echo "test: $passed passed, $failed failed"

@@ -3,4 +3,5 @@
 add_subdirectory(emulators)
 add_subdirectory(world)
 add_subdirectory(experiment)
+add_subdirectory(sil)
 add_subdirectory(cli)

@@ -1,23 +1,32 @@
 // fidseek-sim serve: the robot's devices on this host, for the unchanged firmware or any program
 // written for the hardware: an ARCOS controller and a Dynamixel bus on pseudo-terminals and the
 // sensor line on a Unix-domain socket. Prints the device paths as one JSON object on stdout,
-// then serves until SIGINT or SIGTERM.
+// then serves until SIGINT or SIGTERM (or --duration).
 //
-// The devices run on their own simple models here (a unicycle base, MX servos moving toward
-// their goals, a sensor line that stays off); the simulated world stands behind them once the
-// software-in-the-loop link lands.
+// Without --world the devices run on their own simple models (a unicycle base, MX servos moving
+// toward their goals, a sensor line that stays off). With --world the scenario's simulated world
+// stands behind them in real time (simulation/sil/simulated_robot.hpp): the base moves as the
+// world's base, the servos as the world's arm, and the sensor line fires from the world's optics.
+// This thread is then the world thread: it steps the world every millisecond against
+// CLOCK_MONOTONIC while the emulators answer their lines on their own threads, and reports base
+// changes and sensor edges on stderr (simulation/sil/serve_status.hpp).
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <ctime>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "simulation/cli/commands.hpp"
+#include "simulation/cli/scenario_option.hpp"
 #include "simulation/emulators/dynamixel/dynamixel_emulator.hpp"
 #include "simulation/emulators/pioneer/arcos_emulator.hpp"
 #include "simulation/emulators/pioneer/unicycle_base.hpp"
 #include "simulation/emulators/sensor/sensor_line_server.hpp"
 #include "simulation/experiment/json_writer.hpp"
+#include "simulation/sil/serve_status.hpp"
+#include "simulation/sil/simulated_robot.hpp"
 
 namespace fidseek::sim::cli {
 
@@ -31,6 +40,11 @@ struct ServeOptionsCli {
   std::string link_dir;  // stable symlinks pioneer, cyton (and the socket) live here if set
   std::string sensor_socket = "/tmp/fidseek-sensor.sock";
   double duration_s = 0.0;  // 0: until interrupted
+  bool world = false;
+  std::string scenario;  // --scenario after serve; else the top-level one
+  std::uint64_t seed = 0;
+  bool seed_given = false;
+  double step_ms = 1.0;
 };
 
 void install_stop_handlers() {
@@ -41,15 +55,121 @@ void install_stop_handlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
-double monotonic_seconds() {
-  timespec now{};
-  clock_gettime(CLOCK_MONOTONIC, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+std::uint64_t monotonic_ns() { return SensorLineServer::monotonic_now_ns(); }
+
+double monotonic_seconds() { return 1e-9 * static_cast<double>(monotonic_ns()); }
+
+void print_ports(const std::string& pioneer, const std::string& cyton, const std::string& sensor,
+                 const std::string& world, std::uint64_t seed, bool with_seed) {
+  JsonWriter json(std::cout, false);
+  json.begin_object();
+  json.key("pioneer").value(pioneer);
+  json.key("cyton").value(cyton);
+  json.key("sensor").value(sensor);
+  json.key("pioneer_baud").value(9600);
+  json.key("cyton_baud").value(1000000);
+  json.key("world").value(world);
+  if (with_seed) {
+    json.key("seed").value(std::to_string(seed));
+  }
+  json.end_object();
+  std::cout << std::flush;
+}
+
+void serve_device_models(const ServeOptionsCli& options) {
+  ArcosEmulatorConfig pioneer_config;
+  std::string sensor_path = options.sensor_socket;
+  if (!options.link_dir.empty()) {
+    pioneer_config.link_path = options.link_dir + "/pioneer";
+    sensor_path = options.link_dir + "/sensor.sock";
+  }
+  UnicycleBase base;
+  ArcosEmulator pioneer(base, pioneer_config);
+  dynamixel::DynamixelEmulator cyton;
+  if (!options.link_dir.empty()) {
+    cyton.link_to(options.link_dir + "/cyton");
+  }
+  SensorLineServer sensor(sensor_path);
+  pioneer.start();
+  cyton.start();
+  print_ports(pioneer.port_path(),
+              options.link_dir.empty() ? cyton.port() : options.link_dir + "/cyton", sensor.path(),
+              "device models", 0, false);
+
+  const double start = monotonic_seconds();
+  while (g_stop == 0) {
+    sensor.service(SensorLineServer::monotonic_now_ns(), 10);
+    if (options.duration_s > 0.0 && monotonic_seconds() - start >= options.duration_s) {
+      break;
+    }
+  }
+  cyton.stop();
+  pioneer.stop();
+}
+
+void write_line(const char* line, std::size_t n) {
+  static_cast<void>(std::fwrite(line, 1, n, stderr));
+}
+
+void serve_world(const ServeOptionsCli& options, const std::string& scenario_path) {
+  const Scenario scenario = load_scenario_option(scenario_path);
+  const std::uint64_t seed = options.seed_given ? options.seed : scenario.experiment.seed;
+  sil::SimulatedRobotOptions robot_options;
+  robot_options.sensor_socket = options.sensor_socket;
+  if (!options.link_dir.empty()) {
+    robot_options.pioneer.link_path = options.link_dir + "/pioneer";
+    robot_options.cyton_link = options.link_dir + "/cyton";
+    robot_options.sensor_socket = options.link_dir + "/sensor.sock";
+  }
+  sil::SimulatedRobot robot(scenario, seed, robot_options);
+  robot.start();
+  print_ports(robot.pioneer_port(), robot.cyton_port(), robot.sensor_path(),
+              "scenario " + scenario.source, seed, true);
+
+  const auto step_ns = static_cast<std::uint64_t>(options.step_ms * 1e6);
+  const std::uint64_t start = monotonic_ns();
+  std::uint64_t next = start;
+  bool first = true;
+  sil::BaseStatusKey last_key;
+  char line[320];
+  while (g_stop == 0) {
+    next += step_ns;
+    timespec wake{};
+    wake.tv_sec = static_cast<std::time_t>(next / 1000000000U);
+    wake.tv_nsec = static_cast<long>(next % 1000000000U);
+    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr);
+    const std::uint64_t now = monotonic_ns();
+    if (now > next + 100U * step_ns) {
+      next = now;  // far behind (the host was busy): no burst of catch-up ticks
+    }
+    const sil::TickReport report = robot.tick(now);
+    const double mono_s = 1e-9 * static_cast<double>(now);
+    for (const SensorEdge& edge : report.edges) {
+      write_line(line, sil::format_sensor_edge(mono_s, edge, line, sizeof line));
+    }
+    if (report.edge_overflow) {
+      std::fprintf(stderr, "fidseek-sim serve: more sensor edges in one step than it holds\n");
+    }
+    if (report.client_connected) {
+      std::fprintf(stderr, "fidseek-sim serve: sensor client connected mono_s=%.6f\n", mono_s);
+    }
+    const sil::WorldBaseStatus world = robot.world_status();
+    const sil::BaseStatusKey key = sil::base_status_key(robot.pioneer_status(), world);
+    if (first || key != last_key) {
+      write_line(line, sil::format_base_status(mono_s, key, world, line, sizeof line));
+      last_key = key;
+      first = false;
+    }
+    if (options.duration_s > 0.0 && static_cast<double>(now - start) * 1e-9 >= options.duration_s) {
+      break;
+    }
+  }
+  robot.stop();
 }
 
 }  // namespace
 
-void add_serve_command(CLI::App& app, const CommonOptions& /*common*/) {
+void add_serve_command(CLI::App& app, const CommonOptions& common) {
   auto options = std::make_shared<ServeOptionsCli>();
   CLI::App* serve = app.add_subcommand(
       "serve", "Emulate the Pioneer, the Cyton bus and the sensor line until interrupted");
@@ -63,47 +183,32 @@ void add_serve_command(CLI::App& app, const CommonOptions& /*common*/) {
       ->capture_default_str();
   serve->add_option("--duration", options->duration_s, "stop after this many seconds (0: never)")
       ->check(CLI::NonNegativeNumber);
-  serve->callback([options] {
+  serve->add_flag("--world", options->world,
+                  "run the scenario's simulated world behind the devices, in real time");
+  serve
+      ->add_option("--scenario", options->scenario,
+                   "scenario TOML file for --world (default: the paper's)")
+      ->check(CLI::ExistingFile);
+  serve->add_option_function<std::uint64_t>(
+      "--seed",
+      [options](const std::uint64_t& seed) {
+        options->seed = seed;
+        options->seed_given = true;
+      },
+      "seed of the world's run errors (default: the scenario's experiment seed)");
+  serve->add_option("--step-ms", options->step_ms, "world thread period, ms (with --world)")
+      ->check(CLI::Range(0.1, 100.0))
+      ->capture_default_str();
+  serve->callback([options, &common] {
     install_stop_handlers();
-    ArcosEmulatorConfig pioneer_config;
-    std::string sensor_path = options->sensor_socket;
-    if (!options->link_dir.empty()) {
-      pioneer_config.link_path = options->link_dir + "/pioneer";
-      sensor_path = options->link_dir + "/sensor.sock";
+    if (!options->world && (!options->scenario.empty() || options->seed_given)) {
+      throw CLI::ValidationError("--scenario/--seed", "serve takes them with --world only");
     }
-    UnicycleBase base;
-    ArcosEmulator pioneer(base, pioneer_config);
-    dynamixel::DynamixelEmulator cyton;
-    if (!options->link_dir.empty()) {
-      cyton.link_to(options->link_dir + "/cyton");
+    if (options->world) {
+      serve_world(*options, options->scenario.empty() ? common.scenario : options->scenario);
+    } else {
+      serve_device_models(*options);
     }
-    SensorLineServer sensor(sensor_path);
-    pioneer.start();
-    cyton.start();
-
-    {
-      JsonWriter json(std::cout, false);
-      json.begin_object();
-      json.key("pioneer").value(pioneer.port_path());
-      json.key("cyton").value(options->link_dir.empty() ? cyton.port()
-                                                        : options->link_dir + "/cyton");
-      json.key("sensor").value(sensor.path());
-      json.key("pioneer_baud").value(9600);
-      json.key("cyton_baud").value(1000000);
-      json.key("world").value("device models");
-      json.end_object();
-      std::cout << std::flush;
-    }
-
-    const double start = monotonic_seconds();
-    while (g_stop == 0) {
-      sensor.service(SensorLineServer::monotonic_now_ns(), 10);
-      if (options->duration_s > 0.0 && monotonic_seconds() - start >= options->duration_s) {
-        break;
-      }
-    }
-    cyton.stop();
-    pioneer.stop();
     std::cerr << "fidseek-sim serve: stopped\n";
   });
 }

@@ -1,0 +1,26 @@
+#pragma once
+// The ARCOS emulator's BaseModel backed by the simulated world: setpoints, motors, E_STOP and
+// SETO go to the WorldLink, the SIPs report the world's odometry. The world thread advances the
+// world, so advance() does nothing here (the emulator's own clock only paces its SIPs).
+
+#include "simulation/emulators/pioneer/base_model.hpp"
+#include "simulation/sil/world_link.hpp"
+
+namespace fidseek::sim::sil {
+
+class WorldBase final : public BaseModel {
+ public:
+  explicit WorldBase(WorldLink& link) : link_(link) {}
+
+  void set_motors_enabled(bool on) override { link_.set_motors_enabled(on); }
+  void set_setpoint(const BaseSetpoint& setpoint) override { link_.set_base_setpoint(setpoint); }
+  void emergency_stop() override { link_.emergency_stop(); }
+  void reset_odometry() override { link_.reset_odometry(); }
+  void advance(double /*dt_s*/) override {}
+  [[nodiscard]] BaseModelState state() const override { return link_.base_state(); }
+
+ private:
+  WorldLink& link_;
+};
+
+}  // namespace fidseek::sim::sil

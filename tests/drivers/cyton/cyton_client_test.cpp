@@ -1,7 +1,9 @@
-// The Cyton client against the Dynamixel bus emulator over a real pseudo-terminal. The emulator
-// runs in its own thread in real time; every wait is a condition with a generous deadline, and
-// no assertion depends on how fast the machine is.
+// The Cyton client against the Dynamixel bus emulator over a real pseudo-terminal, through the
+// client's own SerialPort (the stream the robot runs). The emulator runs in its own thread in
+// real time; every wait is a condition with a generous deadline, and no assertion depends on how
+// fast the machine is. One scenario hands the client a scripted stream instead.
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
@@ -14,8 +16,9 @@
 #include "drivers/cyton/mx_control_table.hpp"
 #include "drivers/cyton/mx_units.hpp"
 #include "drivers/cyton/status_error.hpp"
+#include "drivers/serial/byte_stream.hpp"
+#include "drivers/serial/serial_port.hpp"
 #include "simulation/emulators/dynamixel/dynamixel_emulator.hpp"
-#include "tests/drivers/cyton/posix_tty_link.hpp"
 #include "tests/support/allocation_counter.hpp"
 
 namespace cyton = fidseek::drivers::cyton;
@@ -62,6 +65,41 @@ bool eventually(Condition&& condition, double seconds = 10.0) {
   return condition();
 }
 
+// Answers every write with `reply` and keeps what was written; its writes can be made to fail.
+class ScriptedStream final : public fidseek::drivers::ByteStream {
+ public:
+  std::vector<std::uint8_t> reply;
+  std::vector<std::uint8_t> written;
+  bool fail_writes = false;
+
+  bool open(const char* /*device*/, int /*baud*/) override {
+    open_ = true;
+    return true;
+  }
+  void close() override { open_ = false; }
+  bool is_open() const override { return open_; }
+  long read_some(std::uint8_t* buffer, std::size_t n, unsigned /*timeout_ms*/) override {
+    const std::size_t count = std::min(n, unread_.size());
+    std::copy_n(unread_.begin(), count, buffer);
+    unread_.erase(unread_.begin(), unread_.begin() + static_cast<std::ptrdiff_t>(count));
+    return static_cast<long>(count);
+  }
+  bool write_all(const std::uint8_t* data, std::size_t n, unsigned /*timeout_ms*/) override {
+    if (fail_writes) {
+      return false;
+    }
+    written.assign(data, data + n);
+    unread_ = reply;
+    return true;
+  }
+  void discard_input() override { unread_.clear(); }
+  const char* last_error() const override { return fail_writes ? "fake: write refused" : ""; }
+
+ private:
+  bool open_ = false;
+  std::vector<std::uint8_t> unread_;
+};
+
 std::uint16_t servo_register(DynamixelEmulator& emulator, std::uint8_t id, std::uint8_t address) {
   std::uint16_t value = 0;
   REQUIRE(emulator.with_servo(id, [&](MxServo& servo) { value = servo.register16(address); }));
@@ -73,8 +111,7 @@ std::uint16_t servo_register(DynamixelEmulator& emulator, std::uint8_t id, std::
 SCENARIO("scan finds the arm's eight servos with their models") {
   DynamixelEmulator emulator(emulator_config());
   emulator.start();
-  fidseek::test::PosixTtyLink client_link;
-  cyton::CytonClient client(client_config(emulator.port()), client_link);
+  cyton::CytonClient client(client_config(emulator.port()));
   const CytonStatus opened = client.open();
   INFO(client.last_error());
   REQUIRE(opened == CytonStatus::kOk);
@@ -95,8 +132,7 @@ SCENARIO("scan finds the arm's eight servos with their models") {
     for (std::size_t j = 0; j < 7; ++j) {
       config.expected_models[j] = model::kMx64;
     }
-    fidseek::test::PosixTtyLink strict_link;
-    cyton::CytonClient strict(config, strict_link);
+    cyton::CytonClient strict(config);
     REQUIRE(strict.open() == CytonStatus::kOk);
     REQUIRE(strict.initialise(scan) == CytonStatus::kOk);
     THEN("every servo's return delay is 0 (it was 250)") {
@@ -127,8 +163,7 @@ SCENARIO("scan finds the arm's eight servos with their models") {
   WHEN("MX-28 joints are expected but the arm has MX-64") {
     cyton::CytonConfig config = client_config(emulator.port());
     config.expected_models[0] = model::kMx28;
-    fidseek::test::PosixTtyLink strict_link;
-    cyton::CytonClient strict(config, strict_link);
+    cyton::CytonClient strict(config);
     REQUIRE(strict.open() == CytonStatus::kOk);
     THEN("initialise refuses, naming the joint and both models") {
       REQUIRE(strict.initialise(scan) == CytonStatus::kModelMismatch);
@@ -147,8 +182,7 @@ SCENARIO("a missing gripper is reported by name") {
   emulator.start();
   cyton::CytonConfig client = client_config(emulator.port());
   client.reply_timeout_ms = 50;  // id 7 is pinged 3 times before it is declared missing
-  fidseek::test::PosixTtyLink arm_link;
-  cyton::CytonClient arm(client, arm_link);
+  cyton::CytonClient arm(client);
   REQUIRE(arm.open() == CytonStatus::kOk);
   cyton::ScanResult scan;
   REQUIRE(arm.initialise(scan) == CytonStatus::kMissingServo);
@@ -159,8 +193,7 @@ SCENARIO("a missing gripper is reported by name") {
 SCENARIO("all seven joints move to their goals at the commanded speed") {
   DynamixelEmulator emulator(emulator_config());
   emulator.start();
-  fidseek::test::PosixTtyLink client_link;
-  cyton::CytonClient client(client_config(emulator.port()), client_link);
+  cyton::CytonClient client(client_config(emulator.port()));
   const CytonStatus opened = client.open();
   INFO(client.last_error());
   REQUIRE(opened == CytonStatus::kOk);
@@ -226,8 +259,7 @@ SCENARIO("all seven joints move to their goals at the commanded speed") {
 SCENARIO("a goal beyond a joint limit is clamped and the clamp reported") {
   DynamixelEmulator emulator(emulator_config());
   emulator.start();
-  fidseek::test::PosixTtyLink client_link;
-  cyton::CytonClient client(client_config(emulator.port()), client_link);
+  cyton::CytonClient client(client_config(emulator.port()));
   const CytonStatus opened = client.open();
   INFO(client.last_error());
   REQUIRE(opened == CytonStatus::kOk);
@@ -259,8 +291,7 @@ SCENARIO("a goal beyond a joint limit is clamped and the clamp reported") {
 SCENARIO("an overload on one servo reaches the client by joint and name") {
   DynamixelEmulator emulator(emulator_config());
   emulator.start();
-  fidseek::test::PosixTtyLink client_link;
-  cyton::CytonClient client(client_config(emulator.port()), client_link);
+  cyton::CytonClient client(client_config(emulator.port()));
   const CytonStatus opened = client.open();
   INFO(client.last_error());
   REQUIRE(opened == CytonStatus::kOk);
@@ -294,8 +325,7 @@ SCENARIO("an overload on one servo reaches the client by joint and name") {
 SCENARIO("the per-cycle calls do not allocate") {
   DynamixelEmulator emulator(emulator_config());
   emulator.start();
-  fidseek::test::PosixTtyLink client_link;
-  cyton::CytonClient client(client_config(emulator.port()), client_link);
+  cyton::CytonClient client(client_config(emulator.port()));
   const CytonStatus opened = client.open();
   INFO(client.last_error());
   REQUIRE(opened == CytonStatus::kOk);
@@ -326,8 +356,7 @@ SCENARIO("a closed emulator gives a clear error naming the port") {
   const std::string port = emulator->port();
   cyton::CytonConfig config = client_config(port);
   config.reply_timeout_ms = 50;
-  fidseek::test::PosixTtyLink client_link;
-  cyton::CytonClient client(config, client_link);
+  cyton::CytonClient client(config);
   const CytonStatus opened = client.open();
   INFO(client.last_error());
   REQUIRE(opened == CytonStatus::kOk);
@@ -345,8 +374,7 @@ SCENARIO("a closed emulator gives a clear error naming the port") {
     REQUIRE(std::string(client.last_error()).find(port) != std::string::npos);
   }
   AND_THEN("a client opening a port that is gone is told which one") {
-    fidseek::test::PosixTtyLink late_link;
-    cyton::CytonClient late(config, late_link);
+    cyton::CytonClient late(config);
     REQUIRE(late.open() == CytonStatus::kPortError);
     INFO(late.last_error());
     REQUIRE(std::string(late.last_error()).find(port) != std::string::npos);
@@ -355,7 +383,7 @@ SCENARIO("a closed emulator gives a clear error naming the port") {
 
 SCENARIO("the emulator can be stepped by its caller's clock instead of a thread") {
   DynamixelEmulator emulator(emulator_config());
-  fidseek::test::PosixTtyLink link;
+  fidseek::drivers::SerialPort link;
   REQUIRE(link.open(emulator.port().c_str(), 1000000));
   std::uint8_t reply[64];
   auto exchange = [&](const std::vector<std::uint8_t>& request, double now_s) {
@@ -384,6 +412,37 @@ SCENARIO("the emulator can be stepped by its caller's clock instead of a thread"
       double position = 0.0;
       REQUIRE(emulator.with_servo(0, [&](MxServo& servo) { position = servo.position_ticks(); }));
       REQUIRE(position == Approx(2037.0 + 653.7216).epsilon(1e-9));
+    }
+  }
+}
+
+SCENARIO("a stream handed to the client carries its packets instead of its own serial port") {
+  GIVEN("a client given a scripted stream for a device that does not exist") {
+    ScriptedStream stream;
+    // reference/cyton-dynamixel.md: ping id 1 is FF FF 01 02 01 FB, its reply FF FF 01 02 00 FC.
+    stream.reply = {0xFF, 0xFF, 0x01, 0x02, 0x00, 0xFC};
+    cyton::CytonClient client(client_config("/nonexistent/fidseek-injected"), stream);
+    REQUIRE(client.open() == CytonStatus::kOk);
+    std::uint8_t error = 0xFF;
+    WHEN("id 1 is pinged") {
+      const CytonStatus status = client.ping(1, error);
+      THEN("the reference request went to the stream and its reference reply was taken") {
+        INFO(client.last_error());
+        REQUIRE(status == CytonStatus::kOk);
+        REQUIRE(error == 0);
+        REQUIRE(stream.written == std::vector<std::uint8_t>{0xFF, 0xFF, 0x01, 0x02, 0x01, 0xFB});
+      }
+    }
+    WHEN("the stream refuses every write") {
+      stream.fail_writes = true;
+      const CytonStatus status = client.ping(1, error);
+      THEN("the ping is a port error that carries the stream's own message") {
+        REQUIRE(status == CytonStatus::kPortError);
+        const std::string message = client.last_error();
+        REQUIRE(message.find("cannot send") != std::string::npos);
+        REQUIRE(message.find("fake: write refused") != std::string::npos);
+        REQUIRE(error == 0xFF);
+      }
     }
   }
 }

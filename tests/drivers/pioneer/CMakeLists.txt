@@ -9,6 +9,6 @@ fidseek_add_test(NAME pioneer_codec_tests
 # Client against the emulator over real pseudo-terminals: host only.
 if(FIDSEEK_BUILD_SIMULATOR)
   fidseek_add_test(NAME pioneer_client_tests
-    SOURCES pioneer_client_test.cpp arcos_emulator_test.cpp posix_tty_transport.cpp
+    SOURCES pioneer_client_test.cpp arcos_emulator_test.cpp
     LIBS fidseek_pioneer fidseek_pioneer_emulator)
 endif()

@@ -1,7 +1,8 @@
 // The Pioneer client against the ARCOS emulator over real pseudo-terminals. Time is the steady
 // clock; every wait is on a condition with a generous deadline, and no check depends on how fast
-// the machine is, only on what the protocol guarantees. The client talks through a POSIX tty
-// transport because libserialport 0.1.1 refuses pseudo-terminals (see byte_transport.hpp).
+// the machine is, only on what the protocol guarantees. The client talks through its own
+// SerialPort, the stream the robot runs (drivers/serial opens the pseudo-terminals through
+// termios); one scenario hands it a fake stream to prove the injected one is used.
 // Scenarios that take seconds are written as one straight path (comments instead of sibling
 // Catch sections, which would re-run the whole scenario once per section).
 
@@ -14,12 +15,13 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "drivers/pioneer/arcos_command.hpp"
 #include "drivers/pioneer/pioneer_client.hpp"
+#include "drivers/serial/byte_stream.hpp"
 #include "simulation/emulators/pioneer/arcos_emulator.hpp"
 #include "simulation/emulators/pioneer/unicycle_base.hpp"
-#include "tests/drivers/pioneer/posix_tty_transport.hpp"
 #include "tests/support/allocation_counter.hpp"
 
 using fidseek::drivers::CommandStatus;
@@ -99,14 +101,46 @@ std::string link_path(const char* what) {
   return "/tmp/fidseek-pioneer-test-" + std::to_string(::getpid()) + "-" + what;
 }
 
+// Opens any name, keeps what is written, never answers; its writes can be made to fail.
+class RecordingStream final : public fidseek::drivers::ByteStream {
+ public:
+  bool fail_writes = false;
+  std::string opened_device;
+  int opened_baud = 0;
+  std::vector<std::uint8_t> written;
+
+  bool open(const char* device, int baud) override {
+    opened_device = device;
+    opened_baud = baud;
+    open_ = true;
+    return true;
+  }
+  void close() override { open_ = false; }
+  bool is_open() const override { return open_; }
+  long read_some(std::uint8_t* /*buffer*/, std::size_t /*n*/, unsigned /*timeout_ms*/) override {
+    return 0;
+  }
+  bool write_all(const std::uint8_t* data, std::size_t n, unsigned /*timeout_ms*/) override {
+    if (fail_writes) {
+      return false;
+    }
+    written.insert(written.end(), data, data + n);
+    return true;
+  }
+  void discard_input() override {}
+  const char* last_error() const override { return fail_writes ? "fake: write refused" : ""; }
+
+ private:
+  bool open_ = false;
+};
+
 }  // namespace
 
 SCENARIO("the client connects: SYNC0-2, OPEN, ENABLE, SIPs, PULSE") {
   UnicycleBase base;
   ArcosEmulator emulator(base);
   emulator.start();
-  fidseek::test::PosixTtyTransport tty;
-  PioneerClient client(config_for(emulator.port_path()), &tty);
+  PioneerClient client(config_for(emulator.port_path()));
   client.start();
   Seen seen;
   REQUIRE(step_until(
@@ -146,8 +180,7 @@ SCENARIO("odometry advances at the commanded speed") {
   UnicycleBase base;
   ArcosEmulator emulator(base);
   emulator.start();
-  fidseek::test::PosixTtyTransport tty;
-  PioneerClient client(config_for(emulator.port_path()), &tty);
+  PioneerClient client(config_for(emulator.port_path()));
   client.start();
   REQUIRE(step_until(
       client, [&] { return connected_with_odometry(client); }, 10.0));
@@ -196,8 +229,7 @@ SCENARIO("the controller watchdog stops the base after 2 s of silence") {
   UnicycleBase base;
   ArcosEmulator emulator(base);
   emulator.start();
-  fidseek::test::PosixTtyTransport tty;
-  PioneerClient client(config_for(emulator.port_path()), &tty);
+  PioneerClient client(config_for(emulator.port_path()));
   client.start();
   REQUIRE(step_until(
       client, [&] { return connected_with_odometry(client); }, 10.0));
@@ -252,8 +284,7 @@ SCENARIO("a stalled host loop sends STOP and never re-sends the old motion") {
   emulator.start();
   PioneerConfig config = config_for(emulator.port_path());
   config.host_stall_s = 0.3;
-  fidseek::test::PosixTtyTransport tty;
-  PioneerClient client(config, &tty);
+  PioneerClient client(config);
   client.start();
   REQUIRE(step_until(
       client, [&] { return connected_with_odometry(client); }, 10.0));
@@ -289,8 +320,7 @@ SCENARIO("losing the controller is reported by name and reconnection follows its
   config.link_timeout_s = 0.5;
   config.backoff_initial_s = 0.1;
   config.backoff_max_s = 0.4;
-  fidseek::test::PosixTtyTransport tty;
-  PioneerClient client(config, &tty);
+  PioneerClient client(config);
   client.start();
   REQUIRE(step_until(
       client, [&] { return connected_with_odometry(client); }, 10.0));
@@ -331,11 +361,10 @@ SCENARIO("SIPs that stop for more than the 0.5 s bound are a lost link") {
   UnicycleBase base;
   ArcosEmulator emulator(base);
   emulator.start();
-  fidseek::test::PosixTtyTransport tty;
   PioneerConfig config = config_for(emulator.port_path());
   config.link_timeout_s = 0.5;
   config.backoff_initial_s = 0.1;
-  PioneerClient client(config, &tty);
+  PioneerClient client(config);
   client.start();
   REQUIRE(step_until(
       client, [&] { return connected_with_odometry(client); }, 10.0));
@@ -374,8 +403,7 @@ SCENARIO("a session left open by a dead host is closed before connecting") {
     REQUIRE(wait_until([&] { return emulator.status().session == EmulatorSession::kOpen; }, 5.0));
     ::close(fd);
     WHEN("a new client connects") {
-      fidseek::test::PosixTtyTransport tty;
-      PioneerClient client(config_for(emulator.port_path()), &tty);
+      PioneerClient client(config_for(emulator.port_path()));
       client.start();
       REQUIRE(step_until(
           client, [&] { return connected_with_odometry(client); }, 15.0));
@@ -392,8 +420,7 @@ SCENARIO("E_STOP stops the base and shows in the SIP flags until ENABLE") {
   UnicycleBase base;
   ArcosEmulator emulator(base);
   emulator.start();
-  fidseek::test::PosixTtyTransport tty;
-  PioneerClient client(config_for(emulator.port_path()), &tty);
+  PioneerClient client(config_for(emulator.port_path()));
   client.start();
   REQUIRE(step_until(
       client, [&] { return connected_with_odometry(client); }, 10.0));
@@ -416,8 +443,7 @@ SCENARIO("SETO restarts the odometry at the origin") {
   UnicycleBase base;
   ArcosEmulator emulator(base);
   emulator.start();
-  fidseek::test::PosixTtyTransport tty;
-  PioneerClient client(config_for(emulator.port_path()), &tty);
+  PioneerClient client(config_for(emulator.port_path()));
   client.start();
   REQUIRE(step_until(
       client, [&] { return connected_with_odometry(client); }, 10.0));
@@ -464,8 +490,7 @@ SCENARIO("step() and the commands make no heap allocation while connected") {
   UnicycleBase base;
   ArcosEmulator emulator(base);
   emulator.start();
-  fidseek::test::PosixTtyTransport tty;
-  PioneerClient client(config_for(emulator.port_path()), &tty);
+  PioneerClient client(config_for(emulator.port_path()));
   client.start();
   REQUIRE(step_until(
       client, [&] { return connected_with_odometry(client); }, 10.0));
@@ -495,4 +520,38 @@ SCENARIO("step() and the commands make no heap allocation while connected") {
   CHECK(client.counters().sips >= sips_before + 5);
   CHECK(client.counters().pulses >= pulses_before + 1);
   CHECK(client.connected());
+}
+
+SCENARIO("a stream handed to the client carries its bytes instead of its own serial port") {
+  GIVEN("a client given a recording stream for a device that does not exist") {
+    RecordingStream stream;
+    PioneerConfig config;
+    config.set_device("/nonexistent/fidseek-injected");
+    config.baud = 19200;
+    PioneerClient client(config, &stream);
+    client.start();
+    WHEN("the first step starts connecting") {
+      const PioneerStepResult r = client.step(0.0);
+      THEN("the stream is opened with the configured device and baud and gets SYNC0") {
+        CHECK_FALSE(r.fault);
+        CHECK(client.state() == PioneerState::kSyncing);
+        CHECK(stream.opened_device == "/nonexistent/fidseek-injected");
+        CHECK(stream.opened_baud == 19200);
+        // reference/pioneer-arcos.md, command table: SYNC0 is FA FB 03 00 00 00.
+        CHECK(stream.written == std::vector<std::uint8_t>{0xFA, 0xFB, 0x03, 0x00, 0x00, 0x00});
+      }
+    }
+    WHEN("the stream refuses every write") {
+      stream.fail_writes = true;
+      const PioneerStepResult r = client.step(0.0);
+      THEN("SYNC0 fails as a port I/O error that carries the stream's own message") {
+        CHECK(r.fault);
+        CHECK(client.fault() == PioneerFault::kPortIoError);
+        const std::string error = client.last_error();
+        CHECK(error.find("SYNC0") != std::string::npos);
+        CHECK(error.find("fake: write refused") != std::string::npos);
+        CHECK(stream.written.empty());
+      }
+    }
+  }
 }

@@ -31,5 +31,8 @@ if(FIDSEEK_STATIC)
   # libserialport is linked from its .a: pkg-config names the shared one by default.
   set_target_properties(fidseek PROPERTIES LINK_SEARCH_START_STATIC ON LINK_SEARCH_END_STATIC ON)
 endif()
-install(TARGETS fidseek RUNTIME DESTINATION bin)
-install(FILES fidseek.example.toml DESTINATION share/fidseek)
+# Installed layout: README.md "Deploying to the robot" (unit, udev rules, etc/ copy: toolchain/deploy/).
+include(GNUInstallDirs)
+install(TARGETS fidseek RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES fidseek.example.toml DESTINATION ${CMAKE_INSTALL_DATADIR}/fidseek)
+include(${PROJECT_SOURCE_DIR}/toolchain/deploy/FidseekDeploy.cmake)

@@ -53,6 +53,15 @@ cyton::CytonConfig client_config(const std::string& port) {
   return config;
 }
 
+// client.open(), with the client's error text attached to the next assertion when it fails.
+CytonStatus open_or_explain(cyton::CytonClient& client) {
+  const CytonStatus status = client.open();
+  if (status != CytonStatus::kOk) {
+    UNSCOPED_INFO(client.last_error());
+  }
+  return status;
+}
+
 template <typename Condition>
 bool eventually(Condition&& condition, double seconds = 10.0) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
@@ -112,9 +121,7 @@ SCENARIO("scan finds the arm's eight servos with their models") {
   DynamixelEmulator emulator(emulator_config());
   emulator.start();
   cyton::CytonClient client(client_config(emulator.port()));
-  const CytonStatus opened = client.open();
-  INFO(client.last_error());
-  REQUIRE(opened == CytonStatus::kOk);
+  REQUIRE(open_or_explain(client) == CytonStatus::kOk);
 
   cyton::ScanResult scan;
   REQUIRE(client.scan(scan) == CytonStatus::kOk);
@@ -194,9 +201,7 @@ SCENARIO("all seven joints move to their goals at the commanded speed") {
   DynamixelEmulator emulator(emulator_config());
   emulator.start();
   cyton::CytonClient client(client_config(emulator.port()));
-  const CytonStatus opened = client.open();
-  INFO(client.last_error());
-  REQUIRE(opened == CytonStatus::kOk);
+  REQUIRE(open_or_explain(client) == CytonStatus::kOk);
   cyton::ScanResult scan;
   REQUIRE(client.initialise(scan) == CytonStatus::kOk);
   REQUIRE(client.set_torque(true) == CytonStatus::kOk);
@@ -260,9 +265,7 @@ SCENARIO("a goal beyond a joint limit is clamped and the clamp reported") {
   DynamixelEmulator emulator(emulator_config());
   emulator.start();
   cyton::CytonClient client(client_config(emulator.port()));
-  const CytonStatus opened = client.open();
-  INFO(client.last_error());
-  REQUIRE(opened == CytonStatus::kOk);
+  REQUIRE(open_or_explain(client) == CytonStatus::kOk);
   // Joint 1 (shoulder_pitch): max 3246 ticks = (3246 - 2067) x 2 pi / 4096 = 1.8085 rad.
   const cyton::JointVector goal{0.0, 2.5, 0.0, 0.0, 0.0, 0.0, 0.0};
   const cyton::JointVector speed{0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.0};
@@ -292,9 +295,7 @@ SCENARIO("an overload on one servo reaches the client by joint and name") {
   DynamixelEmulator emulator(emulator_config());
   emulator.start();
   cyton::CytonClient client(client_config(emulator.port()));
-  const CytonStatus opened = client.open();
-  INFO(client.last_error());
-  REQUIRE(opened == CytonStatus::kOk);
+  REQUIRE(open_or_explain(client) == CytonStatus::kOk);
   REQUIRE(client.set_torque(true) == CytonStatus::kOk);
   REQUIRE(emulator.inject_fault(3, MxFault::kOverload));
 
@@ -326,9 +327,7 @@ SCENARIO("the per-cycle calls do not allocate") {
   DynamixelEmulator emulator(emulator_config());
   emulator.start();
   cyton::CytonClient client(client_config(emulator.port()));
-  const CytonStatus opened = client.open();
-  INFO(client.last_error());
-  REQUIRE(opened == CytonStatus::kOk);
+  REQUIRE(open_or_explain(client) == CytonStatus::kOk);
   REQUIRE(client.set_torque(true) == CytonStatus::kOk);
   const cyton::JointVector goal{0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1};
   const cyton::JointVector speed{1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
@@ -357,9 +356,7 @@ SCENARIO("a closed emulator gives a clear error naming the port") {
   cyton::CytonConfig config = client_config(port);
   config.reply_timeout_ms = 50;
   cyton::CytonClient client(config);
-  const CytonStatus opened = client.open();
-  INFO(client.last_error());
-  REQUIRE(opened == CytonStatus::kOk);
+  REQUIRE(open_or_explain(client) == CytonStatus::kOk);
   std::uint8_t error = 0xFF;
   REQUIRE(client.ping(0, error) == CytonStatus::kOk);
   REQUIRE(error == 0);

@@ -97,6 +97,13 @@ bool connected_with_odometry(const PioneerClient& c) {
   return c.connected() && c.has_odometry() && c.odometry().base.motors_on;
 }
 
+// Starts the client and steps it until it is connected with odometry flowing.
+bool connects(PioneerClient& client, double timeout_s = 10.0) {
+  client.start();
+  return step_until(
+      client, [&] { return connected_with_odometry(client); }, timeout_s);
+}
+
 std::string link_path(const char* what) {
   return "/tmp/fidseek-pioneer-test-" + std::to_string(::getpid()) + "-" + what;
 }
@@ -181,9 +188,7 @@ SCENARIO("odometry advances at the commanded speed") {
   ArcosEmulator emulator(base);
   emulator.start();
   PioneerClient client(config_for(emulator.port_path()));
-  client.start();
-  REQUIRE(step_until(
-      client, [&] { return connected_with_odometry(client); }, 10.0));
+  REQUIRE(connects(client));
 
   const double v = 0.3;  // m/s; the emulator accelerates at a = 0.3 m/s^2
   const double a = base.limits().trans_accel_m_s2;
@@ -230,9 +235,7 @@ SCENARIO("the controller watchdog stops the base after 2 s of silence") {
   ArcosEmulator emulator(base);
   emulator.start();
   PioneerClient client(config_for(emulator.port_path()));
-  client.start();
-  REQUIRE(step_until(
-      client, [&] { return connected_with_odometry(client); }, 10.0));
+  REQUIRE(connects(client));
   REQUIRE(client.drive(0.3, 0.0) == CommandStatus::kSent);
   REQUIRE(step_until(
       client, [&] { return client.odometry().base.v_m_s > 0.25; }, 10.0));
@@ -285,9 +288,7 @@ SCENARIO("a stalled host loop sends STOP and never re-sends the old motion") {
   PioneerConfig config = config_for(emulator.port_path());
   config.host_stall_s = 0.3;
   PioneerClient client(config);
-  client.start();
-  REQUIRE(step_until(
-      client, [&] { return connected_with_odometry(client); }, 10.0));
+  REQUIRE(connects(client));
   REQUIRE(client.drive(0.3, 0.0) == CommandStatus::kSent);
   REQUIRE(step_until(
       client, [&] { return client.odometry().base.v_m_s > 0.25; }, 10.0));
@@ -321,9 +322,7 @@ SCENARIO("losing the controller is reported by name and reconnection follows its
   config.backoff_initial_s = 0.1;
   config.backoff_max_s = 0.4;
   PioneerClient client(config);
-  client.start();
-  REQUIRE(step_until(
-      client, [&] { return connected_with_odometry(client); }, 10.0));
+  REQUIRE(connects(client));
 
   {  // when the emulator goes away
     emulator.reset();
@@ -365,9 +364,7 @@ SCENARIO("SIPs that stop for more than the 0.5 s bound are a lost link") {
   config.link_timeout_s = 0.5;
   config.backoff_initial_s = 0.1;
   PioneerClient client(config);
-  client.start();
-  REQUIRE(step_until(
-      client, [&] { return connected_with_odometry(client); }, 10.0));
+  REQUIRE(connects(client));
   // The controller falls silent but its port stays open (a serial cable never hangs up).
   emulator.stop();
   const double last_sip = client.odometry().stamp_s;
@@ -404,9 +401,7 @@ SCENARIO("a session left open by a dead host is closed before connecting") {
     ::close(fd);
     WHEN("a new client connects") {
       PioneerClient client(config_for(emulator.port_path()));
-      client.start();
-      REQUIRE(step_until(
-          client, [&] { return connected_with_odometry(client); }, 15.0));
+      REQUIRE(connects(client, 15.0));
       THEN("it saw SIPs during sync, sent CLOSE and synced again") {
         CHECK(client.counters().stale_sessions_closed >= 1);
         CHECK(emulator.status().sessions_closed >= 1);
@@ -421,9 +416,7 @@ SCENARIO("E_STOP stops the base and shows in the SIP flags until ENABLE") {
   ArcosEmulator emulator(base);
   emulator.start();
   PioneerClient client(config_for(emulator.port_path()));
-  client.start();
-  REQUIRE(step_until(
-      client, [&] { return connected_with_odometry(client); }, 10.0));
+  REQUIRE(connects(client));
   REQUIRE(client.drive(0.3, 0.0) == CommandStatus::kSent);
   REQUIRE(step_until(
       client, [&] { return client.odometry().base.v_m_s > 0.1; }, 10.0));
@@ -444,9 +437,7 @@ SCENARIO("SETO restarts the odometry at the origin") {
   ArcosEmulator emulator(base);
   emulator.start();
   PioneerClient client(config_for(emulator.port_path()));
-  client.start();
-  REQUIRE(step_until(
-      client, [&] { return connected_with_odometry(client); }, 10.0));
+  REQUIRE(connects(client));
   REQUIRE(client.drive_turning(0.3, 0.5) == CommandStatus::kSent);
   REQUIRE(step_until(
       client, [&] { return client.odometry().base.x_m > 0.05; }, 10.0));
@@ -491,9 +482,7 @@ SCENARIO("step() and the commands make no heap allocation while connected") {
   ArcosEmulator emulator(base);
   emulator.start();
   PioneerClient client(config_for(emulator.port_path()));
-  client.start();
-  REQUIRE(step_until(
-      client, [&] { return connected_with_odometry(client); }, 10.0));
+  REQUIRE(connects(client));
   const std::uint64_t sips_before = client.counters().sips;
   const std::uint64_t pulses_before = client.counters().pulses;
   int steps = 0;

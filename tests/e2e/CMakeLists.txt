@@ -1,0 +1,34 @@
+# End to end: the real firmware against fidseek-sim serve --world (software in the loop), and
+# the pieces of that link in isolation.
+#
+#   sil_tests          Catch2: calibration, world clock, the world's base and arm behind the
+#                      emulators' device seams (simulation/sil)
+#   e2e_mission        fidseek --headless --run completes the short mission, both methods,
+#                      and leaves a valid run log (mission_e2e.sh)
+#   e2e_console        the operator console in tmux: a run started with keys, the fiducial
+#                      table filling in, the e-stop confirmed by the emulator (console_e2e.sh)
+#   e2e_faults         the simulator killed mid-run, then restarted (fault_e2e.sh)
+#
+# The scripts take the binaries through $<TARGET_FILE:...>; each keeps its files in its own
+# mktemp folder and kills what it started on exit.
+fidseek_add_test(NAME sil_tests
+  SOURCES servo_calibration_test.cpp world_clock_test.cpp world_base_test.cpp
+          world_arm_devices_test.cpp
+  LIBS fidseek_sil fidseek_cyton)
+
+set(FIDSEEK_E2E_ENV
+  "FIDSEEK=$<TARGET_FILE:fidseek>"
+  "FIDSEEK_SIM=$<TARGET_FILE:fidseek-sim>"
+  "SCENARIO=${PROJECT_SOURCE_DIR}/simulation/scenarios/short.toml"
+  "CONFIG=${CMAKE_CURRENT_SOURCE_DIR}/short.fidseek.toml"
+  "LANG=C.UTF-8")
+foreach(script mission console faults)
+  add_test(NAME e2e_${script}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}_e2e.sh)
+  set_tests_properties(e2e_${script} PROPERTIES
+    ENVIRONMENT "${FIDSEEK_E2E_ENV}"
+    TIMEOUT 240
+    LABELS e2e
+    # Real-time runs: they measure nothing useful while sharing two cores with each other.
+    RUN_SERIAL TRUE)
+endforeach()

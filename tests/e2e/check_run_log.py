@@ -1,0 +1,144 @@
+#!/usr/bin/env python3
+"""Checks one fidseek run folder against the run-log format of firmware/README.md (v1).
+
+usage: check_run_log.py FOLDER --method M [--completed | --stopped] [--min-intercepted N]
+
+Every line of events.log must be complete (newline-terminated) and parse as one of the record
+types N I E B A F P with the field counts the README gives; the first line is the header naming
+the method. With --completed, summary.json must exist, say completed, name the method and carry
+the same intercepted count as the log's 'intercepted' events. With --stopped (a run killed from
+outside), the summary may be present or not, but if present it must not say completed.
+Prints one line: method, intercepted count, the last record type. Exit 1 with the reason on
+any mismatch.
+"""
+import argparse
+import json
+import math
+import os
+import sys
+
+EVENT_KINDS = {"run_started", "approach", "search_started", "point_reached", "replanned",
+               "intercepted", "foreign_reflector", "missed", "plan_failed", "sensor_stuck",
+               "run_finished", "run_aborted"}
+DEVICES = {"base", "arm", "sensor", "loop", "signal", "operator"}
+
+
+def fail(message):
+    print(f"check_run_log: {message}", file=sys.stderr)
+    sys.exit(1)
+
+
+def number(token, where):
+    try:
+        value = float(token)
+    except ValueError:
+        fail(f"{where}: '{token}' is not a number")
+    if not math.isfinite(value):
+        fail(f"{where}: '{token}' is not finite")
+    return value
+
+
+def check_line(n, line):
+    where = f"events.log:{n}"
+    fields = line.split(" ")
+    kind = fields[0]
+    if kind not in "NIEBAFP" or len(kind) != 1 or len(fields) < 3:
+        fail(f"{where}: not a record: {line!r}")
+    if not fields[1].isdigit():
+        fail(f"{where}: cycle '{fields[1]}' is not a count")
+    number(fields[2], where)
+    rest = fields[3:]
+    if kind == "I":
+        # base_valid x y heading speed arm_valid q0..q6 level request n [edge_time rising] x n
+        if len(rest) < 16:
+            fail(f"{where}: input record with {len(rest)} fields")
+        for token in rest:
+            number(token, where)
+        edges = int(rest[15])
+        if len(rest) != 16 + 2 * edges:
+            fail(f"{where}: input record says {edges} edges but has {len(rest) - 16} fields")
+    elif kind == "E":
+        if len(rest) != 6 or rest[0] not in EVENT_KINDS:
+            fail(f"{where}: event record {rest!r}")
+        for token in rest[1:]:
+            number(token, where)
+    elif kind == "B":
+        if len(rest) != 3:
+            fail(f"{where}: base record {rest!r}")
+    elif kind == "A":
+        if len(rest) != 14:
+            fail(f"{where}: arm record with {len(rest)} fields")
+    elif kind == "P":
+        if len(rest) != 11:
+            fail(f"{where}: statistics record with {len(rest)} fields")
+    elif kind == "F":
+        if len(rest) < 2 or rest[0] not in DEVICES:
+            fail(f"{where}: fault record {rest!r}")
+    for token in rest if kind in "BAP" else []:
+        number(token, where)
+    return kind, rest
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("folder")
+    parser.add_argument("--method", required=True)
+    parser.add_argument("--completed", action="store_true")
+    parser.add_argument("--stopped", action="store_true")
+    parser.add_argument("--min-intercepted", type=int, default=0)
+    args = parser.parse_args()
+
+    log_path = os.path.join(args.folder, "events.log")
+    if not os.path.isfile(log_path):
+        fail(f"{log_path} is missing")
+    if not os.path.isfile(os.path.join(args.folder, "config.toml")):
+        fail(f"{args.folder}/config.toml is missing")
+    with open(log_path, "rb") as f:
+        data = f.read()
+    if not data.endswith(b"\n"):
+        fail("events.log ends inside a line (a torn record)")
+    lines = data.decode("ascii").split("\n")[:-1]
+    if not lines or not lines[0].startswith("N 0 0 fidseek ") or \
+            f"run log v1: method {args.method} " not in lines[0]:
+        fail(f"events.log header does not name method {args.method}: {lines[:1]!r}")
+    intercepted = 0
+    last = None
+    faults = []
+    for n, line in enumerate(lines, start=1):
+        kind, rest = check_line(n, line)
+        last = kind
+        if kind == "E" and rest[0] == "intercepted":
+            intercepted += 1
+        if kind == "F":
+            faults.append(" ".join(rest))
+
+    summary_path = os.path.join(args.folder, "summary.json")
+    summary = None
+    if os.path.isfile(summary_path):
+        with open(summary_path) as f:
+            summary = json.load(f)
+    if args.completed:
+        if summary is None:
+            fail("summary.json is missing")
+        if summary.get("completed") is not True:
+            fail(f"summary says not completed: {summary.get('outcome')} {summary.get('reason')}")
+        if faults:
+            fail(f"a completed run logged faults: {faults}")
+    if args.stopped and summary is not None and summary.get("completed") is not False:
+        fail("a run stopped from outside has a summary that says completed")
+    if summary is not None:
+        if summary.get("method") != args.method:
+            fail(f"summary names method {summary.get('method')!r}, expected {args.method!r}")
+        if summary.get("intercepted") != intercepted:
+            fail(f"summary says {summary.get('intercepted')} intercepted, the log has "
+                 f"{intercepted} 'intercepted' events")
+        if len(summary.get("fiducials", [])) != 3:
+            fail("summary does not list the scenario's 3 fiducials")
+    if intercepted < args.min_intercepted:
+        fail(f"{intercepted} fiducials intercepted, expected at least {args.min_intercepted}")
+    print(f"method={args.method} intercepted={intercepted} records={len(lines)} last={last} "
+          f"summary={'yes' if summary is not None else 'no'} faults={len(faults)}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,91 @@
+#!/bin/bash
+# (b) The operator console in tmux, as an operator uses it: fidseek without --headless against
+# fidseek-sim serve --world in a 100x30 UTF-8 pane; 'r' starts a run, the fiducial table fills
+# in (capture-pane), SPACE is the e-stop: the emulator must hold the E_STOP within 200 ms of the
+# key press (serve's status lines, CLOCK_MONOTONIC on both sides), and the world's base must be
+# at rest within that plus its braking time v / a. 'q' ends the session with exit 0 and the
+# run's log is intact.
+source "$(dirname "$0")/e2e_lib.sh"
+e2e_setup e2e-console
+export LANG=C.UTF-8
+TMUX_SOCKET="$WORK/tmux.sock"
+devices="$WORK/robot"
+serve_err="$devices.serve.err"
+speed_m_s=0.03
+brake_s=$(awk -v v=$speed_m_s 'BEGIN { print v / 0.3 }')  # paper.toml base acceleration 0.3 m/s^2
+
+pane() { tmux -S "$TMUX_SOCKET" capture-pane -p -t fidseek; }
+keys() { tmux -S "$TMUX_SOCKET" send-keys -t fidseek "$@"; }
+# True when the last base status line of serve says the base is moving under a setpoint.
+base_moving() { grep ' base ' "$serve_err" | tail -n 1 | grep -q 'e_stop=off.*setpoint_v_m_s=0.0300.*rest=no'; }
+
+start_serve "$devices"
+tmux -S "$TMUX_SOCKET" new-session -d -s fidseek -x 100 -y 30 \
+  "LANG=C.UTF-8 '$FIDSEEK' --config '$CONFIG' --pioneer-port '$devices/pioneer' \
+   --cyton-port '$devices/cyton' --sensor-socket '$devices/sensor.sock' --log-dir '$WORK/logs' \
+   2>'$WORK/fidseek.err'; echo \$? >'$WORK/fidseek.exit'; sleep 600" ||
+  die "tmux did not start"
+
+wait_for "pane | grep -q 'sensor connected' && pane | grep -q IDLE" 20 ||
+  die "the console did not come up: $(pane)"
+pane >"$WORK/idle.txt"
+[[ "$(grep -Ec '^ +[0-9]+ +[0-9.]+ +[0-9.]+ pending ' "$WORK/idle.txt")" -eq 3 ]] || die "the table does not list 3 pending fiducials"
+grep -q 'base connected' "$WORK/idle.txt" && grep -q 'arm connected' "$WORK/idle.txt" ||
+  die "the console does not show the links up"
+
+keys r
+wait_for "pane | grep -q RUNNING" 10 || die "'r' did not start a run: $(pane)"
+wait_for "pane | grep -Eq '^ +[0-9]+ +[0-9.]+ +[0-9.]+ found +[0-9.]+ +[0-9.]+'" 40 ||
+  die "no fiducial was found in the table: $(pane)"
+pane >"$WORK/found.txt"
+found=$(grep -Ec '^ +[0-9]+ +[0-9.]+ +[0-9.]+ found ' "$WORK/found.txt")
+echo "e2e_console: the table shows $found fiducial(s) found while the run goes on:"
+grep -E '^ +# +x m|^ +[0-9]+ +[0-9.]+ +[0-9.]+ ' "$WORK/found.txt" | cut -c1-41
+
+measured=""
+for attempt in 1 2 3; do
+  if ! wait_for base_moving 15; then
+    # The run may have ended (all found) before the key: start another one.
+    pane | grep -q RUNNING || keys r
+    wait_for base_moving 15 || die "the base never moved for the e-stop: $(pane)"
+  fi
+  result="$(python3 "$E2E_DIR/estop_latency.py" "$TMUX_SOCKET" "$serve_err")" ||
+    die "the e-stop measurement failed"
+  gap=$(json_field <(echo "$result") max_gap_s)
+  echo "e2e_console: e-stop attempt $attempt: $result"
+  if awk -v g="$gap" 'BEGIN { exit !(g > 0.05) }'; then
+    echo "e2e_console: the host paused ${gap} s during the measurement; measuring again"
+    wait_for "pane | grep -q E-STOP" 5
+    keys r  # a new run moves the base again
+    continue
+  fi
+  measured="$result"
+  break
+done
+[[ -n "$measured" ]] || die "every e-stop measurement was disturbed by host pauses"
+ack=$(json_field <(echo "$measured") ack_s)
+rest=$(json_field <(echo "$measured") rest_s)
+[[ "$ack" != None ]] || die "the emulator never saw the E_STOP"
+[[ "$rest" != None ]] || die "the world's base did not come to rest"
+awk -v a="$ack" 'BEGIN { exit !(a <= 0.2) }' || die "E_STOP reached the emulator after ${ack} s"
+awk -v r="$rest" -v b="$brake_s" 'BEGIN { exit !(r <= 0.2 + b) }' ||
+  die "the base came to rest after ${rest} s (bound 0.2 s + ${brake_s} s braking)"
+echo "e2e_console: E_STOP held by the emulator ${ack} s after the key, base at rest after ${rest} s"
+wait_for "pane | grep -q E-STOP" 5 || die "the console does not show the e-stop: $(pane)"
+pane >"$WORK/estop.txt"
+
+keys q
+wait_for "[[ -s '$WORK/fidseek.exit' ]]" 10 || { keys y; wait_for "[[ -s '$WORK/fidseek.exit' ]]" 10; } ||
+  die "'q' did not end the session: $(pane)"
+[[ "$(cat "$WORK/fidseek.exit")" == 0 ]] || die "fidseek exited $(cat "$WORK/fidseek.exit")"
+grep -q 'session ended (operator quit)' "$WORK/fidseek.err" || die "no 'session ended' message"
+
+for folder in "$WORK"/logs/*/; do
+  method=$(sed -n '1s/.* method \([a-z]*\) .*/\1/p' "$folder/events.log")
+  check="$(python3 "$E2E_DIR/check_run_log.py" "$folder" --method "$method" --stopped)" ||
+    die "run log $folder"
+  outcome=$(json_field "$folder/summary.json" outcome)
+  [[ "$outcome" == emergency-stop ]] || die "the run's summary says $outcome, not emergency-stop"
+  echo "e2e_console: run log $(basename "$folder"): $check outcome=$outcome"
+done
+echo "e2e_console: passed"

@@ -1,0 +1,91 @@
+# Shared by the end-to-end scripts (source it). Needs FIDSEEK, FIDSEEK_SIM, SCENARIO, CONFIG.
+#   e2e_setup NAME          a unique work folder in $WORK, cleanup of everything started on exit
+#   start_serve DIR [args]  fidseek-sim serve --world --scenario $SCENARIO --link-dir DIR in the
+#                           background; waits (bounded) for its JSON line; sets SERVE_PID
+#   stop_serve              SIGTERM, bounded wait, SIGKILL if it hangs
+#   host_stall REASON       true when a run ended because the host paused the processes
+set -u
+
+: "${FIDSEEK:?}" "${FIDSEEK_SIM:?}" "${SCENARIO:?}" "${CONFIG:?}"
+E2E_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+STARTED_PIDS=()
+SERVE_PID=""
+
+e2e_setup() {
+  WORK="$(mktemp -d "/tmp/fidseek-$1.XXXXXX")"
+  trap e2e_cleanup EXIT
+  trap 'exit 130' INT TERM
+}
+
+e2e_cleanup() {
+  local pid
+  for pid in "${STARTED_PIDS[@]}"; do
+    kill -TERM "$pid" 2>/dev/null
+  done
+  for pid in "${STARTED_PIDS[@]}"; do
+    for _ in $(seq 1 30); do
+      kill -0 "$pid" 2>/dev/null || break
+      sleep 0.1
+    done
+    kill -KILL "$pid" 2>/dev/null
+  done
+  if [[ -n "${TMUX_SOCKET:-}" ]]; then
+    tmux -S "$TMUX_SOCKET" kill-server 2>/dev/null
+  fi
+  if [[ "${KEEP_WORK:-0}" != 1 && -n "${WORK:-}" ]]; then
+    rm -rf "$WORK"
+  fi
+}
+
+die() {
+  echo "FAIL: $*" >&2
+  if [[ -n "${WORK:-}" ]]; then
+    for f in "$WORK"/*.err "$WORK"/*.out; do
+      [[ -f "$f" ]] && { echo "--- tail of $f" >&2; tail -n 15 "$f" >&2; }
+    done
+  fi
+  exit 1
+}
+
+# Waits up to $2 seconds (0.1 s polls) for the command $1 to succeed.
+wait_for() {
+  local tries
+  tries=$(awk -v s="$2" 'BEGIN { print int(s * 10) }')
+  for _ in $(seq 1 "$tries"); do
+    eval "$1" && return 0
+    sleep 0.1
+  done
+  return 1
+}
+
+start_serve() {
+  local dir="$1"
+  shift
+  mkdir -p "$dir"
+  "$FIDSEEK_SIM" serve --world --scenario "$SCENARIO" --link-dir "$dir" "$@" \
+    >"$dir.serve.out" 2>>"$dir.serve.err" &
+  SERVE_PID=$!
+  STARTED_PIDS+=("$SERVE_PID")
+  wait_for "grep -q '\"pioneer\"' '$dir.serve.out'" 10 || die "serve did not print its ports"
+  wait_for "[[ -S '$dir/sensor.sock' ]]" 5 || die "serve has no sensor socket"
+}
+
+stop_serve() {
+  [[ -n "$SERVE_PID" ]] || return 0
+  kill -TERM "$SERVE_PID" 2>/dev/null
+  wait_for "! kill -0 $SERVE_PID 2>/dev/null" 5 || kill -KILL "$SERVE_PID" 2>/dev/null
+  wait "$SERVE_PID" 2>/dev/null
+  SERVE_PID=""
+}
+
+# The test host is a shared VM that pauses every process now and then for 100-350 ms; the
+# firmware rightly stops on such a gap (its loop-stall bound, or the Pioneer client's 0.3 s host
+# stall, which the configuration cannot raise). Only those outcomes are retried.
+host_stall() {
+  [[ "$1" == *"loop-stalled"* || "$1" == *"control loop stalled"* ]]
+}
+
+# The summary's field $2 from JSON file $1.
+json_field() {
+  python3 -c "import json,sys; print(json.load(open(sys.argv[1])).get(sys.argv[2]))" "$1" "$2"
+}

@@ -1,0 +1,110 @@
+// The Cyton's bus over the world's arm, driven with protocol 1.0 packets built by hand from the
+// reference (FF FF id LEN instruction params CHK, CHK = ~(id + LEN + instruction + params)).
+// Joint 3 (elbow pitch) has init tick 2070 in the firmware's calibration.
+#include "simulation/sil/world_arm_devices.hpp"
+
+#include <catch2/catch.hpp>
+#include <vector>
+
+#include "simulation/world/cyton_tool_kinematics.hpp"
+#include "simulation/world/scenario.hpp"
+#include "tests/support/allocation_counter.hpp"
+
+using namespace fidseek::sim;
+using namespace fidseek::sim::sil;
+using Reply = fidseek::sim::dynamixel::DynamixelBus::ReplyBytes;
+
+namespace {
+
+std::vector<std::uint8_t> to_vector(const Reply& r) { return {r.begin(), r.end()}; }
+
+void run_for(WorldLink& link, double seconds) {
+  const int steps = static_cast<int>(seconds / 0.001 + 0.5);
+  for (int i = 0; i < steps; ++i) {
+    static_cast<void>(link.advance(0.001));
+  }
+}
+
+// WRITE id 3, Torque Enable (24) = 1: sum 03+04+03+18+01 = 0x23, CHK 0xDC.
+const std::vector<std::uint8_t> kTorqueOn{0xFF, 0xFF, 0x03, 0x04, 0x03, 0x18, 0x01, 0xDC};
+// WRITE id 3, Goal Position (30) = 2582 (0x0A16, init + 512 = +pi/4) and Moving Speed = 84
+// (0x54: 84 x 0.114 rpm = 1.00279 rad/s): sum 0x9F, CHK 0x60.
+const std::vector<std::uint8_t> kGoal{0xFF, 0xFF, 0x03, 0x07, 0x03, 0x1E,
+                                      0x16, 0x0A, 0x54, 0x00, 0x60};
+// READ id 3, Present Position (36), 4 bytes (position and speed): sum 0x31, CHK 0xCE.
+const std::vector<std::uint8_t> kReadState{0xFF, 0xFF, 0x03, 0x04, 0x02, 0x24, 0x04, 0xCE};
+// The status a WRITE gets at return level 2: FF FF 03 02 00 FA.
+const std::vector<std::uint8_t> kWriteOk{0xFF, 0xFF, 0x03, 0x02, 0x00, 0xFA};
+
+}  // namespace
+
+SCENARIO("A joint goal written over the bus moves the world's joint, read back in ticks") {
+  const Scenario scenario = paper_scenario();
+  const CytonToolKinematics kinematics(arm_config(scenario));
+  WorldLink link(scenario.world, kinematics, 3);
+  WorldArmDevices devices(link, cyton_default_calibration());
+  Reply replies;
+
+  GIVEN("the world's arm at rest at zero") {
+    devices.receive(0.0, kReadState.data(), kReadState.size(), replies);
+    THEN("joint 3 reports its init tick 2070 (0x0816) at speed 0") {
+      // Status: FF FF 03 06 00 16 08 00 00, CHK = ~(03+06+16+08) = ~0x27 = 0xD8.
+      CHECK(to_vector(replies) ==
+            std::vector<std::uint8_t>{0xFF, 0xFF, 0x03, 0x06, 0x00, 0x16, 0x08, 0x00, 0x00, 0xD8});
+    }
+  }
+
+  GIVEN("torque on and a goal of +pi/4 at 1.00279 rad/s") {
+    devices.receive(0.0, kTorqueOn.data(), kTorqueOn.size(), replies);
+    CHECK(to_vector(replies) == kWriteOk);
+    replies.clear();
+    devices.receive(0.0, kGoal.data(), kGoal.size(), replies);
+    CHECK(to_vector(replies) == kWriteOk);
+    CHECK(devices.arm_commands() == 2);
+
+    WHEN("0.5 s pass") {
+      run_for(link, 0.5);
+      replies.clear();
+      devices.receive(0.5, kReadState.data(), kReadState.size(), replies);
+      // Trapezoid at a = 4 rad/s^2: ramp to v = 1.00279 in v/a = 0.2507 s over
+      // v^2 / (2a) = 0.12570 rad, then 0.2493 s at v = 0.25000 rad: 0.37570 rad = 244.9 ticks.
+      // Present Speed: 1.00279 rad/s = 9.576 rpm = 87.05 counts of 0.11 rpm -> 87.
+      THEN("it is 245 ticks on (2315 +- 1), turning at 87 counts") {
+        REQUIRE(replies.size() == 10);
+        const int tick = replies[5] | (replies[6] << 8);
+        CHECK(std::abs(tick - 2315) <= 1);
+        CHECK((replies[7] | (replies[8] << 8)) == 87);
+      }
+    }
+    WHEN("1.5 s pass (the move takes pi/4 / v + v / a = 1.034 s)") {
+      run_for(link, 1.5);
+      replies.clear();
+      devices.receive(1.5, kReadState.data(), kReadState.size(), replies);
+      THEN("it stands on its goal, 2582 (0x0A16), at speed 0") {
+        // FF FF 03 06 00 16 0A 00 00, CHK = ~(03+06+16+0A) = ~0x29 = 0xD6.
+        CHECK(to_vector(replies) == std::vector<std::uint8_t>{0xFF, 0xFF, 0x03, 0x06, 0x00, 0x16,
+                                                              0x0A, 0x00, 0x00, 0xD6});
+        CHECK(link.arm_state().position(3) == Approx(3.14159265358979 / 4.0).margin(1e-12));
+      }
+    }
+  }
+
+  GIVEN("torque off (the servos' power-up state) and a goal") {
+    devices.receive(0.0, kGoal.data(), kGoal.size(), replies);
+    run_for(link, 1.5);
+    THEN("the world's joint holds where it was") { CHECK(link.arm_state().position(3) == 0.0); }
+  }
+
+  GIVEN("the devices after construction") {
+    devices.receive(0.0, kTorqueOn.data(), kTorqueOn.size(), replies);
+    const std::size_t allocations = fidseek::test::count_allocations([&] {
+      for (int i = 0; i < 50; ++i) {
+        replies.clear();
+        devices.receive(0.001 * i, kGoal.data(), kGoal.size(), replies);
+        devices.receive(0.001 * i, kReadState.data(), kReadState.size(), replies);
+        static_cast<void>(link.advance(0.001));
+      }
+    });
+    THEN("serving the bus and stepping the world allocates nothing") { CHECK(allocations == 0); }
+  }
+}

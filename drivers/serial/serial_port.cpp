@@ -44,21 +44,29 @@ void SerialPort::set_error(const char* what, int saved_errno) {
 bool SerialPort::open(const char* device, int baud) {
   close();
   std::snprintf(device_, sizeof device_, "%s", device);
+  if (!open_line(device)) {
+    return false;
+  }
+  // Both kinds of line get their rate the same way, so a refused rate reads the same.
+  if (!set_baud(baud)) {
+    close();
+    return false;
+  }
+  error_[0] = '\0';
+  return true;
+}
+
+bool SerialPort::open_line(const char* device) {
   errno = 0;
   sp_port* port = nullptr;
   if (sp_get_port_by_name(device, &port) != SP_OK) {
     if (PosixTty::is_pseudo_terminal(device)) {
-      // Opened at a rate every termios has, then set like a real port so the error says so.
+      // Opened at a rate every termios has; open() then sets the one asked for.
       const int error = tty_.open(device, 9600);
       if (error != 0) {
         set_error("open failed", error);
         return false;
       }
-      if (!set_baud(baud)) {
-        close();
-        return false;
-      }
-      error_[0] = '\0';
       return true;
     }
     if (errno == 0) {
@@ -82,11 +90,6 @@ bool SerialPort::open(const char* device, int baud) {
     close();
     return false;
   }
-  if (!set_baud(baud)) {
-    close();
-    return false;
-  }
-  error_[0] = '\0';
   return true;
 }
 

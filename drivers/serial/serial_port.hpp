@@ -57,6 +57,9 @@ class SerialPort final : public ByteStream {
   [[nodiscard]] const char* last_error() const override { return error_; }
 
  private:
+  // Opens the line 8N1 without flow control: libserialport for adapters, termios for the
+  // pseudo-terminals it refuses. The rate is left to open(). False with last_error() set.
+  [[nodiscard]] bool open_line(const char* device);
   void set_error(const char* what);
   void set_error(const char* what, int error_number);
 

@@ -33,6 +33,8 @@ if(FIDSEEK_STATIC)
 endif()
 # Installed layout: README.md "Deploying to the robot" (unit, udev rules, etc/ copy: toolchain/deploy/).
 include(GNUInstallDirs)
+target_compile_definitions(fidseek PRIVATE
+  FIDSEEK_DEFAULT_CONFIG="${CMAKE_INSTALL_FULL_SYSCONFDIR}/fidseek/fidseek.toml")
 install(TARGETS fidseek RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES fidseek.example.toml DESTINATION ${CMAKE_INSTALL_DATADIR}/fidseek)
 include(${PROJECT_SOURCE_DIR}/toolchain/deploy/FidseekDeploy.cmake)

@@ -12,7 +12,12 @@ enum class CommandKind {
   kError,
 };
 
-inline constexpr const char* kDefaultConfigPath = "/etc/fidseek/fidseek.toml";
+// Where `cmake --install` puts the configuration (<sysconfdir>/fidseek/fidseek.toml, set by
+// firmware/CMakeLists.txt from GNUInstallDirs), so the installed binary finds it unasked.
+#ifndef FIDSEEK_DEFAULT_CONFIG
+#define FIDSEEK_DEFAULT_CONFIG "/etc/fidseek/fidseek.toml"
+#endif
+inline constexpr const char* kDefaultConfigPath = FIDSEEK_DEFAULT_CONFIG;
 
 struct Command {
   CommandKind kind = CommandKind::kHelp;

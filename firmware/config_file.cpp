@@ -287,9 +287,15 @@ void read_cyton(Section& s, drivers::cyton::CytonConfig& out) {
     const auto low = cal->integers("min_ticks", kJointCount, 0, 4095);
     const auto high = cal->integers("max_ticks", kJointCount, 0, 4095);
     for (std::size_t j = 0; j < kJointCount; ++j) {
-      if (init) out.joints[j].init = static_cast<std::uint16_t>((*init)[j]);
-      if (low) out.joints[j].min = static_cast<std::uint16_t>((*low)[j]);
-      if (high) out.joints[j].max = static_cast<std::uint16_t>((*high)[j]);
+      if (init) {
+        out.joints[j].init = static_cast<std::uint16_t>((*init)[j]);
+      }
+      if (low) {
+        out.joints[j].min = static_cast<std::uint16_t>((*low)[j]);
+      }
+      if (high) {
+        out.joints[j].max = static_cast<std::uint16_t>((*high)[j]);
+      }
     }
     if (const auto g = cal->integers("gripper_ticks", 3, 0, 4095)) {
       out.gripper = {static_cast<std::uint16_t>((*g)[0]), static_cast<std::uint16_t>((*g)[1]),
@@ -445,13 +451,27 @@ FirmwareConfig load_config_text(std::string_view text, const std::string& source
   // 1 is in the example file).
   config.mission.fiducials.clear();
   Section top(config.source, "", root, root.source());
-  if (std::optional<Section> s = top.section("pioneer")) read_pioneer(*s, config.pioneer);
-  if (std::optional<Section> s = top.section("cyton")) read_cyton(*s, config.cyton);
-  if (std::optional<Section> s = top.section("sensor")) read_sensor(*s, config.sensor);
-  if (std::optional<Section> s = top.section("arm")) read_arm(*s, config.mission);
-  if (std::optional<Section> s = top.section("fiducials")) read_fiducials(*s, config.mission);
-  if (std::optional<Section> s = top.section("mission")) read_mission(*s, config);
-  if (std::optional<Section> s = top.section("control")) read_control(*s, config.control);
+  if (std::optional<Section> s = top.section("pioneer")) {
+    read_pioneer(*s, config.pioneer);
+  }
+  if (std::optional<Section> s = top.section("cyton")) {
+    read_cyton(*s, config.cyton);
+  }
+  if (std::optional<Section> s = top.section("sensor")) {
+    read_sensor(*s, config.sensor);
+  }
+  if (std::optional<Section> s = top.section("arm")) {
+    read_arm(*s, config.mission);
+  }
+  if (std::optional<Section> s = top.section("fiducials")) {
+    read_fiducials(*s, config.mission);
+  }
+  if (std::optional<Section> s = top.section("mission")) {
+    read_mission(*s, config);
+  }
+  if (std::optional<Section> s = top.section("control")) {
+    read_control(*s, config.control);
+  }
   if (std::optional<Section> s = top.section("log")) {
     s->text("dir", config.log.dir);
     s->reject_unknown_keys();
@@ -475,8 +495,12 @@ FirmwareConfig load_config_file(const std::string& path) {
 }
 
 void apply_overrides(const ConfigOverrides& o, FirmwareConfig& config) {
-  if (!o.pioneer_port.empty()) config.pioneer.port = o.pioneer_port;
-  if (!o.cyton_port.empty()) config.cyton.device = o.cyton_port;
+  if (!o.pioneer_port.empty()) {
+    config.pioneer.port = o.pioneer_port;
+  }
+  if (!o.cyton_port.empty()) {
+    config.cyton.device = o.cyton_port;
+  }
   if (!o.sensor_socket.empty()) {
     if (o.sensor_socket.size() > 107) {
       throw ConfigError("--sensor-socket: expected a path of at most 107 characters");
@@ -484,7 +508,9 @@ void apply_overrides(const ConfigOverrides& o, FirmwareConfig& config) {
     config.sensor.kind = drivers::SensorInputKind::kSocket;
     config.sensor.socket.socket_path = o.sensor_socket;
   }
-  if (!o.log_dir.empty()) config.log.dir = o.log_dir;
+  if (!o.log_dir.empty()) {
+    config.log.dir = o.log_dir;
+  }
   if (!o.method.empty()) {
     if (o.method == "stochastic") {
       config.mission.method = mission::SearchMethod::kStochastic;

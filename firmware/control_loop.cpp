@@ -1,5 +1,6 @@
 #include "firmware/control_loop.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "firmware/message_text.hpp"
@@ -39,7 +40,7 @@ void ControlLoop::log_statistics(double now_s) {
 RunOutcome ControlLoop::run() {
   const double start = clock_.now();
   double deadline = start;
-  const auto cycles_per_report = static_cast<std::uint64_t>(config_.rate_hz + 0.5);
+  const auto cycles_per_report = static_cast<std::uint64_t>(std::llround(config_.rate_hz));
   char text[128];
   for (;;) {
     clock_.sleep_until(deadline);

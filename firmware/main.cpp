@@ -13,12 +13,24 @@ using namespace fidseek::firmware;
 FirmwareConfig load(const Command& command) {
   FirmwareConfig config = load_config_file(command.config_path);
   ConfigOverrides overrides;
-  if (command.pioneer_port != nullptr) overrides.pioneer_port = command.pioneer_port;
-  if (command.cyton_port != nullptr) overrides.cyton_port = command.cyton_port;
-  if (command.sensor_socket != nullptr) overrides.sensor_socket = command.sensor_socket;
-  if (command.log_dir != nullptr) overrides.log_dir = command.log_dir;
-  if (command.method != nullptr) overrides.method = command.method;
-  if (command.speed_cm_s > 0.0) overrides.speed_m_s = command.speed_cm_s / 100.0;
+  if (command.pioneer_port != nullptr) {
+    overrides.pioneer_port = command.pioneer_port;
+  }
+  if (command.cyton_port != nullptr) {
+    overrides.cyton_port = command.cyton_port;
+  }
+  if (command.sensor_socket != nullptr) {
+    overrides.sensor_socket = command.sensor_socket;
+  }
+  if (command.log_dir != nullptr) {
+    overrides.log_dir = command.log_dir;
+  }
+  if (command.method != nullptr) {
+    overrides.method = command.method;
+  }
+  if (command.speed_cm_s > 0.0) {
+    overrides.speed_m_s = command.speed_cm_s / 100.0;
+  }
   apply_overrides(overrides, config);
   check_assembled(config);
   return config;

@@ -17,8 +17,7 @@ extern "C" void on_stop_signal(int number) { g_signal.store(number, std::memory_
 }  // namespace
 
 bool install_stop_signals() {
-  struct sigaction action;
-  std::memset(&action, 0, sizeof action);
+  struct sigaction action {};
   action.sa_handler = on_stop_signal;
   sigemptyset(&action.sa_mask);
   // No SA_RESTART: a blocking call returns EINTR so the loop sees the flag soon.

@@ -28,6 +28,9 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "fidseek-sim: " << e.what() << '\n';
     return 1;
+  } catch (...) {
+    std::cerr << "fidseek-sim: stopped by an unknown exception\n";
+    return 1;
   }
   return 0;
 }

@@ -217,6 +217,7 @@ std::vector<double> speed_range(double minimum, double maximum, double step) {
   // speeds = minimum + k step, k = 0 .. round((maximum - minimum) / step)
   const auto count = static_cast<int>(std::lround((maximum - minimum) / step)) + 1;
   std::vector<double> speeds;
+  speeds.reserve(static_cast<std::size_t>(std::max(count, 0)));
   for (int k = 0; k < count; ++k) {
     speeds.push_back(minimum + k * step);
   }

@@ -31,9 +31,9 @@ SCENARIO("the example configuration parses with the documented values") {
   const FirmwareConfig c = load_config_file(FIDSEEK_SOURCE_DIR "/firmware/fidseek.example.toml");
   // Reference values: reference/pioneer-arcos.md and reference/cyton-dynamixel.md ("Bus"),
   // paper table 1.
-  CHECK(c.pioneer.port == "/dev/ttyS0");
+  CHECK(c.pioneer.port == "/dev/fidseek-pioneer");
   CHECK(c.pioneer.baud == 9600);
-  CHECK(c.cyton.device == "/dev/ttyUSB0");
+  CHECK(c.cyton.device == "/dev/fidseek-cyton");
   CHECK(c.cyton.baud == 1000000);
   CHECK(c.cyton.joints[0].init == 2037);
   CHECK(c.cyton.joints[0].min == 323);
@@ -52,7 +52,7 @@ SCENARIO("the example configuration parses with the documented values") {
   CHECK(c.mission.filter.measurement_noise(0, 0) == 1.8e-4);
   CHECK(c.mission.arm.mount.y == 0.10);
   CHECK(c.control.rate_hz == 100.0);
-  CHECK(c.log.dir == "/var/log/fidseek");
+  CHECK(c.log.dir == "/var/lib/fidseek/runs");
 }
 
 SCENARIO("the simulator configuration parses and uses the sensor socket") {

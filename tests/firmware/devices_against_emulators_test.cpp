@@ -75,6 +75,11 @@ SCENARIO("start-up, control cycles and a safe stop against the device emulators"
         outcome = cycle.step(clock.now(), OperatorIntent::kNone);
         next += 0.01;
       }
+      // The STOP is on the wire when step() returns; the emulator's thread applies it a moment
+      // later. Wait for that (bounded), then check the setpoint exactly.
+      for (int k = 0; k < 100 && pioneer.status().setpoint.v_m_s != 0.0; ++k) {
+        clock.sleep_until(clock.now() + 0.01);
+      }
       THEN("the run stops: the controller holds speed 0 and the fault names the sensor") {
         CHECK(outcome == RunOutcome::kDeviceFault);
         CHECK(pioneer.status().setpoint.v_m_s == 0.0);

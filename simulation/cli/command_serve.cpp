@@ -165,6 +165,15 @@ void serve_world(const ServeOptionsCli& options, const std::string& scenario_pat
     }
   }
   robot.stop();
+  const ArcosEmulatorStatus pioneer = robot.pioneer_status();
+  const dynamixel::DynamixelBus::Statistics bus = robot.bus_statistics();
+  std::fprintf(stderr,
+               "fidseek-sim serve: world %.3f s; pioneer %llu packets, %llu SIPs, %llu e-stops; "
+               "cyton bus %zu requests, %zu replies, %llu arm commands\n",
+               robot.world_status().time, static_cast<unsigned long long>(pioneer.packets),
+               static_cast<unsigned long long>(pioneer.sips_sent),
+               static_cast<unsigned long long>(pioneer.e_stops), bus.requests, bus.replies,
+               static_cast<unsigned long long>(robot.arm_commands()));
 }
 
 }  // namespace

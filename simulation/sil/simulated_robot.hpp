@@ -69,6 +69,11 @@ class SimulatedRobot {
 
   [[nodiscard]] WorldBaseStatus world_status() const { return link_.status(); }
   [[nodiscard]] ArcosEmulatorStatus pioneer_status() const { return pioneer_.status(); }
+  [[nodiscard]] dynamixel::DynamixelBus::Statistics bus_statistics() const {
+    return arm_.statistics();
+  }
+  // Goal/speed commands the bus passed on to the world's arm.
+  [[nodiscard]] std::uint64_t arm_commands() const { return arm_.arm_commands(); }
   [[nodiscard]] const WorldConfig& world_config() const { return scenario_.world; }
 
  private:

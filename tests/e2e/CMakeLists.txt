@@ -22,6 +22,9 @@ set(FIDSEEK_E2E_ENV
   "SCENARIO=${PROJECT_SOURCE_DIR}/simulation/scenarios/short.toml"
   "CONFIG=${CMAKE_CURRENT_SOURCE_DIR}/short.fidseek.toml"
   "LANG=C.UTF-8")
+if(FIDSEEK_SANITIZE)
+  list(APPEND FIDSEEK_E2E_ENV "E2E_SANITIZED=1")  # see skip_if_sanitized_startup_stall
+endif()
 foreach(script mission console faults)
   add_test(NAME e2e_${script}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}_e2e.sh)
@@ -29,6 +32,7 @@ foreach(script mission console faults)
     ENVIRONMENT "${FIDSEEK_E2E_ENV}"
     TIMEOUT 240
     LABELS e2e
+    SKIP_RETURN_CODE 77
     # Real-time runs: they measure nothing useful while sharing two cores with each other.
     RUN_SERIAL TRUE)
 endforeach()

@@ -18,11 +18,22 @@ run_fidseek() {  # $1: log dir, $2: output prefix; background, sets FIDSEEK_PID
 }
 
 # 1. Kill the simulator once the first fiducial has been intercepted (the run is under way).
+killed_ok=0
 for attempt in 1 2 3; do
   start_serve "$devices"
   run_fidseek "$WORK/killed-$attempt" "$WORK/killed-$attempt"
-  wait_for "grep -qs ' intercepted ' '$WORK'/killed-$attempt/*/events.log" 30 ||
-    die "no interception before the kill"
+  wait_for "grep -qs ' intercepted ' '$WORK'/killed-$attempt/*/events.log ||
+    ! kill -0 $FIDSEEK_PID 2>/dev/null" 30 || die "no interception within 30 s"
+  if ! kill -0 "$FIDSEEK_PID" 2>/dev/null; then  # the run ended before the kill
+    wait "$FIDSEEK_PID"
+    stop_serve
+    summary="$WORK/killed-$attempt.summary.json"
+    skip_if_sanitized_startup_stall "$summary"
+    reason="$(json_field "$summary" reason) $(json_field "$summary" outcome)"
+    host_stall "$reason" || die "the run ended before the kill: $reason"
+    echo "e2e_faults: attempt $attempt was stopped by a host pause first ($reason); again"
+    continue
+  fi
   kill -KILL "$SERVE_PID"
   killed_at=$(date +%s.%N)
   wait "$SERVE_PID" 2>/dev/null
@@ -37,8 +48,10 @@ for attempt in 1 2 3; do
     echo "e2e_faults: attempt $attempt was stopped by a host pause first ($reason); again"
     continue
   fi
+  killed_ok=1
   break
 done
+[[ $killed_ok -eq 1 ]] || die "every attempt was stopped by a host pause before the kill"
 err="$WORK/killed-$attempt.fidseek.err"
 [[ $rc -eq 1 ]] || die "fidseek exited $rc after losing the simulator (expected 1)"
 [[ "$(json_field "$summary" outcome)" == device-fault ]] ||
@@ -64,6 +77,7 @@ for attempt in 1 2 3; do
   rc=$?
   stop_serve
   summary="$WORK/again-$attempt.summary.json"
+  skip_if_sanitized_startup_stall "$summary"
   reason="$(json_field "$summary" reason 2>/dev/null) $(json_field "$summary" outcome 2>/dev/null)"
   if [[ $rc -ne 0 ]] && host_stall "$reason"; then
     echo "e2e_faults: restarted run $attempt stopped by a host pause ($reason); again"

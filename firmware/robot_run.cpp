@@ -182,8 +182,12 @@ int run_on_robot(const FirmwareConfig& config, OperatorConsole* console, std::FI
     return kExitStartup;
   }
   std::unique_ptr<RobotDevices> devices;
+  kinematics::ReachLimits reach;
   try {
     devices = std::make_unique<RobotDevices>(config);
+    // The reach (thousands of IK solves) before the devices come up: once the base's link is
+    // open the loop must start within the client's stall bound, or the base is stopped.
+    reach = mission::FiducialSearchMission(config.mission).reach();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fidseek: %s: %s\n", config.source.c_str(), e.what());
     return kExitConfiguration;
@@ -212,7 +216,7 @@ int run_on_robot(const FirmwareConfig& config, OperatorConsole* console, std::FI
   }
   RunOutcome outcome = RunOutcome::kDeviceFault;
   try {
-    outcome = run_one(config, nullptr, *devices, *log, console, summary_out);
+    outcome = run_one(config, &reach, *devices, *log, console, summary_out);
   } catch (const std::exception& e) {  // the mission refused its configuration (start-up)
     std::fprintf(stderr, "fidseek: %s\n", e.what());
     devices->shutdown();

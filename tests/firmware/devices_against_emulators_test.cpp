@@ -40,17 +40,20 @@ SCENARIO("start-up, control cycles and a safe stop against the device emulators"
   sensor_config.socket_path = socket_path;
   fidseek::drivers::SocketEdgeSource sensor(sensor_config);
 
+  // The mission (its reach: thousands of IK solves) is built before the devices come up, as the
+  // firmware does: a slow build after bring-up would trip the Pioneer client's stall guard.
+  mission::MissionConfig config;
+  config.fiducials.clear();
+  REQUIRE(config.fiducials.push_back(fidseek::Vec2(0.9, 0.34)));
+  config.base_speed = 0.03;
+  mission::FiducialSearchMission mission(config);
+
   WHEN("the devices are brought up as the firmware does at start-up") {
     REQUIRE(base.connect(10.0));
     REQUIRE(arm.connect());
     REQUIRE(sensor.start(MonotonicClock::monotonic_seconds()));
     sensor_server.service(fidseek::sim::SensorLineServer::monotonic_now_ns(), 100);
 
-    mission::MissionConfig config;
-    config.fiducials.clear();
-    REQUIRE(config.fiducials.push_back(fidseek::Vec2(0.9, 0.34)));
-    config.base_speed = 0.03;
-    mission::FiducialSearchMission mission(config);
     fidseek::test::MemorySink log;
     MonotonicClock clock;
     ControlCycle cycle(CycleDevices{base, arm, sensor}, mission, &log, OdometryFrame{},

@@ -225,8 +225,12 @@ int run_on_robot(const FirmwareConfig& config, OperatorConsole* console, std::FI
   // STOP and CLOSE the base; the arm keeps torque on at its held goal.
   devices->shutdown();
   std::array<char, kMaxRecordLength> line{};
-  const std::size_t n = format_note(0, 0.0, "closed: base STOP + CLOSE sent, arm port closed",
-                                    line.data(), line.size());
+  // After a device fault the base may be the device that is gone: say what was attempted.
+  const char* closing = outcome == RunOutcome::kDeviceFault
+                            ? "closed: base STOP + CLOSE attempted (see the safe-stop record), "
+                              "arm port closed"
+                            : "closed: base STOP + CLOSE sent, arm port closed";
+  const std::size_t n = format_note(0, 0.0, closing, line.data(), line.size());
   static_cast<void>(log->append(line.data(), n, true));
   return outcome == RunOutcome::kFinished ? kExitCompleted : kExitNotCompleted;
 }

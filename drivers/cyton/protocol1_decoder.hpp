@@ -14,6 +14,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include "drivers/serial/receive_window.hpp"
 
 #include "drivers/cyton/protocol1_codec.hpp"
 
@@ -37,22 +38,19 @@ class Decoder {
 
   // Appends one byte. Returns false (and drops the byte) only when poll() was not called since
   // the buffer filled up, which the loop above never lets happen.
-  [[nodiscard]] bool push(std::uint8_t byte);
+  [[nodiscard]] bool push(std::uint8_t byte) { return window_.push(byte); }
   // Parses what is buffered; returns the next event.
   [[nodiscard]] Event poll();
   // Drops everything buffered (e.g. before a new transaction); statistics are kept.
-  void reset() { size_ = 0; }
+  void reset() { window_.clear(); }
 
   [[nodiscard]] const Packet& packet() const { return packet_; }
   [[nodiscard]] std::uint8_t rejected_id() const { return rejected_id_; }
   [[nodiscard]] const Statistics& statistics() const { return statistics_; }
-  [[nodiscard]] std::size_t buffered() const { return size_; }
+  [[nodiscard]] std::size_t buffered() const { return window_.size(); }
 
  private:
-  void drop_front(std::size_t n);
-
-  std::array<std::uint8_t, kMaxPacketSize> buffer_{};
-  std::size_t size_ = 0;
+  ReceiveWindow<kMaxPacketSize> window_;
   Packet packet_;
   std::uint8_t rejected_id_ = 0;
   Statistics statistics_;

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include "drivers/serial/receive_window.hpp"
 
 #include "drivers/cyton/protocol2_codec.hpp"
 
@@ -30,18 +31,15 @@ class Decoder {
     std::size_t discarded_bytes = 0;
   };
 
-  [[nodiscard]] bool push(std::uint8_t byte);
+  [[nodiscard]] bool push(std::uint8_t byte) { return window_.push(byte); }
   [[nodiscard]] Event poll();
-  void reset() { size_ = 0; }
+  void reset() { window_.clear(); }
 
   [[nodiscard]] const Packet& packet() const { return packet_; }
   [[nodiscard]] const Statistics& statistics() const { return statistics_; }
 
  private:
-  void drop_front(std::size_t n);
-
-  std::array<std::uint8_t, kMaxPacketSize> buffer_{};
-  std::size_t size_ = 0;
+  ReceiveWindow<kMaxPacketSize> window_;
   Packet packet_;
   Statistics statistics_;
 };

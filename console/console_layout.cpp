@@ -243,7 +243,7 @@ void draw_help(const ConsoleModel& model, TextGrid& grid) {
   const char* lines[] = {
       " SPACE or e   E-STOP: base stopped, arm holding",
       start_line,
-      " m            method of the next run: stochastic / spiral",
+      " m            next run's method: stochastic, spiral, bayesian, spiral-filter",
       speed_line,
       " a            abort the run",
       " z            view: whole layout / current fiducial",

@@ -4,6 +4,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 #include <stdexcept>
 
 #include "console/console_keys.hpp"
@@ -12,6 +13,17 @@
 
 namespace fidseek::console {
 namespace {
+
+// The method after `m` in mission::kAllSearchMethods, wrapping round: m cycles them all.
+mission::SearchMethod next_method(mission::SearchMethod m) {
+  constexpr std::size_t kCount = std::size(mission::kAllSearchMethods);
+  for (std::size_t i = 0; i < kCount; ++i) {
+    if (mission::kAllSearchMethods[i] == m) {
+      return mission::kAllSearchMethods[(i + 1) % kCount];
+    }
+  }
+  return mission::kAllSearchMethods[0];
+}
 
 using mission::SearchMethod;
 
@@ -191,8 +203,7 @@ KeyOutcome ConsoleModel::handle_key(int key) {
       return request_start();
     case keys::kToggleMethod:
     case 'M':
-      selected_method_ = selected_method_ == SearchMethod::kStochastic ? SearchMethod::kSpiral
-                                                                       : SearchMethod::kStochastic;
+      selected_method_ = next_method(selected_method_);
       set_notice("next run: %s", method_name(selected_method_));
       return KeyOutcome::kAccepted;
     case keys::kFaster:

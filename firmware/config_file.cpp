@@ -383,10 +383,27 @@ void read_fiducials(Section& s, mission::MissionConfig& m) {
   s.reject_unknown_keys();
 }
 
+// The bayesian method's knowledge of the robot (mission_config.hpp BayesianConfig): spec-sheet
+// and calibration figures.
+void read_bayesian_keys(Section& s, mission::BayesianConfig& b) {
+  s.number("speed_scale_sigma", b.speed_scale_sigma, Bounds{0.0, 0.5});
+  s.number("heading_sigma_rad", b.heading_sigma, Bounds{0.0, 0.5});
+  s.number("aim_sigma_m", b.aim_sigma, Bounds{0.0, 0.05});
+  s.number("detection_radius_m", b.search.detection_radius, Bounds{0.0, 0.05, true});
+  s.number("detection_probability", b.search.detection_probability, Bounds{0.0, 1.0, true});
+  if (const auto q = s.numbers("position_noise_per_m", 2, kNonNegative)) {
+    b.filter.per_metre.position = Vec2((*q)[0], (*q)[1]);
+  }
+  if (const auto v = s.numbers("velocity_noise_per_m", 2, kNonNegative)) {
+    b.filter.per_metre.velocity = Vec2((*v)[0], (*v)[1]);
+  }
+}
+
 void read_mission(Section& s, FirmwareConfig& c) {
   mission::MissionConfig& m = c.mission;
-  if (const auto method = s.choice("method", {"stochastic", "spiral"})) {
-    m.method = *method == 0 ? mission::SearchMethod::kStochastic : mission::SearchMethod::kSpiral;
+  if (const auto method =
+          s.choice("method", {"stochastic", "spiral", "bayesian", "spiral-filter"})) {
+    m.method = mission::kAllSearchMethods[*method];  // the same order as mission_config.hpp
   }
   // The p3dx accepts up to 1 m/s; the paper runs 1 .. 3 cm/s.
   s.number("speed_m_s", m.base_speed, Bounds{0.0, 1.0, true});
@@ -397,10 +414,11 @@ void read_mission(Section& s, FirmwareConfig& c) {
   s.number("start_heading_rad", c.start_heading, Bounds{-3.15, 3.15});
   s.number("start_position_sigma_m", m.start_position_sigma, kPositive);
   s.number("start_velocity_sigma_m_s", m.start_velocity_sigma, kPositive);
-  if (const auto sampling = s.choice("sampling", {"posterior", "predicted"})) {
-    m.sampling = *sampling == 0 ? mission::SamplingCovariance::kPosterior
-                                : mission::SamplingCovariance::kPredicted;
+  if (const auto sampling = s.choice("sampling", {"predicted", "posterior"})) {
+    m.sampling = *sampling == 0 ? mission::SamplingCovariance::kPredicted
+                                : mission::SamplingCovariance::kPosterior;
   }
+  read_bayesian_keys(s, m.bayesian);
   s.integer("sample_count", m.sample_count, 1,
             static_cast<std::int64_t>(search::kDefaultSampleCapacity));
   s.number("grid_pitch_m", m.grid_pitch, kPositive);
@@ -511,15 +529,11 @@ void apply_overrides(const ConfigOverrides& o, FirmwareConfig& config) {
   if (!o.log_dir.empty()) {
     config.log.dir = o.log_dir;
   }
-  if (!o.method.empty()) {
-    if (o.method == "stochastic") {
-      config.mission.method = mission::SearchMethod::kStochastic;
-    } else if (o.method == "spiral") {
-      config.mission.method = mission::SearchMethod::kSpiral;
-    } else {
-      throw ConfigError("--method: expected \"stochastic\" or \"spiral\", found \"" + o.method +
-                        "\"");
-    }
+  if (!o.method.empty() && !mission::parse_search_method(o.method.c_str(), config.mission.method)) {
+    throw ConfigError(
+        "--method: expected \"stochastic\", \"spiral\", \"bayesian\" or \"spiral-filter\", "
+        "found \"" +
+        o.method + "\"");
   }
   if (o.speed_m_s >= 0.0) {
     if (!(o.speed_m_s > 0.0 && o.speed_m_s <= 1.0)) {

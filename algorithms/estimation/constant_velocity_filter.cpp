@@ -29,6 +29,28 @@ Mat4 ConstantVelocityFilter::process_noise(double dt) const {
   if (params_.noise_model == ProcessNoiseModel::kPerStep) {
     return params_.process_noise;  // eq. 3: Sigma_ww, once per step
   }
+  if (params_.noise_model == ProcessNoiseModel::kDistanceDriven) {
+    // Q = diag(d R D_p R^T, d |v|^2 R D_v R^T) on the (x, y) and (xdot, ydot) slots, d = |v| dt,
+    // R the rotation from the track frame (u along v) into W.
+    const Vec2 v = velocity();
+    const double speed = v.norm();
+    const double d = speed * dt;
+    const Vec2 u = speed > 0.0 ? Vec2(v / speed) : Vec2(1.0, 0.0);
+    Mat2 r;
+    r << u.x(), -u.y(), u.y(), u.x();
+    const Mat2 position = d * r * params_.per_metre.position.asDiagonal() * r.transpose();
+    const Mat2 rate =
+        d * speed * speed * r * params_.per_metre.velocity.asDiagonal() * r.transpose();
+    Mat4 q = Mat4::Zero();
+    const int p[2] = {StateIndex::kX, StateIndex::kY};
+    for (int i = 0; i < 2; ++i) {
+      for (int j = 0; j < 2; ++j) {
+        q(p[i], p[j]) = position(i, j);
+        q(p[i] + 1, p[j] + 1) = rate(i, j);
+      }
+    }
+    return q;
+  }
   // Continuous white-noise acceleration: per axis q [dt^3/3 dt^2/2; dt^2/2 dt].
   Mat4 q = Mat4::Zero();
   const double dt2 = dt * dt;

@@ -42,6 +42,23 @@ enum class ProcessNoiseModel {
   // 6.2.2). Uncertainty then grows with the elapsed time, and predicting in several short
   // steps gives the same covariance as one long step.
   kWhiteAcceleration,
+  // Noise that grows with the distance driven, d = |v| dt (v the filter's own velocity), and
+  // is wider along the track than across it: per metre driven, position variances
+  // (q_along, q_across) m^2/m and relative velocity variances (r_along, r_across) 1/m (times
+  // |v|^2), in the track frame (u along v, w across), rotated into W. The base's errors are
+  // ground-contact
+  // effects (slip, tyre radius, floor), so they accumulate per metre of floor, not per second
+  // (a base at rest does not drift); along the track a rolling-radius change moves the base
+  // ahead or behind, across it the heading wanders by a random walk in distance.
+  kDistanceDriven,
+};
+
+// Per metre driven, in the track frame (kDistanceDriven).
+struct DistanceNoise {
+  Vec2 position = Vec2(1.0e-6, 1.0e-6);  // (q_along, q_across), m^2 per m
+  // (r_along, r_across), 1/m: a heading random walk of sigma_w rad/sqrt(m) moves the velocity
+  // across the track by sigma_w |v| per sqrt(m), so r_across = sigma_w^2.
+  Vec2 velocity = Vec2(1.0e-6, 1.9e-5);
 };
 
 struct FilterParams {
@@ -53,6 +70,7 @@ struct FilterParams {
   // q_x, q_y (m^2/s^3) for kWhiteAcceleration. The default gives the paper's velocity variance
   // 2e-4 (m/s)^2 over one second.
   Vec2 acceleration_density = Vec2(2e-4, 2e-4);
+  DistanceNoise per_metre;  // for kDistanceDriven
 };
 
 enum class FilterStatus {

@@ -44,10 +44,23 @@ void check_config(const MissionConfig& config) {
     throw std::invalid_argument(
         "mission: grid_pitch and sensor_stuck_after must be positive, sigmas non-negative");
   }
+  if (!search::valid(config.bayesian.search, search::kBayesianPointCapacity) ||
+      !(config.bayesian.speed_scale_sigma >= 0.0) || !(config.bayesian.heading_sigma >= 0.0) ||
+      !(config.bayesian.replan_ratio >= 0.0) || !(config.bayesian.aim_sigma >= 0.0)) {
+    throw std::invalid_argument(
+        "mission: bayesian parameters out of range (detection radius > 0, probability in (0, 1], "
+        "1 .. 32 points, sigmas and replan ratio >= 0)");
+  }
   if (search::spiral_point_count(config.spiral) == 0 ||
       search::spiral_point_count(config.spiral) > search::kDefaultSpiralCapacity) {
     throw std::invalid_argument("mission: the spiral parameters give no points or more than 64");
   }
+}
+
+// The stochastic method's filter is the paper's (Sigma_ww per step); the bayesian method and
+// its spiral control use the distance-driven one.
+const estimation::FilterParams& filter_params(const MissionConfig& config) {
+  return config.method == SearchMethod::kStochastic ? config.filter : config.bayesian.filter;
 }
 
 // Where a beam along the tool axis meets the ground, in B.
@@ -79,7 +92,7 @@ FiducialSearchMission::FiducialSearchMission(const MissionConfig& config,
     : config_(config),
       reach_(reach),
       planner_(config.arm, planner_with_reach(config.planner, reach)),
-      filter_(estimation::Vec4::Zero(), estimation::Mat4::Identity(), config.filter),
+      filter_(estimation::Vec4::Zero(), estimation::Mat4::Identity(), filter_params(config)),
       rng_(config.seed) {
   check_config(config);
   if (!reach_.valid) {
@@ -98,7 +111,7 @@ double FiducialSearchMission::believed_heading(const MissionInputs& in) const {
 }
 
 Vec2 FiducialSearchMission::believed_base_position(double t, const MissionInputs& in) const {
-  if (config_.method == SearchMethod::kStochastic) {
+  if (uses_filter(config_.method)) {
     // The filter's constant-velocity prediction of the mean (eq. 3 without the noise term).
     return filter_.position() + filter_.velocity() * (t - filter_time_);
   }
@@ -131,7 +144,7 @@ Vec2 FiducialSearchMission::base_velocity_in_base(const MissionInputs& in) const
   if (!config_.compensate_base_motion) {
     return Vec2::Zero();
   }
-  if (config_.method == SearchMethod::kStochastic) {
+  if (uses_filter(config_.method)) {
     return rotate(-believed_heading(in), filter_.velocity());
   }
   return Vec2(config_.base_speed, 0.0);
@@ -163,8 +176,25 @@ void FiducialSearchMission::start(const MissionInputs& in, MissionOutputs& out) 
       config_.base_speed * s;
   const double var_p = config_.start_position_sigma * config_.start_position_sigma;
   const double var_v = config_.start_velocity_sigma * config_.start_velocity_sigma;
-  const estimation::Mat4 p0 = estimation::Vec4(var_p, var_v, var_p, var_v).asDiagonal();
-  filter_ = estimation::ConstantVelocityFilter(x0, p0, config_.filter);
+  estimation::Mat4 p0 = estimation::Vec4(var_p, var_v, var_p, var_v).asDiagonal();
+  if (config_.method != SearchMethod::kStochastic) {
+    // The velocity prior along and across the track: the distance scale's and the heading's
+    // uncertainty times the commanded speed (BayesianConfig), rotated into W.
+    const double speed = std::abs(config_.base_speed);
+    const double along = std::max(1e-5, config_.bayesian.speed_scale_sigma * speed);
+    const double across = std::max(1e-5, config_.bayesian.heading_sigma * speed);
+    Mat2 r;
+    r << c, -s, s, c;
+    const Mat2 v = r * Vec2(along * along, across * across).asDiagonal() * r.transpose();
+    const int iv[2] = {estimation::StateIndex::kVx, estimation::StateIndex::kVy};
+    for (int i = 0; i < 2; ++i) {
+      for (int j = 0; j < 2; ++j) {
+        p0(iv[i], iv[j]) = v(i, j);
+      }
+    }
+  }
+  filter_ = estimation::ConstantVelocityFilter(x0, p0, filter_params(config_));
+  belief_active_ = false;
   filter_time_ = in.time;
   pending_ = PendingObservation{};
   start_time_ = in.time;
@@ -300,7 +330,7 @@ bool FiducialSearchMission::intercept(double edge_time, const MissionInputs& in,
   record.position_error = (tool_world - config_.fiducials[current_]).norm();
   record.believed_tool_point = tool_world;
 
-  if (config_.method == SearchMethod::kStochastic) {
+  if (uses_filter(config_.method)) {
     // DESIGN.md "Observation": the hit says where the base was, z = p_i - R(theta) g. The
     // rising edge comes as the beam enters the opening, up to its radius before the axis along
     // the motion; the observation waits for the falling edge (settle_observation).
@@ -326,7 +356,12 @@ void FiducialSearchMission::miss(double t, MissionOutputs& out) {
 }
 
 void FiducialSearchMission::next_fiducial(double t, MissionOutputs& out) {
+  // After a hit the filter has moved on and the next belief starts from it; after a miss the
+  // belief still describes the same base error (carry_belief_past_miss).
+  const bool missed = records_[current_].state == FiducialState::kMissed;
+  belief_active_ = belief_active_ && missed && config_.bayesian.carry_belief_past_miss;
   ++current_;
+  observed_waypoints_ = 0;
   stage_ = Stage::kWaitForReach;
   waypoints_.clear();
   next_waypoint_ = 0;
@@ -369,6 +404,9 @@ bool FiducialSearchMission::plan_approach(const MissionInputs& in) {
     return false;
   }
   load_waypoints(approach_plan_, approach_point_, t, believed_base_position(t, in), in);
+  if (config_.method == SearchMethod::kBayesian && !belief_active_ && !start_belief(in)) {
+    waypoints_.clear();
+  }
   return !waypoints_.empty();
 }
 
@@ -397,11 +435,19 @@ search::SearchStatus FiducialSearchMission::plan_search(const MissionInputs& in)
     const search::SearchStatus status =
         search::plan_stochastic_search(request, params, rng_, planner_, stochastic_plan_);
     if (status == search::SearchStatus::kOk) {
-      load_waypoints(stochastic_plan_.retimed, stochastic_plan_.search_points, t, marginal.mean,
-                     in);
+      cell_shares_.clear();
+      for (const search::GridCell& cell : stochastic_plan_.cells) {
+        static_cast<void>(cell_shares_.push_back(static_cast<double>(cell.count) /
+                                                 static_cast<double>(config_.sample_count)));
+      }
+      load_waypoints(stochastic_plan_.retimed, stochastic_plan_.search_points, t, marginal.mean, in,
+                     &cell_shares_);
       last_plan_convergence_ = stochastic_plan_.retimed.iteration_rmse;
     }
     return status;
+  }
+  if (config_.method == SearchMethod::kBayesian) {
+    return plan_bayesian(in);
   }
   const search::SearchStatus status =
       search::plan_spiral_search(fiducial_in_base(current_, t, in), base_velocity_in_base(in),
@@ -417,10 +463,13 @@ search::SearchStatus FiducialSearchMission::plan_search(const MissionInputs& in)
 template <std::size_t N>
 void FiducialSearchMission::load_waypoints(const search::RetimedPlan<N>& retimed,
                                            const FixedVector<Vec2, N>& planned, double t0,
-                                           const Vec2& base_at_t0, const MissionInputs& in) {
+                                           const Vec2& base_at_t0, const MissionInputs& in,
+                                           const FixedVector<double, N>* probability,
+                                           const FixedVector<Vec2, N>* hypothesis) {
   waypoints_.clear();
   next_waypoint_ = 0;
   reached_waypoints_ = 0;
+  observed_waypoints_ = 0;
   const double heading = believed_heading(in);
   // Replay the planner over the final points: the same warm-started IK chain the last retiming
   // pass timed, now keeping each configuration and the synchronised move into it.
@@ -439,6 +488,13 @@ void FiducialSearchMission::load_waypoints(const search::RetimedPlan<N>& retimed
     w.start = t0 + (k == 0 ? 0.0 : retimed.arrival_times[k - 1]);
     w.arrive = w.start + planner_.last_move().duration();
     w.settled = t0 + retimed.arrival_times[k];
+    const std::size_t source = retimed.source_index[k];
+    if (probability != nullptr && source < probability->size()) {
+      w.probability = (*probability)[source];
+    }
+    if (hypothesis != nullptr && source < hypothesis->size()) {
+      w.hypothesis = (*hypothesis)[source];
+    }
     if (!waypoints_.push_back(w)) {
       break;  // same capacity as the plan: cannot overflow
     }
@@ -470,6 +526,9 @@ void FiducialSearchMission::follow_plan(const MissionInputs& in, MissionOutputs&
     miss(t, out);
     return;
   }
+  if (belief_active_) {
+    observe_misses(in);
+  }
   const bool plan_done = waypoints_.empty() || t >= waypoints_.back().settled;
   if (!plan_done || t < retry_after_) {
     return;
@@ -488,6 +547,96 @@ void FiducialSearchMission::follow_plan(const MissionInputs& in, MissionOutputs&
   emit(out, first ? EventKind::kSearchStarted : EventKind::kReplanned, t,
        static_cast<int>(waypoints_.size()));
   follow_plan(in, out);
+}
+
+bool FiducialSearchMission::start_belief(const MissionInputs& in) {
+  // The prior: the filter's prediction to now (eq. 3), mean and covariance, as a belief over
+  // the base's position error about the predicted mean.
+  estimation::ConstantVelocityFilter predicted = filter_;
+  if (predicted.predict(in.time - filter_time_) != estimation::FilterStatus::kOk) {
+    return false;
+  }
+  const double aim = config_.bayesian.aim_sigma;
+  const Mat2 prior = predicted.position_marginal().covariance + aim * aim * Mat2::Identity();
+  belief_active_ = belief_.reset(prior, believed_heading(in), config_.bayesian.grid) ==
+                   search::SearchStatus::kOk;
+  belief_time_ = in.time;
+  return belief_active_;
+}
+
+search::ErrorGrowth FiducialSearchMission::error_growth() const {
+  // The filter's covariance at its last update, split into position and velocity blocks; the
+  // aim error is a constant offset, so it counts with the position.
+  const estimation::Mat4& p = filter_.covariance();
+  const int ip[2] = {estimation::StateIndex::kX, estimation::StateIndex::kY};
+  search::ErrorGrowth growth;
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      growth.pp(i, j) = p(ip[i], ip[j]);
+      growth.pv(i, j) = p(ip[i], ip[j] + 1);
+      growth.vv(i, j) = p(ip[i] + 1, ip[j] + 1);
+    }
+  }
+  const double aim = config_.bayesian.aim_sigma;
+  growth.pp += aim * aim * Mat2::Identity();
+  growth.belief_tau = belief_time_ - filter_time_;
+  return growth;
+}
+
+void FiducialSearchMission::observe_misses(const MissionInputs& in) {
+  const double t = in.time;
+  const search::BayesianSearchParams& p = config_.bayesian.search;
+  const search::ErrorGrowth growth = error_growth();
+  bool observed = false;
+  while (observed_waypoints_ < waypoints_.size() && observed_waypoints_ < next_waypoint_ &&
+         t >= waypoints_[observed_waypoints_].settled) {
+    // The point settled without a hit (a hit ends the search first). Tell the belief where the
+    // beam really was: the tool's ground point from the measured joints, not the plan's target.
+    const Vec2 aim =
+        believed_base_position(t, in) + rotate(believed_heading(in), ground_point_at(t, in));
+    static_cast<void>(belief_.observe_miss(growth.map(t - filter_time_),
+                                           config_.fiducials[current_] - aim, p.detection_radius,
+                                           p.detection_probability));
+    ++observed_waypoints_;
+    observed = true;
+  }
+  if (!observed || stage_ != Stage::kSearch || next_waypoint_ >= waypoints_.size()) {
+    return;
+  }
+  const Waypoint& next = waypoints_[next_waypoint_];
+  const Mat2 g = growth.map(next.settled - filter_time_);
+  const double now =
+      p.detection_probability * belief_.disc_mass(g, g * next.hypothesis, p.detection_radius);
+  if (now < config_.bayesian.replan_ratio * next.probability) {
+    // The belief has moved away from the plan: end it with the moves already started.
+    waypoints_.truncate(next_waypoint_);
+  }
+}
+
+search::SearchStatus FiducialSearchMission::plan_bayesian(const MissionInputs& in) {
+  const double t = in.time;
+  if (!belief_active_ && !start_belief(in)) {
+    return search::SearchStatus::kCovarianceNotPositive;
+  }
+  observe_misses(in);
+  search::BayesianSearchRequest request;
+  request.base_mean = believed_base_position(t, in);
+  request.base_heading = believed_heading(in);
+  request.fiducial = config_.fiducials[current_];
+  request.base_velocity = base_velocity_in_base(in);
+  request.tool_ground = ground_point_at(t, in);
+  request.growth = error_growth();
+  request.tau = t - filter_time_;
+  search::BayesianSearchParams params = config_.bayesian.search;
+  params.retiming = config_.retiming;
+  const search::SearchStatus status =
+      search::plan_bayesian_search(request, params, belief_, planner_, bayesian_plan_);
+  if (status == search::SearchStatus::kOk) {
+    load_waypoints(bayesian_plan_.retimed, bayesian_plan_.search_points, t, request.base_mean, in,
+                   &bayesian_plan_.point_probability, &bayesian_plan_.point_errors);
+    last_plan_convergence_ = bayesian_plan_.retimed.iteration_rmse;
+  }
+  return status;
 }
 
 const char* to_string(MissionPhase phase) {

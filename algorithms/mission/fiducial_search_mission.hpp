@@ -13,19 +13,27 @@
 //                arrived and settled without a hit, a search is planned.
 //   searching    stochastic: the filter predicted to now, 256 samples of the base position
 //                (eq. 6), discretised and ordered (sec. 2.1.3); spiral: eq. 1 about the
-//                dead-reckoned expected position. Both compensated and retimed (eq. 7, alg. 2)
+//                dead-reckoned expected position; spiral-filter: eq. 1 about the bayesian
+//                filter's prediction; bayesian: a belief over the base's position error,
+//                initialised from the filter's prediction when the approach is planned, told
+//                of every settled point that did not fire (the approach point first) at the
+//                tool's measured aim, points by detection probability per move time
+//                (bayesian_search.hpp), re-planned when the next point's probability has
+//                fallen below replan_ratio of what the plan expected. All compensated and
+//                retimed (eq. 7, alg. 2)
 //                and executed point by point on the plan's timeline. A rising edge at any time
 //                in the motion is an interception (detection along the continuous motion). A
 //                plan used up while p_i is still in reach is replaced by a new one.
-//   intercepted  e_i and t_i recorded; stochastic: the filter is updated with the base position
+//   intercepted  e_i and t_i recorded; filter methods: the filter is updated with the base position
 //                the hit implies, z = p_i - R(theta) g, g the tool's ground point in B from the
 //                arm's joints at the edge time (DESIGN.md "Observation").
 //   missed       p_i left reach (or was passed) without a hit.
 // After the last fiducial the base stops. An abort request stops the base and holds the arm; a
 // sensor on for longer than sensor_stuck_after is a fault that does the same.
 //
-// "What the robot believes" of its base at time t: stochastic, the filter's constant-velocity
-// prediction; spiral, odometry (the deterministic baseline uses no filter).
+// "What the robot believes" of its base at time t: the filter methods (stochastic, bayesian,
+// spiral-filter), the filter's constant-velocity prediction; spiral, odometry (the
+// deterministic baseline uses no filter).
 
 #include <cstddef>
 
@@ -63,6 +71,11 @@ struct Waypoint {
   double start = 0.0;    // move starts
   double arrive = 0.0;   // move ends
   double settled = 0.0;  // settle time over: the next move may start
+  // What the plan expected of the point: its detection probability (bayesian: given the misses
+  // before it; stochastic: the cell's share of the samples; 0 for the spiral) and, bayesian,
+  // the base-error hypothesis e it tests (W).
+  double probability = 0.0;
+  Vec2 hypothesis = Vec2::Zero();
 };
 
 class FiducialSearchMission {
@@ -93,6 +106,10 @@ class FiducialSearchMission {
   [[nodiscard]] Vec2 believed_base_position(double t, const MissionInputs& in) const;
   [[nodiscard]] double believed_heading(const MissionInputs& in) const;
   [[nodiscard]] const estimation::ConstantVelocityFilter& filter() const { return filter_; }
+  // The bayesian belief over the base's position error for the current fiducial.
+  [[nodiscard]] const search::BeliefGrid<search::kBayesianGridSide>& belief() const {
+    return belief_;
+  }
   // RMSE between consecutive retiming iterations of the last search plan (paper fig. 3(c)).
   [[nodiscard]] const FixedVector<double, search::kMaxRetimingIterations>& last_plan_convergence()
       const {
@@ -123,9 +140,15 @@ class FiducialSearchMission {
   [[nodiscard]] Vec2 base_velocity_in_base(const MissionInputs& in) const;
   [[nodiscard]] bool plan_approach(const MissionInputs& in);
   [[nodiscard]] search::SearchStatus plan_search(const MissionInputs& in);
+  [[nodiscard]] search::SearchStatus plan_bayesian(const MissionInputs& in);
+  [[nodiscard]] bool start_belief(const MissionInputs& in);
+  [[nodiscard]] search::ErrorGrowth error_growth() const;
+  void observe_misses(const MissionInputs& in);
   template <std::size_t N>
   void load_waypoints(const search::RetimedPlan<N>& retimed, const FixedVector<Vec2, N>& planned,
-                      double t0, const Vec2& base_at_t0, const MissionInputs& in);
+                      double t0, const Vec2& base_at_t0, const MissionInputs& in,
+                      const FixedVector<double, N>* probability = nullptr,
+                      const FixedVector<Vec2, N>* hypothesis = nullptr);
 
   MissionConfig config_;
   kinematics::ReachLimits reach_;
@@ -142,6 +165,12 @@ class FiducialSearchMission {
 
   search::StochasticPlan<kMaxPlanPoints> stochastic_plan_;
   search::SpiralPlan<search::kDefaultSpiralCapacity> spiral_plan_;
+  search::BayesianPlan<search::kBayesianGridSide, search::kBayesianPointCapacity> bayesian_plan_;
+  search::BeliefGrid<search::kBayesianGridSide> belief_;
+  bool belief_active_ = false;
+  double belief_time_ = 0.0;            // when the belief was started (its errors are at that time)
+  std::size_t observed_waypoints_ = 0;  // settled waypoints told to the belief
+  FixedVector<double, kMaxPlanPoints> cell_shares_;  // stochastic: cell count / n_s
   FixedVector<Vec2, 1> approach_point_;
   search::RetimedPlan<1> approach_plan_;
   FixedVector<Waypoint, kMaxPlanPoints> waypoints_;

@@ -11,6 +11,8 @@
 #include "algorithms/kinematics/arm_config.hpp"
 #include "algorithms/kinematics/kinematic_motion_planner.hpp"
 #include "algorithms/kinematics/reach.hpp"
+#include "algorithms/search/bayesian_search.hpp"
+#include "algorithms/search/belief_grid.hpp"
 #include "algorithms/search/iterative_retiming.hpp"
 #include "algorithms/search/spiral.hpp"
 
@@ -21,20 +23,71 @@ inline constexpr std::size_t kMaxFiducials = 16;
 // Which covariance the stochastic search samples (eq. 6). The mean is always the filter's
 // prediction to the search start.
 enum class SamplingCovariance : std::uint8_t {
-  // Eq. 6 as written, s_k ~ N(x(t|t), Sigma(t|t)): the position covariance of the last update.
-  kPosterior,
-  // The full prediction A Sigma A^T + Sigma_ww to the search start. With the paper's per-step
-  // Sigma_ww (velocity variance 2e-4 (m/s)^2) and ~10 s between fiducials this gives a
-  // position sigma of ~0.15 m, far wider than the arm's 4 cm search: kept to measure it.
+  // Eq. 6 as the paper means it (sec. 2.1.2: "the predicted distribution"): the full
+  // prediction A Sigma A^T + Sigma_ww to the search start. The default.
   kPredicted,
+  // An ablation: the position covariance of the last update, Sigma(t|t), with the mean
+  // predicted. Before the first hit that is P0 however far the base has driven, so every
+  // re-plan searches the same few cells (measured in the paper report).
+  kPosterior,
 };
 
 enum class SearchMethod : std::uint8_t {
-  kStochastic,  // Kalman-predicted, sampled, discretised, ordered, compensated, retimed
-  kSpiral,      // spiral about the dead-reckoned expected position, compensated, retimed
+  kStochastic,    // Kalman-predicted, sampled, discretised, ordered, compensated, retimed
+  kSpiral,        // spiral about the dead-reckoned expected position, compensated, retimed
+  kBayesian,      // belief with negative information, points by detection per move time
+  kSpiralFilter,  // the spiral about the bayesian filter's prediction: a control
 };
 
+inline constexpr SearchMethod kAllSearchMethods[] = {SearchMethod::kStochastic,
+                                                     SearchMethod::kSpiral, SearchMethod::kBayesian,
+                                                     SearchMethod::kSpiralFilter};
+
+// "stochastic", "spiral", "bayesian", "spiral-filter": the one spelling of each method in the
+// CLI, CSV, firmware configuration and console.
 const char* to_string(SearchMethod method);
+// The method of that name; false when there is none.
+[[nodiscard]] bool parse_search_method(const char* name, SearchMethod& method);
+// Whether the method believes the Kalman filter (all but the spiral) rather than odometry.
+[[nodiscard]] constexpr bool uses_filter(SearchMethod method) {
+  return method != SearchMethod::kSpiral;
+}
+
+// What the `bayesian` method (and the spiral-filter control) knows of the base, from the
+// robot's configuration: spec-sheet and calibration figures, never a world's hidden errors.
+struct BayesianConfig {
+  // The filter: process noise per metre driven, wider along the track (DESIGN.md).
+  estimation::FilterParams filter = distance_driven_filter();
+  // The velocity prior along and across the track, as fractions of the commanded speed: the
+  // distance scale of an uncalibrated Pioneer (the tyres' rolling radius is known to ~2 %) and
+  // a heading aligned by eye (0.5 deg).
+  double speed_scale_sigma = 0.02;
+  double heading_sigma = 0.0087;  // rad
+  // The tool's aim error per axis (m): joint zeros set by hand to ~0.5 deg on a ~0.3 m lever.
+  // Added to the belief's prior; the filter's observations carry it too.
+  double aim_sigma = 0.004;
+  search::BeliefGridParams grid;
+  search::BayesianSearchParams search;
+  // A fiducial missed keeps its belief for the next one: the same base error, carried forward
+  // by the error's growth (belief_grid.hpp ErrorGrowth), with every miss's negative information,
+  // so the next search starts where the last one had not looked instead of repeating it.
+  bool carry_belief_past_miss = true;
+  // Re-plan when the next point's detection probability under the belief has fallen below
+  // this share of what the plan expected (the arm did not go where it was sent, or a point
+  // covered what the next one was meant to).
+  double replan_ratio = 0.5;
+
+  static estimation::FilterParams distance_driven_filter() {
+    estimation::FilterParams f;
+    f.noise_model = estimation::ProcessNoiseModel::kDistanceDriven;
+    // Per metre: (1 mm)^2 along and across (slip the encoders do not see); the velocity's
+    // relative variance along (0.1 % per sqrt(m): tyre warm-up, floor) and across (a heading
+    // random walk of 0.25 deg per sqrt(m), a 0.2 % left/right rolling-radius wander).
+    f.per_metre.position = Vec2(1.0e-6, 1.0e-6);
+    f.per_metre.velocity = Vec2(1.0e-6, 1.9e-5);
+    return f;
+  }
+};
 
 struct MissionConfig {
   SearchMethod method = SearchMethod::kStochastic;
@@ -52,8 +105,11 @@ struct MissionConfig {
   double start_velocity_sigma = 1.0e-3;  // m/s
   estimation::FilterParams filter;
 
+  // Bayesian search and the spiral-filter control.
+  BayesianConfig bayesian;
+
   // Stochastic search (sec. 2.1.2-2.1.3).
-  SamplingCovariance sampling = SamplingCovariance::kPosterior;
+  SamplingCovariance sampling = SamplingCovariance::kPredicted;
   std::size_t sample_count = 256;  // n_s
   double grid_pitch = 0.014;       // gamma, m
   // Spiral search (sec. 2.1.1, eq. 1).

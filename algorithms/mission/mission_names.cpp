@@ -3,6 +3,8 @@
 #include "algorithms/mission/mission_config.hpp"
 #include "algorithms/mission/mission_io.hpp"
 
+#include <cstring>
+
 namespace fidseek::mission {
 
 const char* to_string(EventKind kind) {
@@ -41,8 +43,22 @@ const char* to_string(SearchMethod method) {
       return "stochastic";
     case SearchMethod::kSpiral:
       return "spiral";
+    case SearchMethod::kBayesian:
+      return "bayesian";
+    case SearchMethod::kSpiralFilter:
+      return "spiral-filter";
   }
   return "?";
+}
+
+bool parse_search_method(const char* name, SearchMethod& method) {
+  for (const SearchMethod m : kAllSearchMethods) {
+    if (std::strcmp(name, to_string(m)) == 0) {
+      method = m;
+      return true;
+    }
+  }
+  return false;
 }
 
 const char* to_string(FiducialState state) {

@@ -1,6 +1,7 @@
 // fidseek-sim paper: the paper's simulated experiment (1 to 3 cm/s in 0.25 cm/s steps, 10
 // repetitions, both methods, n_i = 5) with its figures and a report beside the paper's numbers.
 #include <chrono>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -8,6 +9,7 @@
 #include "simulation/cli/commands.hpp"
 #include "simulation/cli/progress_bar.hpp"
 #include "simulation/cli/scenario_option.hpp"
+#include "simulation/experiment/method_comparison.hpp"
 #include "simulation/experiment/paper_report.hpp"
 #include "simulation/experiment/sweep.hpp"
 
@@ -17,9 +19,41 @@ namespace {
 
 struct PaperOptionsCli {
   std::string output = "out/paper";
+  std::string hard = "simulation/scenarios/hard.toml";
+  int repetitions = 30;
   unsigned threads = 0;
   bool plots = true;
 };
+
+// One world's sweep, its report files in `folder`, and its runs for the comparison.
+WorldRuns run_world(const std::string& name, const Scenario& scenario, int repetitions,
+                    unsigned threads, const std::string& folder, bool plots) {
+  SweepSpec spec = sweep_from_scenario(scenario);
+  spec.threads = threads;
+  spec.repetitions = repetitions;
+  ProgressBar bar(std::cerr, name);
+  const auto start = std::chrono::steady_clock::now();
+  PaperReportInputs inputs;
+  inputs.results = run_sweep(
+      scenario, spec, [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
+  bar.finish();
+  inputs.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  inputs.threads = threads != 0 ? threads : std::thread::hardware_concurrency();
+  inputs.scenario_name = scenario.source;
+  inputs.summary = summarize(inputs.results);
+  inputs.command = "fidseek-sim paper";
+  write_paper_files(folder, inputs);
+  if (plots) {
+    std::string error;
+    if (!render_plots(folder, error)) {
+      throw std::runtime_error(error);
+    }
+  }
+  std::cerr << "wrote " << folder << "/report.md (" << inputs.results.size() << " missions in "
+            << inputs.wall_seconds << " s)\n";
+  return WorldRuns{name, scenario.source, std::move(inputs.results)};
+}
 
 }  // namespace
 
@@ -30,31 +64,30 @@ void add_paper_command(CLI::App& app, const CommonOptions& common) {
   paper->add_option("--output", options->output, "output folder")->capture_default_str();
   paper->add_option("--threads", options->threads, "worker threads (default: one per core)");
   paper->add_flag("!--no-plots", options->plots, "skip running gnuplot (data and script only)");
+  paper->add_option("--hard-scenario", options->hard, "the hard world's scenario")
+      ->capture_default_str();
+  paper->add_option("--repetitions", options->repetitions, "runs per method, speed and world")
+      ->check(CLI::Range(2, 1000))
+      ->capture_default_str();
   paper->callback([options, &common] {
-    const Scenario scenario = load_scenario_option(common.scenario);
-    SweepSpec spec = sweep_from_scenario(scenario);
-    spec.threads = options->threads;
-    ProgressBar bar(std::cerr, "paper");
-    const auto start = std::chrono::steady_clock::now();
-    PaperReportInputs inputs;
-    inputs.results = run_sweep(
-        scenario, spec, [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
-    bar.finish();
-    inputs.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    inputs.threads = spec.threads != 0 ? spec.threads : std::thread::hardware_concurrency();
-    inputs.scenario_name = scenario.source;
-    inputs.summary = summarize(inputs.results);
-    inputs.command = "fidseek-sim paper";
-    write_paper_files(options->output, inputs);
-    if (options->plots) {
-      std::string error;
-      if (!render_plots(options->output, error)) {
-        throw std::runtime_error(error);
-      }
+    // The paper's world (the --scenario file or the built-in paper.toml) and the hard world,
+    // each with every method on the same seeds; then the methods compared across both.
+    std::vector<WorldRuns> worlds;
+    worlds.push_back(run_world("paper", load_scenario_option(common.scenario), options->repetitions,
+                               options->threads, options->output, options->plots));
+    worlds.push_back(run_world("hard", load_scenario(options->hard), options->repetitions,
+                               options->threads, options->output + "/hard", options->plots));
+    const std::string path = options->output + "/comparison.md";
+    std::ofstream out(path);
+    out << "# The methods compared, paper world and hard world\n\n"
+        << options->repetitions << " repetitions per method and speed (1 to 3 cm/s), paired "
+        << "seeds: every method meets the same worlds. Per-world reports: report.md (paper) and "
+           "hard/report.md.\n\n";
+    write_method_comparison(out, worlds);
+    if (!out) {
+      throw std::runtime_error("cannot write " + path);
     }
-    std::cerr << "wrote " << options->output << "/report.md (" << inputs.results.size()
-              << " missions in " << inputs.wall_seconds << " s)\n";
+    std::cerr << "wrote " << path << '\n';
   });
 }
 

@@ -23,8 +23,8 @@ struct RunOptionsCli {
 void add_run_command(CLI::App& app, const CommonOptions& common) {
   auto options = std::make_shared<RunOptionsCli>();
   CLI::App* run = app.add_subcommand("run", "Run one mission; print its result as JSON");
-  run->add_option("--method", options->method, "stochastic or spiral")
-      ->check(CLI::IsMember({"stochastic", "spiral"}))
+  run->add_option("--method", options->method, "search method")
+      ->check(CLI::IsMember(method_names()))
       ->capture_default_str();
   run->add_option("--speed", options->speed_cm_s, "commanded base speed, cm/s")
       ->check(CLI::Range(0.1, 20.0))

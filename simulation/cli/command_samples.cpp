@@ -32,8 +32,8 @@ void add_samples_command(CLI::App& app, const CommonOptions& common) {
   auto options = std::make_shared<SamplesOptionsCli>();
   CLI::App* samples = app.add_subcommand(
       "samples", "Print one planned search before and after compensation as JSON (fig. 2)");
-  samples->add_option("--method", options->method, "stochastic or spiral")
-      ->check(CLI::IsMember({"stochastic", "spiral"}))
+  samples->add_option("--method", options->method, "search method")
+      ->check(CLI::IsMember(method_names()))
       ->capture_default_str();
   samples->add_option("--speed", options->speed_cm_s, "commanded base speed, cm/s")
       ->check(CLI::Range(0.1, 20.0))

@@ -15,14 +15,14 @@ namespace fidseek::sim::cli {
 namespace {
 
 struct SweepOptionsCli {
-  std::vector<std::string> methods{"stochastic", "spiral"};
+  std::vector<std::string> methods = method_names();
   std::vector<double> speeds_cm_s;  // empty: the scenario's
   int repetitions = -1;             // -1: the scenario's
   std::uint64_t seed = 0;           // 0: the scenario's
   unsigned threads = 0;
   std::string csv = "sweep.csv";
   std::string summary = "sweep-summary.json";
-  std::string sampling = "posterior";
+  std::string sampling = "predicted";
   bool compensate = true;
 };
 
@@ -32,7 +32,7 @@ void add_sweep_command(CLI::App& app, const CommonOptions& common) {
   auto options = std::make_shared<SweepOptionsCli>();
   CLI::App* sweep = app.add_subcommand("sweep", "Run methods x speeds x repetitions");
   sweep->add_option("--methods", options->methods, "search methods")
-      ->check(CLI::IsMember({"stochastic", "spiral"}))
+      ->check(CLI::IsMember(method_names()))
       ->capture_default_str();
   sweep->add_option("--speeds", options->speeds_cm_s, "base speeds, cm/s (default: scenario's)")
       ->check(CLI::Range(0.1, 20.0));
@@ -45,7 +45,7 @@ void add_sweep_command(CLI::App& app, const CommonOptions& common) {
   sweep->add_option("--summary", options->summary, "JSON summary output")->capture_default_str();
   sweep
       ->add_option("--sampling", options->sampling,
-                   "stochastic sampling covariance: posterior (eq. 6) or predicted")
+                   "stochastic sampling covariance: predicted (eq. 6) or posterior (an ablation)")
       ->check(CLI::IsMember({"posterior", "predicted"}))
       ->capture_default_str();
   sweep->add_flag("!--no-compensation", options->compensate,

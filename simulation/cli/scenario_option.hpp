@@ -2,6 +2,7 @@
 // The scenario an experiment command runs: the file given with --scenario, or the paper's.
 
 #include <string>
+#include <vector>
 
 #include "algorithms/mission/mission_config.hpp"
 #include "simulation/world/scenario.hpp"
@@ -9,7 +10,9 @@
 namespace fidseek::sim::cli {
 
 [[nodiscard]] Scenario load_scenario_option(const std::string& path);
-// "stochastic" or "spiral"; throws CLI::ValidationError otherwise.
+// A method's name (mission::to_string); throws CLI::ValidationError otherwise.
 [[nodiscard]] mission::SearchMethod parse_method(const std::string& name);
+// Every method's name, for CLI::IsMember and help texts.
+[[nodiscard]] std::vector<std::string> method_names();
 
 }  // namespace fidseek::sim::cli

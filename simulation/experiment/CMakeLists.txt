@@ -1,7 +1,9 @@
 # Experiments in the simulated world: one mission, sweeps over methods x speeds x repetitions,
 # their statistics and their plain-text outputs.
 add_library(fidseek_experiment STATIC
+  confidence.cpp
   json_writer.cpp
+  method_comparison.cpp
   mission_from_scenario.cpp
   mission_run.cpp
   paper_report.cpp

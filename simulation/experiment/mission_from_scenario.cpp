@@ -18,10 +18,30 @@ mission::MissionConfig mission_config_from_scenario(const Scenario& scenario,
   config.base_speed = speed;
   config.base_heading = scenario.experiment.heading;
   config.start_position = scenario.world.nominal_start.position;
-  config.start_position_sigma = scenario.world.base_errors.start_position_sigma;
-  // The velocity prior: the commanded speed is known up to the per-run speed-scale error.
-  config.start_velocity_sigma =
-      std::max(1e-4, scenario.world.base_errors.speed_scale_sigma * std::abs(speed));
+  // The estimator knows what the robot's configuration says ([robot]), never the world's
+  // error sizes.
+  const RobotKnowledge& robot = scenario.robot;
+  config.start_position_sigma = robot.start_position_sigma;
+  config.start_velocity_sigma = std::max(1e-4, robot.start_velocity_fraction * std::abs(speed));
+  config.bayesian.speed_scale_sigma = robot.speed_scale_sigma;
+  config.bayesian.heading_sigma = robot.heading_sigma;
+  config.bayesian.aim_sigma = robot.aim_sigma;
+  config.bayesian.filter.measurement_noise = scenario.search.observation_noise.asDiagonal();
+  config.bayesian.filter.per_metre.position = robot.position_noise_per_m;
+  config.bayesian.filter.per_metre.velocity = robot.velocity_noise_per_m;
+  config.bayesian.search.detection_probability = robot.detection_probability;
+  // The detection radius from the data sheets: a vertical beam fires within c = R - r_b of the
+  // tube's axis; a beam tilted by alpha must pass both ends, H apart, which narrows the band by
+  // H tan(alpha) / 2 on each side; the planner takes a 2-sigma tilt.
+  const double tilt = 2.0 * robot.tool_tilt_sigma;
+  config.bayesian.search.detection_radius = 0.5 * scenario.world.collimator.inner_diameter -
+                                            scenario.world.beam.radius -
+                                            0.5 * scenario.world.collimator.height * std::tan(tilt);
+  config.bayesian.search.settle_time = scenario.arm.settle_time;
+  // The ordering's move-time estimate: the planner's joint limits on a 0.25 m lever (the
+  // Cyton's shoulder-to-tool distance at the search height is 0.2 to 0.35 m).
+  config.bayesian.search.tool_speed = 0.25 * scenario.arm.joint_speed;
+  config.bayesian.search.tool_acceleration = 0.25 * scenario.arm.joint_acceleration;
   config.filter.process_noise = scenario.search.process_noise.asDiagonal();
   config.filter.measurement_noise = scenario.search.observation_noise.asDiagonal();
   config.grid_pitch = scenario.search.grid_pitch;

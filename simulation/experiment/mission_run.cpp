@@ -10,10 +10,12 @@
 namespace fidseek::sim {
 
 std::uint64_t run_seed(std::uint64_t base_seed, std::size_t speed_index, int rep) {
-  // SplitMix64 of a packed key: distinct (speed, repetition) pairs give unrelated streams.
-  SplitMix64 mix(base_seed ^ (static_cast<std::uint64_t>(speed_index) << 32U) ^
-                 static_cast<std::uint64_t>(rep));
-  return mix.next();
+  // A hash chain, one SplitMix64 round per key: (base, speed, repetition) triples give
+  // unrelated streams. XOR-ing the keys into one word before a single round (as before) gave
+  // base seeds 101 and 102 the same worlds: 101 ^ 3 == 102 ^ 0.
+  std::uint64_t h = SplitMix64(base_seed).next();
+  h = SplitMix64(h ^ static_cast<std::uint64_t>(speed_index)).next();
+  return SplitMix64(h ^ static_cast<std::uint64_t>(rep)).next();
 }
 
 kinematics::ReachLimits scenario_reach(const Scenario& scenario) {

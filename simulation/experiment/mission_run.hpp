@@ -26,7 +26,7 @@ struct RunOptions {
   // The run ends when the mission does, or after this much simulated time.
   double max_time = 600.0;  // s
   // Ablations of the method (the defaults are the method as designed).
-  mission::SamplingCovariance sampling = mission::SamplingCovariance::kPosterior;
+  mission::SamplingCovariance sampling = mission::SamplingCovariance::kPredicted;
   bool compensate_base_motion = true;
 };
 

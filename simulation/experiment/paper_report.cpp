@@ -71,9 +71,10 @@ void write_box_data(std::ostream& out, const SweepSummary& s, bool search_time) 
   out << "# method_index speed_cm_s x min q1 median q3 max mean count\n";
   for (const GroupSummary& g : s.by_speed) {
     const Distribution& d = search_time ? g.search_time : g.intercepted;
-    const int m = g.method == mission::SearchMethod::kStochastic ? 0 : 1;
+    // Methods side by side in mission_config.hpp's order, 0.05 cm/s apart about the speed.
+    const int m = static_cast<int>(g.method);
     const double speed_cm = g.speed * 100.0;
-    const double x = speed_cm + (m == 0 ? -0.05 : 0.05);
+    const double x = speed_cm + 0.05 * (m - 1.5);
     out << m << ' ' << speed_cm << ' ' << x << ' ' << d.min << ' ' << d.q1 << ' ' << d.median << ' '
         << d.q3 << ' ' << d.max << ' ' << d.mean << ' ' << d.count << '\n';
   }
@@ -93,34 +94,33 @@ void write_convergence_data(std::ostream& out, const SweepSummary& s) {
 
 void write_gnuplot_figures(std::ostream& out, const SweepSummary& s, const char* ext) {
   out << "ext = \"" << ext << "\"\n";
+  out << "methods = \"";
+  for (const mission::SearchMethod m : mission::kAllSearchMethods) {
+    out << mission::to_string(m) << ' ';
+  }
+  out << "\"\n";
   out << R"gp(set grid ytics
   set key top right
   set xlabel "base speed (cm/s)"
-  set boxwidth 0.08 absolute
+  set boxwidth 0.04 absolute
   set xrange [0.75:3.25]
   unset logscale y
   set output "fig4a-intercepted.".ext
   set title "Intercepted fiducials per run (of 6)"
   set ylabel "intercepted fiducials"
   set yrange [-0.2:6.5]
-  plot "fig4-intercepted.dat" using ($1==0?$3:1/0):5:4:8:7 with candlesticks whiskerbars lc rgb "#1f4e9c" title "stochastic", \
-       "" using ($1==0?$3:1/0):6:6:6:6 with candlesticks lc rgb "#c00000" lw 2 notitle, \
-       "" using ($1==0?$3:1/0):9 with linespoints pt 7 ps 0.7 lc rgb "#2a9d2a" title "stochastic mean", \
-       "" using ($1==1?$3:1/0):5:4:8:7 with candlesticks whiskerbars lc rgb "#e08a00" title "spiral", \
-       "" using ($1==1?$3:1/0):6:6:6:6 with candlesticks lc rgb "#c00000" lw 2 notitle, \
-       "" using ($1==1?$3:1/0):9 with linespoints pt 5 ps 0.7 dt 2 lc rgb "#2a9d2a" title "spiral mean"
+  plot for [m=0:3] "fig4-intercepted.dat" using ($1==m?$3:1/0):5:4:8:7 with candlesticks whiskerbars lc m+1 title word(methods, m+1), \
+       for [m=0:3] "" using ($1==m?$3:1/0):6:6:6:6 with candlesticks lc rgb "#c00000" lw 2 notitle, \
+       for [m=0:3] "" using ($1==m?$3:1/0):9 with linespoints pt 7 ps 0.6 lc m+1 notitle
 
   set output "fig4b-search-time.".ext
   set title "Search time t_i per intercepted fiducial"
   set ylabel "search time (s)"
   set autoscale y
   set yrange [0:*]
-  plot "fig4-search-time.dat" using ($1==0?$3:1/0):5:4:8:7 with candlesticks whiskerbars lc rgb "#1f4e9c" title "stochastic", \
-       "" using ($1==0?$3:1/0):6:6:6:6 with candlesticks lc rgb "#c00000" lw 2 notitle, \
-       "" using ($1==0?$3:1/0):9 with linespoints pt 7 ps 0.7 lc rgb "#2a9d2a" title "stochastic mean", \
-       "" using ($1==1?$3:1/0):5:4:8:7 with candlesticks whiskerbars lc rgb "#e08a00" title "spiral", \
-       "" using ($1==1?$3:1/0):6:6:6:6 with candlesticks lc rgb "#c00000" lw 2 notitle, \
-       "" using ($1==1?$3:1/0):9 with linespoints pt 5 ps 0.7 dt 2 lc rgb "#2a9d2a" title "spiral mean"
+  plot for [m=0:3] "fig4-search-time.dat" using ($1==m?$3:1/0):5:4:8:7 with candlesticks whiskerbars lc m+1 title word(methods, m+1), \
+       for [m=0:3] "" using ($1==m?$3:1/0):6:6:6:6 with candlesticks lc rgb "#c00000" lw 2 notitle, \
+       for [m=0:3] "" using ($1==m?$3:1/0):9 with linespoints pt 7 ps 0.6 lc m+1 notitle
 
   set output "fig3c-convergence.".ext
   set title "Retiming convergence: RMSE between consecutive iterations (alg. 2)"
@@ -131,16 +131,15 @@ void write_gnuplot_figures(std::ostream& out, const SweepSummary& s, const char*
   set autoscale y
   set key bottom left
   set xtics 1
-  set multiplot layout 1,2
+  set multiplot layout 2,2
 )gp";
   // One line per speed, a panel per method.
-  for (int m = 0; m < 2; ++m) {
-    out << "  set title \"" << (m == 0 ? "stochastic" : "spiral") << "\"\n  plot ";
+  for (const mission::SearchMethod m : mission::kAllSearchMethods) {
+    out << "  set title \"" << mission::to_string(m) << "\"\n  plot ";
     bool first = true;
     int index = 0;
     for (const GroupSummary& g : s.by_speed) {
-      const int gm = g.method == mission::SearchMethod::kStochastic ? 0 : 1;
-      if (gm == m && !g.convergence.empty()) {
+      if (g.method == m && !g.convergence.empty()) {
         out << (first ? "" : ", \\\n       ") << "\"fig3c-convergence.dat\" index " << index
             << " using 1:2 with linespoints title \"" << fixed(g.speed * 100.0, 2) << " cm/s\"";
         first = false;
@@ -296,11 +295,12 @@ void write_report(std::ostream& out, const PaperReportInputs& in) {
          "an error into a velocity error that can carry later searches off the fiducial. "
          "Odometry, which the "
          "spiral uses, is not in the paper's filter.\n"
-      << "- **The stochastic search samples eq. 6 as written** (the posterior covariance of the "
-         "last update, mean predicted to the search start). The paper's Sigma_ww applied per "
-         "prediction, over the ~10 s between fiducials, would give a predicted position sigma "
-         "near 0.15 m: far wider than the arm can search before the fiducial leaves reach "
-         "(`fidseek-sim sweep --sampling predicted` measures that variant).\n"
+      << "- **The stochastic search samples eq. 6 as the paper means it**: the filter's "
+         "predicted distribution at the search start (sec. 2.1.2). With the paper's Sigma_ww "
+         "applied per prediction, over the ~10 s between fiducials, its position sigma is near "
+         "0.15 m, so the 256 samples spread thinly over many 14 mm cells. Sampling the last "
+         "update's covariance instead is an ablation (`fidseek-sim sweep --sampling "
+         "posterior`): before the first hit that is P0 however far the base has driven.\n"
       << "- **Retiming convergence.** The paper's RMSE settles after about four iterations; ours "
          "falls by one to two orders of magnitude in the first two and then more slowly. Each "
          "iteration contracts the error by the base speed times the slope of the move time "

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <exception>
+#include <iterator>
 #include <mutex>
 #include <thread>
 
@@ -9,7 +10,7 @@ namespace fidseek::sim {
 
 SweepSpec sweep_from_scenario(const Scenario& scenario) {
   SweepSpec spec;
-  spec.methods = {mission::SearchMethod::kStochastic, mission::SearchMethod::kSpiral};
+  spec.methods.assign(std::begin(mission::kAllSearchMethods), std::end(mission::kAllSearchMethods));
   spec.speeds = scenario.experiment.speeds;
   spec.repetitions = scenario.experiment.repetitions;
   spec.base_seed = scenario.experiment.seed;

@@ -8,6 +8,7 @@ add_library(fidseek_world STATIC
   cyton_tool_kinematics.cpp
   ramp.cpp
   scenario.cpp
+  scenario_ladder.cpp
   sensor_response.cpp
   world.cpp)
 add_library(fidseek::world ALIAS fidseek_world)

@@ -10,18 +10,19 @@ namespace fidseek::sim {
 
 ArmMotion::ArmMotion(const ArmDynamics& dynamics, const JointVector& initial)
     : dynamics_(dynamics),
-      position_(initial.cwiseMax(dynamics.lower_limit).cwiseMin(dynamics.upper_limit)),
-      goal_(position_) {}
+      profile_(initial.cwiseMax(dynamics.lower_limit).cwiseMin(dynamics.upper_limit)),
+      position_(profile_),
+      goal_(profile_) {}
 
 void ArmMotion::command(const JointVector& goal, const JointVector& speed) {
   goal_ = goal.cwiseMax(dynamics_.lower_limit).cwiseMin(dynamics_.upper_limit);
-  speed_ = speed;
+  speed_ = speed.cwiseMin(dynamics_.max_speed);
 }
 
 bool ArmMotion::moving() const {
   for (std::size_t j = 0; j < kArmJoints; ++j) {
     const auto i = static_cast<Eigen::Index>(j);
-    if (velocity_(i) != 0.0 || position_(i) != goal_(i)) {
+    if (profile_velocity_(i) != 0.0 || profile_(i) != goal_(i) || position_(i) != profile_(i)) {
       return true;
     }
   }
@@ -29,12 +30,38 @@ bool ArmMotion::moving() const {
 }
 
 bool ArmMotion::step(double h) {
+  bool moved = step_profile(h);
+  if (!(dynamics_.position_lag > 0.0)) {
+    velocity_ = profile_velocity_;
+    position_ = profile_;
+    return moved;
+  }
+  if (h != lag_step_) {
+    lag_step_ = h;
+    lag_gain_ = -std::expm1(-h / dynamics_.position_lag);
+  }
+  for (std::size_t j = 0; j < kArmJoints; ++j) {
+    const auto i = static_cast<Eigen::Index>(j);
+    const double gap = profile_(i) - position_(i);
+    if (gap == 0.0) {
+      velocity_(i) = 0.0;
+      continue;
+    }
+    moved = true;
+    const double advance = std::abs(gap) < kLagArrived ? gap : gap * lag_gain_;
+    position_(i) += advance;
+    velocity_(i) = advance / h;
+  }
+  return moved;
+}
+
+bool ArmMotion::step_profile(double h) {
   const double a = dynamics_.acceleration;
   bool moved = false;
   for (std::size_t j = 0; j < kArmJoints; ++j) {
     const auto i = static_cast<Eigen::Index>(j);
-    double& q = position_(i);
-    double& w = velocity_(i);
+    double& q = profile_(i);
+    double& w = profile_velocity_(i);
     if (!(speed_(i) > 0.0)) {
       // Hold: brake to rest wherever that ends.
       if (w != 0.0) {

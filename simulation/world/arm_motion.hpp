@@ -12,8 +12,18 @@
 // stopping on the goal when it reaches it. This is the time-optimal trapezoid to within one
 // step: T = D / v + v / a when D >= v^2 / a, else 2 sqrt(D / a).
 // Goals are clamped to the joint limits, as the servos' angle limits do.
+//
+// The honest servo (hard worlds): the servo's own limits need not be the planner's. The
+// profile above runs at min(commanded speed, max_speed) with the servo's acceleration, and the
+// horn follows that profile through the position loop as a first-order lag of time constant
+// tau (a P-only MX position loop driving the arm's link inertia):
+//   q' = q + (r - q) (1 - exp(-h / tau)),  r the profile position at the end of the step,
+// so a ramp is tracked tau behind and a stop is reached ~3 tau late. tau = 0 is the ideal
+// servo (q = r). The joint counts as arrived once |r - q| < kLagArrived.
 
 #include "simulation/world/tool_kinematics.hpp"
+
+#include <limits>
 
 namespace fidseek::sim {
 
@@ -27,7 +37,14 @@ struct ArmDynamics {
       (JointVector() << -2.618, -1.8326, -1.8326, -1.8326, -1.8326, -1.8326, -2.618).finished();
   JointVector upper_limit =
       (JointVector() << 2.618, 1.8326, 1.8326, 1.8326, 1.8326, 1.8326, 2.618).finished();
+  // The servo's own velocity limit (rad/s); a commanded speed above it is not reached.
+  double max_speed = std::numeric_limits<double>::infinity();
+  // Position-loop time constant tau (s), see above; 0: the horn is on the profile.
+  double position_lag = 0.0;
 };
+
+// |profile - horn| below which a lagging joint has arrived (rad): 0.1 urad, 30 nm at the tool.
+inline constexpr double kLagArrived = 1e-7;
 
 class ArmMotion {
  public:
@@ -39,15 +56,24 @@ class ArmMotion {
   // Advances every joint by h > 0 s; returns whether any joint moved.
   bool step(double h);
 
+  // The horn's position (what the servo reports) and its velocity over the last step.
   [[nodiscard]] const JointVector& position() const { return position_; }
   [[nodiscard]] const JointVector& velocity() const { return velocity_; }
+  // The profile the position loop follows (equal to position() for an ideal servo).
+  [[nodiscard]] const JointVector& profile() const { return profile_; }
   [[nodiscard]] const JointVector& goal() const { return goal_; }
   [[nodiscard]] bool moving() const;
 
  private:
+  [[nodiscard]] bool step_profile(double h);
+
   ArmDynamics dynamics_;
+  JointVector profile_;
+  JointVector profile_velocity_ = JointVector::Zero();
   JointVector position_;
   JointVector velocity_ = JointVector::Zero();
+  double lag_step_ = -1.0;  // h of the cached lag factor
+  double lag_gain_ = 1.0;   // 1 - exp(-h / tau)
   JointVector goal_;
   JointVector speed_ = JointVector::Zero();
 };

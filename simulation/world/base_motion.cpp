@@ -26,6 +26,7 @@ BaseMotion::BaseMotion(const BaseDynamics& dynamics, const BaseErrorModel& error
     : dynamics_(dynamics),
       errors_(errors),
       jitter_rng_(SplitMix64(seed).next()),
+      walk_rng_(SplitMix64(SplitMix64(seed).next()).next()),
       true_pose_(nominal_start),
       odometry_(nominal_start),
       commanded_heading_(nominal_start.heading) {
@@ -77,7 +78,8 @@ void BaseMotion::step(double h) {
   // start of the step (held over it).
   const double true_distance =
       wheel_distance * (1.0 + run_errors_.speed_scale_error) + speed_jitter_ * h;
-  const double true_heading = odometry_mid_heading + run_errors_.heading_error + heading_jitter_;
+  const double true_heading =
+      odometry_mid_heading + run_errors_.heading_error + heading_jitter_ + heading_walk_;
   const Vec2 direction(std::cos(true_heading), std::sin(true_heading));
   true_pose_.position += true_distance * direction;
   true_velocity_ = (true_distance / h) * direction;
@@ -90,7 +92,12 @@ void BaseMotion::step(double h) {
     speed_jitter_ = speed_phi_ * speed_jitter_ + speed_drive_ * n.first;
     heading_jitter_ = heading_phi_ * heading_jitter_ + heading_drive_ * n.second;
   }
-  true_pose_.heading = odometry_.heading + run_errors_.heading_error + heading_jitter_;
+  if (errors_.heading_walk_sigma > 0.0 && wheel_distance != 0.0) {
+    heading_walk_ += errors_.heading_walk_sigma * std::sqrt(std::abs(wheel_distance)) *
+                     standard_normal_pair(walk_rng_).first;
+  }
+  true_pose_.heading =
+      odometry_.heading + run_errors_.heading_error + heading_jitter_ + heading_walk_;
 }
 
 }  // namespace fidseek::sim

@@ -10,7 +10,7 @@
 //   odometry head. th_o(t): slews toward the commanded heading at `max_turn_rate` (the ARCOS
 //                           heading loop holds its own odometric heading)
 //   true speed     v(t)   = v_w(t) (1 + s) + j_v(t)
-//   true heading   th(t)  = th_o(t) + e_th + j_th(t)
+//   true heading   th(t)  = th_o(t) + e_th + j_th(t) + w_th(d)
 //   true position  p(0)   = p_nominal + e_p,  dp/dt = v(t) [cos th(t), sin th(t)]
 //   odometry       o(0)   = p_nominal,        do/dt = v_w(t) [cos th_o(t), sin th_o(t)]
 //
@@ -18,6 +18,11 @@
 // speed-scale error s ~ N(0, sigma_s^2). Jitter j_v, j_th: first-order Gauss-Markov processes
 // (stationary sigma, time constant tau), started from their stationary distribution and advanced
 // exactly for any step h: j <- phi j + sigma sqrt(1 - phi^2) n, phi = exp(-h / tau), n ~ N(0,1).
+// Heading drift w_th: a random walk in the distance driven d, w_th(0) = 0,
+// w_th <- w_th + sigma_w sqrt(|dd|) n: the left/right rolling radii change along the floor
+// (tile joints, dust, tyre temperature), so the heading the wheels hold wanders and an error
+// learnt at one fiducial is stale at the next. Its own random stream: sigma_w = 0 leaves every
+// other draw as it was.
 // The scale, heading and jitter errors are ground-contact effects (tyre radius, slip, floor,
 // initial alignment) that the encoders do not see, which is why odometry drifts from the truth.
 // Every number and its rationale is in simulation/scenarios/paper.toml.
@@ -48,6 +53,7 @@ struct BaseErrorModel {
   double speed_jitter_tau = 0.5;          // s
   double heading_jitter_sigma = 0.00035;  // rad (0.02 deg), stationary sigma of j_th
   double heading_jitter_tau = 2.0;        // s
+  double heading_walk_sigma = 0.0;        // rad per sqrt(m) driven, sigma_w of w_th
 };
 
 // The per-run draws, kept so a run's ground truth can be reported and tested.
@@ -77,11 +83,13 @@ class BaseMotion {
   [[nodiscard]] const BaseRunErrors& run_errors() const { return run_errors_; }
   [[nodiscard]] double speed_jitter() const { return speed_jitter_; }
   [[nodiscard]] double heading_jitter() const { return heading_jitter_; }
+  [[nodiscard]] double heading_walk() const { return heading_walk_; }
 
  private:
   BaseDynamics dynamics_;
   BaseErrorModel errors_;
   Xoshiro256StarStar jitter_rng_;
+  Xoshiro256StarStar walk_rng_;
   BaseRunErrors run_errors_;
   BasePose true_pose_;
   BasePose odometry_;
@@ -91,6 +99,7 @@ class BaseMotion {
   double wheel_speed_ = 0.0;
   double speed_jitter_ = 0.0;
   double heading_jitter_ = 0.0;
+  double heading_walk_ = 0.0;
   // Gauss-Markov factors for the last step length (exp is only recomputed when h changes).
   double cached_h_ = -1.0;
   double speed_phi_ = 0.0;

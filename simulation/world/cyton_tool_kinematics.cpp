@@ -26,7 +26,7 @@ kinematics::ArmConfig arm_config(const Scenario& scenario) {
   config.mount.plate_height = scenario.arm.mount.z();
   config.mount.yaw = scenario.arm.mount_yaw;
   config.max_speed = kinematics::JointVector::Constant(scenario.arm.joint_speed);
-  config.max_accel = kinematics::JointVector::Constant(scenario.world.arm.acceleration);
+  config.max_accel = kinematics::JointVector::Constant(scenario.arm.joint_acceleration);
   return config;
 }
 

@@ -26,8 +26,8 @@ class CytonToolKinematics final : public ToolKinematics {
   double lever_bound_;
 };
 
-// The Cyton configuration with the scenario's mount, joint speed and joint acceleration (the
-// world's servo acceleration, so the planner times what the servos execute).
+// The Cyton configuration with the scenario's mount and the planner's joint speed and
+// acceleration (the robot's configuration; the world's servos may differ, [servos]).
 [[nodiscard]] kinematics::ArmConfig arm_config(const Scenario& scenario);
 
 }  // namespace fidseek::sim

@@ -277,11 +277,13 @@ void read_scenario(std::string_view source, const toml::table& root, Scenario& s
     r.number("speed_jitter_tau_s", e.speed_jitter_tau, Range::kPositive);
     r.number("heading_jitter_sigma_rad", e.heading_jitter_sigma, Range::kNonNegative);
     r.number("heading_jitter_tau_s", e.heading_jitter_tau, Range::kPositive);
+    r.number("heading_walk_sigma_rad_per_sqrt_m", e.heading_walk_sigma, Range::kNonNegative);
   });
 
   section(source, top, "arm", [&](TableReader& r) {
     r.number("joint_speed_rad_s", s.arm.joint_speed, Range::kPositive);
-    r.number("joint_acceleration_rad_s2", s.world.arm.acceleration, Range::kPositive);
+    r.number("joint_acceleration_rad_s2", s.arm.joint_acceleration, Range::kPositive);
+    s.world.arm.acceleration = s.arm.joint_acceleration;  // unless [servos] says otherwise
     r.number("settle_time_s", s.arm.settle_time, Range::kNonNegative);
     r.number("joint_offset_sigma_rad", s.world.joint_offset_sigma, Range::kNonNegative);
     r.number("search_height_m", s.arm.search_height, Range::kPositive);
@@ -290,6 +292,41 @@ void read_scenario(std::string_view source, const toml::table& root, Scenario& s
       s.arm.mount = Vec3(mount[0], mount[1], mount[2]);
     }
     r.number("mount_yaw_rad", s.arm.mount_yaw, Range::kAny);
+  });
+
+  // The world's servos and bus (hidden from the robot): the planner's values unless given.
+  section(source, top, "servos", [&](TableReader& r) {
+    r.number("acceleration_rad_s2", s.world.arm.acceleration, Range::kPositive);
+    r.number("max_speed_rad_s", s.world.arm.max_speed, Range::kPositive);
+    r.number("position_lag_s", s.world.arm.position_lag, Range::kNonNegative);
+    r.number("command_latency_s", s.world.arm_command_latency, Range::kNonNegative);
+    if (s.world.arm_command_latency > kMaxArmCommandLatency) {
+      r.fail(r.location("command_latency_s"), "command_latency_s",
+             "expected at most 0.5 s (a bus that slow is a broken bus)");
+    }
+  });
+
+  section(source, top, "robot", [&](TableReader& r) {
+    RobotKnowledge& k = s.robot;
+    r.number("start_position_sigma_m", k.start_position_sigma, Range::kPositive);
+    r.number("start_velocity_fraction", k.start_velocity_fraction, Range::kPositive);
+    r.number("speed_scale_sigma", k.speed_scale_sigma, Range::kPositive);
+    r.number("heading_sigma_rad", k.heading_sigma, Range::kPositive);
+    r.number("aim_sigma_m", k.aim_sigma, Range::kNonNegative);
+    r.number("tool_tilt_sigma_rad", k.tool_tilt_sigma, Range::kNonNegative);
+    const std::vector<double> q = r.numbers("position_noise_per_m", 2, Range::kNonNegative);
+    if (!q.empty()) {
+      k.position_noise_per_m = Vec2(q[0], q[1]);
+    }
+    const std::vector<double> v = r.numbers("velocity_noise_per_m", 2, Range::kNonNegative);
+    if (!v.empty()) {
+      k.velocity_noise_per_m = Vec2(v[0], v[1]);
+    }
+    r.number("detection_probability", k.detection_probability, Range::kPositive);
+    if (k.detection_probability > 1.0) {
+      r.fail(r.location("detection_probability"), "detection_probability",
+             "expected a probability in (0, 1]");
+    }
   });
 
   section(source, top, "search", [&](TableReader& r) {

@@ -21,7 +21,7 @@ struct ExperimentPlan {
   std::vector<double> speeds;  // m/s, in order
   double heading = 0.0;        // rad
   int repetitions = 10;
-  std::uint64_t seed = 1;  // the base seed; runs derive theirs from it
+  std::uint64_t seed = 20180611;  // the base seed (paper.toml's); runs derive theirs from it
 };
 
 // Paper sec. 3 and DESIGN.md "The paper, made precise".
@@ -40,16 +40,41 @@ struct SearchParameters {
 // Defaults follow algorithms/kinematics/arm_config.hpp.
 struct ArmPlanning {
   double joint_speed = 1.0;            // rad/s (MoveIt's Cyton configs)
+  double joint_acceleration = 4.0;     // rad/s^2, the planner's (arm_config.hpp)
   double settle_time = 0.05;           // s
   double search_height = 0.10;         // m, tool point above the ground while searching
   Vec3 mount = Vec3(0.0, 0.10, 0.24);  // arm frame A origin in B (m): x, y, plate height
   double mount_yaw = 0.0;              // rad
 };
 
+// What the robot's configuration says of its own errors (the firmware's [mission] keys): spec
+// sheets and calibration, the same in every world, never the world's hidden error sizes.
+struct RobotKnowledge {
+  // The start fixture's stated accuracy: 99 % inside 1 cm (paper sec. 3.2) -> 3.3 mm per axis.
+  double start_position_sigma = 0.0033;  // m
+  // The paper filter's velocity prior, per axis, as a fraction of the commanded speed.
+  double start_velocity_fraction = 0.02;
+  // The bayesian filter's velocity prior along / across the track (BayesianConfig).
+  double speed_scale_sigma = 0.02;
+  double heading_sigma = 0.0087;  // rad
+  // The tool's aim error per axis: joint zeros set by hand (BayesianConfig::aim_sigma).
+  double aim_sigma = 0.004;  // m
+  // The tool axis's tilt from vertical, per axis, from the same joint zeros (rad): it narrows
+  // the band in which a beam passes both ends of the tube (the detection radius).
+  double tool_tilt_sigma = 0.0087;
+  // Its process noise per metre driven (constant_velocity_filter.hpp kDistanceDriven).
+  Vec2 position_noise_per_m = Vec2(1.0e-6, 1.0e-6);
+  Vec2 velocity_noise_per_m = Vec2(1.0e-6, 1.9e-5);
+  // The detection model's p_d (belief_grid.hpp); the radius comes from the collimator's and
+  // the sensor's data sheets: inner radius minus beam radius.
+  double detection_probability = 0.95;
+};
+
 struct Scenario {
   std::string source;  // file name (or the name given to parse_scenario)
   WorldConfig world;
   ArmPlanning arm;
+  RobotKnowledge robot;
   SearchParameters search;
   ExperimentPlan experiment;
 };

@@ -33,6 +33,11 @@ const WorldConfig& checked(const WorldConfig& config) {
           "base acceleration and max_turn_rate must be positive");
   require(config.arm.acceleration > 0.0, "arm acceleration must be positive");
   require(config.joint_offset_sigma >= 0.0, "joint_offset_sigma must not be negative");
+  require(config.arm.max_speed > 0.0, "servo max_speed must be positive");
+  require(config.arm.position_lag >= 0.0 && std::isfinite(config.arm.position_lag),
+          "servo position_lag must be finite and not negative");
+  require(config.arm_command_latency >= 0.0 && config.arm_command_latency <= kMaxArmCommandLatency,
+          "arm_command_latency must be 0 to 0.5 s");
   return config;
 }
 
@@ -81,7 +86,29 @@ World::World(const WorldConfig& config, const ToolKinematics& kinematics, std::u
 void World::command_base(double speed, double heading) { base_.command(speed, heading); }
 
 void World::command_arm(const JointVector& goal, const JointVector& speed) {
-  arm_.command(goal, speed);
+  if (!(config_.arm_command_latency > 0.0)) {
+    arm_.command(goal, speed);
+    return;
+  }
+  if (arm_commands_.full()) {
+    // More commands in flight than one per control cycle over the longest latency: the oldest
+    // reaches the servos now rather than being lost.
+    arm_.command(arm_commands_[0].goal, arm_commands_[0].speed);
+    arm_commands_.erase(0);
+  }
+  static_cast<void>(
+      arm_commands_.push_back(ArmCommand{time_ + config_.arm_command_latency, goal, speed}));
+}
+
+void World::deliver_arm_commands() {
+  std::size_t delivered = 0;
+  while (delivered < arm_commands_.size() && arm_commands_[delivered].due <= time_) {
+    arm_.command(arm_commands_[delivered].goal, arm_commands_[delivered].speed);
+    ++delivered;
+  }
+  for (std::size_t k = 0; k < delivered; ++k) {
+    arm_commands_.erase(0);
+  }
 }
 
 int World::visible_fiducial(const Beam& beam) const {
@@ -163,6 +190,9 @@ void World::substep(double h, StepResult& result) {
   const BasePose pose_before = base_.true_pose();
   const JointVector joints_before = arm_.position();
 
+  if (!arm_commands_.empty()) {
+    deliver_arm_commands();
+  }
   base_.step(h);
   const bool arm_moved = arm_.step(h);
   time_ = t1;

@@ -40,6 +40,9 @@ namespace fidseek::sim {
 
 constexpr std::size_t kMaxFiducials = 16;
 constexpr std::size_t kMaxEdgesPerStep = 16;
+// Arm commands in flight on the bus: one per 10 ms control cycle over kMaxArmCommandLatency.
+constexpr double kMaxArmCommandLatency = 0.5;  // s
+constexpr std::size_t kMaxArmCommandsInFlight = 64;
 
 struct WorldConfig {
   FixedVector<Vec2, kMaxFiducials> fiducials;  // p_i in W (m)
@@ -54,6 +57,10 @@ struct WorldConfig {
   // set by hand against the URDF to about 2 counts, so sigma = 0.2 deg (0.0035 rad).
   double joint_offset_sigma = 0.0035;
   JointVector initial_joints = JointVector::Zero();
+  // Time from the mission's arm command to the servos acting on it (s): the control cycle's
+  // write slot, the bus transfer at the configured baud, and the servos' return delay. 0 is
+  // the ideal bus. At most kMaxArmCommandLatency.
+  double arm_command_latency = 0.0;
   double physics_step = 0.001;  // s, the longest substep (1 kHz)
   // Skip the kinematics and the optics while the tool provably cannot reach any fiducial's
   // acceptance cone (see world.cpp); the edges are bit-identical either way.
@@ -83,7 +90,8 @@ class World {
   // configuration (edge of the simulator: start-up).
   World(const WorldConfig& config, const ToolKinematics& kinematics, std::uint64_t seed);
 
-  // Mission commands; they hold until replaced.
+  // Mission commands; they hold until replaced. An arm command reaches the servos
+  // arm_command_latency after it is given (at the first substep that starts at or after then).
   void command_base(double speed, double heading);
   void command_arm(const JointVector& goal, const JointVector& speed);
 
@@ -112,6 +120,7 @@ class World {
 
  private:
   void substep(double h, StepResult& result);
+  void deliver_arm_commands();
   [[nodiscard]] Beam beam_at(const BasePose& pose, const ToolRay& tool) const;
   [[nodiscard]] double gate_margin() const;
   [[nodiscard]] double locate_change(const Beam& from, const Beam& to, bool from_visible) const;
@@ -122,6 +131,12 @@ class World {
   Collimator collimator_;
   BaseMotion base_;
   ArmMotion arm_;
+  struct ArmCommand {
+    double due = 0.0;
+    JointVector goal = JointVector::Zero();
+    JointVector speed = JointVector::Zero();
+  };
+  FixedVector<ArmCommand, kMaxArmCommandsInFlight> arm_commands_;  // in order of `due`
   JointVector joint_offsets_ = JointVector::Zero();
   SensorResponse sensor_;
   double time_ = 0.0;

@@ -125,7 +125,17 @@ SCENARIO("Starting a run with the selected method and speed") {
     WHEN("m is pressed twice") {
       model.handle_key('m');
       model.handle_key('m');
-      THEN("the method is back to stochastic") {
+      THEN("the third method is selected: bayesian") {
+        CHECK(model.selected_method() == SearchMethod::kBayesian);
+      }
+    }
+    WHEN("m is pressed three and four times") {
+      for (int k = 0; k < 3; ++k) {
+        model.handle_key('m');
+      }
+      THEN("three give the spiral-filter control, the fourth wraps to stochastic") {
+        CHECK(model.selected_method() == SearchMethod::kSpiralFilter);
+        model.handle_key('m');
         CHECK(model.selected_method() == SearchMethod::kStochastic);
       }
     }

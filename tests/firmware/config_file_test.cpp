@@ -79,7 +79,9 @@ SCENARIO("each kind of bad input names file:line:column, the key and the expecta
   }
   GIVEN("a method that does not exist") {
     CHECK(error_for(kLayout + "[mission]\nmethod = \"random\"\n") ==
-          "bad.toml:5:10: key 'mission.method': expected \"stochastic\" or \"spiral\", found "
+          "bad.toml:5:10: key 'mission.method': expected \"stochastic\" or \"spiral\" or "
+          "\"bayesian\" or "
+          "\"spiral-filter\", found "
           "\"random\"");
   }
   GIVEN("a negative speed") {
@@ -142,5 +144,6 @@ SCENARIO("the command line's device paths and run choices override the file") {
   ConfigOverrides bad;
   bad.method = "random";
   CHECK_THROWS_WITH(apply_overrides(bad, c),
-                    "--method: expected \"stochastic\" or \"spiral\", found \"random\"");
+                    "--method: expected \"stochastic\", \"spiral\", \"bayesian\" or "
+                    "\"spiral-filter\", found \"random\"");
 }

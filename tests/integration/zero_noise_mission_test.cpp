@@ -1,7 +1,16 @@
 // The whole simulated mission with every noise source switched off: the robot's belief is
 // exact, so each fiducial is found where the arm is first sent: on the approach, or at the
 // latest by the search's first point (the spiral's first point is the expected position itself;
-// the stochastic search's is the most likely cell, which contains it).
+// the bayesian search's is the most likely hypothesis next to the arm, the expected position;
+// the stochastic search's, sampling the last update's covariance, is the most likely cell,
+// which contains it).
+//
+// Not the stochastic search as the paper writes eq. 6 (the predicted covariance, the default):
+// with the paper's Sigma_ww per prediction its samples spread over ~0.15 m, so its first cell
+// is a coin toss among near-empty cells, and each hit's chord offset (up to the 5.35 mm
+// detection radius across the motion) goes into the velocity almost whole; measured here it
+// drifts 7 mm across the track by the sixth fiducial and misses two. paper_report.cpp reports
+// that failure mode; this test pins the methods that must not have it.
 
 #include <catch2/catch.hpp>
 
@@ -9,6 +18,7 @@
 #include "simulation/world/scenario.hpp"
 
 using fidseek::mission::FiducialState;
+using fidseek::mission::SamplingCovariance;
 using fidseek::mission::SearchMethod;
 
 SCENARIO("a mission with zero noise intercepts every fiducial at its first point") {
@@ -16,13 +26,17 @@ SCENARIO("a mission with zero noise intercepts every fiducial at its first point
   scenario.world.base_errors = fidseek::sim::BaseErrorModel{0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 2.0};
   scenario.world.joint_offset_sigma = 0.0;
   const fidseek::kinematics::ReachLimits reach = fidseek::sim::scenario_reach(scenario);
-  for (const SearchMethod method : {SearchMethod::kSpiral, SearchMethod::kStochastic}) {
+  for (const SearchMethod method : {SearchMethod::kSpiral, SearchMethod::kStochastic,
+                                    SearchMethod::kBayesian, SearchMethod::kSpiralFilter}) {
     for (const double speed : {0.01, 0.02, 0.03}) {
       fidseek::sim::RunSpec spec;
       spec.method = method;
       spec.speed = speed;
       spec.seed = 11;
-      const fidseek::sim::RunResult result = fidseek::sim::run_mission(scenario, spec, reach);
+      fidseek::sim::RunOptions options;
+      options.sampling = SamplingCovariance::kPosterior;  // the stochastic ablation, see above
+      const fidseek::sim::RunResult result =
+          fidseek::sim::run_mission(scenario, spec, reach, options);
       INFO(fidseek::mission::to_string(method) << " at " << speed << " m/s");
       REQUIRE(result.intercepted == 6);
       for (const fidseek::sim::FiducialOutcome& f : result.fiducials) {

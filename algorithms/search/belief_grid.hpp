@@ -1,0 +1,270 @@
+#pragma once
+// The `bayesian` search's belief: a fixed grid of probability mass over the base's position
+// error e = b - b_hat in W (true base position minus the filter's prediction), so that a
+// fiducial's position relative to the base is p_i - b_hat - e.
+//
+//   BeliefGrid<64> belief;
+//   belief.reset(predicted_cov, heading, params);      // prior N(0, Sigma(t|t-1)), eq. 3
+//   belief.observe_miss(p_i - aim_world, c, p_d);     // a point that did not fire
+//   const double m = belief.disc_mass(e_c, c);        // P(a beam aimed at p_i - e_c fires)
+//
+// Detection model (the collimator's optics, DESIGN.md): a vertical beam of radius r_b fires
+// the sensor iff it enters the tube within c = R - r_b of its axis, R the inner radius. A beam
+// aimed at ground point g (believed, W) truly lands at g + e, so it fires iff
+// ||e - (p_i - g)|| <= c: the hypotheses inside the disc of radius c about p_i - g. A point
+// inside the disc still fails with probability 1 - p_d (edge of the aperture, tool tilt from the
+// joints' offsets, the sensor's response during a short dwell).
+//
+// Negative information (Bayes' rule, Stone's "Theory of Optimal Search" sec. 2.2): after a miss
+// at g, w(e) <- w(e) (1 - p_d [e in disc]) / (1 - p_d m), m the disc's prior mass.
+//
+// The grid has N x N cells, its axes along (u) and across (w) the track at `heading`, spanning
+// +- extent_sigmas standard deviations of the prior's wide component per axis (at least
+// min_cell per cell). Weights are
+// kept normalised to a total of 1 over the grid. Nothing here allocates.
+
+#include "algorithms/common/geometry.hpp"
+#include "algorithms/search/search_status.hpp"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+namespace fidseek::search {
+
+// The prior is a scale mixture, (1 - eps) N(0, Sigma) + eps N(0, kappa^2 Sigma): the robot's
+// error figures are one-sigma guesses from spec sheets, and a world worse than the guess must
+// still be findable (a plain Gaussian puts a 3.7-sigma error at 1e-3 of the peak density,
+// behind a hundred re-visits of the centre).
+// How the base's position error moves while the belief is held: under the constant-velocity
+// model the error at time tau after the filter's last update is e(tau) = e_p + tau e_v, with
+// (e_p, e_v) ~ N(0, [P_pp P_pv; P_vp P_vv]). The belief is over e(tau_b), tau_b the time it was
+// started at; the best linear predictor of e(tau) from it is
+//   e(tau) = G(tau) e(tau_b),  G(tau) = C(tau, tau_b) P(tau_b)^-1,
+//   C(tau, tau_b) = P_pp + tau_b P_pv + tau P_vp + tau tau_b P_vv,  P(tau_b) = C(tau_b, tau_b),
+// (G(tau_b) = I), so a belief about where the base was when the search started says where it
+// is seconds later, when a slow base's error keeps growing (a 3 % speed-scale error at 3 cm/s
+// moves it by 1 mm per second, a fifth of the detection radius).
+struct ErrorGrowth {
+  Mat2 pp = Mat2::Zero();   // m^2
+  Mat2 pv = Mat2::Zero();   // m^2/s
+  Mat2 vv = Mat2::Zero();   // m^2/s^2
+  double belief_tau = 0.0;  // tau_b (s)
+
+  [[nodiscard]] Mat2 cross(double tau) const {
+    return pp + belief_tau * pv + tau * pv.transpose() + tau * belief_tau * vv;
+  }
+  // G(tau); the identity when P(tau_b) is singular.
+  [[nodiscard]] Mat2 map(double tau) const {
+    const Mat2 at_belief = cross(belief_tau);
+    const double det = at_belief.determinant();
+    if (!(det > 0.0) || !std::isfinite(det)) {
+      return Mat2::Identity();
+    }
+    return cross(tau) * at_belief.inverse();
+  }
+};
+
+struct BeliefGridParams {
+  double extent_sigmas = 3.0;  // half-width per track axis, in wide-component sigmas
+  double min_cell = 0.001;     // m: the finest cell side
+  double tail_weight = 0.2;    // eps
+  double tail_scale = 2.5;     // kappa
+};
+
+template <std::size_t N>
+class BeliefGrid {
+ public:
+  static constexpr std::size_t kSide = N;
+
+  // Prior N(0, covariance) (W, m^2) on the grid aligned with `heading`.
+  [[nodiscard]] SearchStatus reset(const Mat2& covariance, double heading,
+                                   const BeliefGridParams& params) {
+    if (!covariance.allFinite() || !std::isfinite(heading) || !(params.extent_sigmas > 0.0) ||
+        !(params.min_cell > 0.0)) {
+      return SearchStatus::kInvalidParameters;
+    }
+    heading_ = heading;
+    // The covariance in the track frame: Sigma_t = R(-theta) Sigma R(theta).
+    const double c = std::cos(heading);
+    const double s = std::sin(heading);
+    Mat2 r;
+    r << c, -s, s, c;
+    const Mat2 track = r.transpose() * covariance * r;
+    const double det = track(0, 0) * track(1, 1) - track(0, 1) * track(1, 0);
+    if (!(track(0, 0) > 0.0) || !(track(1, 1) > 0.0) || !(det > 0.0)) {
+      return SearchStatus::kCovarianceNotPositive;
+    }
+    if (!(params.tail_weight >= 0.0 && params.tail_weight < 1.0) || !(params.tail_scale >= 1.0)) {
+      return SearchStatus::kInvalidParameters;
+    }
+    const double n = static_cast<double>(N);
+    const double wide = params.tail_weight > 0.0 ? params.tail_scale : 1.0;
+    cell_u_ =
+        std::max(params.min_cell, 2.0 * params.extent_sigmas * wide * std::sqrt(track(0, 0)) / n);
+    cell_w_ =
+        std::max(params.min_cell, 2.0 * params.extent_sigmas * wide * std::sqrt(track(1, 1)) / n);
+    // Density at each cell centre (uniform cells: mass proportional to density). The wide
+    // component's density is kappa^-2 exp(-q / (2 kappa^2)) for the same quadratic form q.
+    const double iuu = track(1, 1) / det;
+    const double iww = track(0, 0) / det;
+    const double iuw = -track(0, 1) / det;
+    const double k2 = params.tail_scale * params.tail_scale;
+    const double core = 1.0 - params.tail_weight;
+    const double tail = params.tail_weight / k2;
+    double total = 0.0;
+    for (std::size_t i = 0; i < N; ++i) {
+      const double u = centre_u(i);
+      for (std::size_t j = 0; j < N; ++j) {
+        const double w = centre_w(j);
+        const double q = iuu * u * u + 2.0 * iuw * u * w + iww * w * w;
+        const double weight = core * std::exp(-0.5 * q) + tail * std::exp(-0.5 * q / k2);
+        weights_[i * N + j] = weight;
+        total += weight;
+      }
+    }
+    if (!(total > 0.0) || !std::isfinite(total)) {
+      return SearchStatus::kNotFinite;
+    }
+    scale(1.0 / total);
+    return SearchStatus::kOk;
+  }
+
+  // Mass of the hypotheses within `radius` of `centre` (an error e in W).
+  [[nodiscard]] double disc_mass(const Vec2& centre, double radius) const {
+    return disc_mass(Mat2::Identity(), centre, radius);
+  }
+  // The same for hypotheses e the map G carries into the disc: ||G e - centre|| <= radius.
+  [[nodiscard]] double disc_mass(const Mat2& map, const Vec2& centre, double radius) const {
+    double mass = 0.0;
+    for_disc(map, centre, radius, [&](std::size_t k) { mass += weights_[k]; });
+    return mass;
+  }
+
+  // Negative information: a beam aimed so that it fires for the errors within `radius` of
+  // `centre` did not fire. Returns the disc's mass before the update (m above).
+  double observe_miss(const Vec2& centre, double radius, double detection_probability) {
+    return observe_miss(Mat2::Identity(), centre, radius, detection_probability);
+  }
+  double observe_miss(const Mat2& map, const Vec2& centre, double radius,
+                      double detection_probability) {
+    const double before = observe_miss_unnormalised(map, centre, radius, detection_probability);
+    const double remaining = 1.0 - detection_probability * before;
+    if (remaining > 0.0) {
+      scale(1.0 / remaining);
+    }
+    return before;
+  }
+
+  // The same without renormalising: the total drops by p_d m (the planner's scratch copy keeps
+  // the normaliser itself). Returns m.
+  double observe_miss_unnormalised(const Mat2& map, const Vec2& centre, double radius,
+                                   double detection_probability) {
+    double before = 0.0;
+    const double keep = 1.0 - detection_probability;
+    for_disc(map, centre, radius, [&](std::size_t k) {
+      before += weights_[k];
+      weights_[k] *= keep;
+    });
+    return before;
+  }
+
+  // The error e (W) at the centre of cell (i, j).
+  [[nodiscard]] Vec2 cell_error(std::size_t i, std::size_t j) const {
+    return rotate(heading_, Vec2(centre_u(i), centre_w(j)));
+  }
+  [[nodiscard]] double weight(std::size_t i, std::size_t j) const { return weights_[i * N + j]; }
+  [[nodiscard]] double total() const {
+    double sum = 0.0;
+    for (const double w : weights_) {
+      sum += w;
+    }
+    return sum;
+  }
+  // The belief's mean and covariance (W), for reports.
+  [[nodiscard]] Vec2 mean() const {
+    Vec2 m = Vec2::Zero();
+    for (std::size_t i = 0; i < N; ++i) {
+      for (std::size_t j = 0; j < N; ++j) {
+        m += weights_[i * N + j] * cell_error(i, j);
+      }
+    }
+    return m;
+  }
+  [[nodiscard]] double cell_u() const { return cell_u_; }
+  [[nodiscard]] double cell_w() const { return cell_w_; }
+  [[nodiscard]] double heading() const { return heading_; }
+  // Whether an error e (W) lies inside the grid.
+  [[nodiscard]] bool contains(const Vec2& e) const {
+    const Vec2 t = rotate(-heading_, e);
+    return std::abs(t.x()) <= half_extent_u() && std::abs(t.y()) <= half_extent_w();
+  }
+  // Half-widths of the grid along and across the track (m).
+  [[nodiscard]] double half_extent_u() const { return 0.5 * cell_u_ * static_cast<double>(N); }
+  [[nodiscard]] double half_extent_w() const { return 0.5 * cell_w_ * static_cast<double>(N); }
+
+ private:
+  [[nodiscard]] double centre_u(std::size_t i) const {
+    return (static_cast<double>(i) + 0.5 - 0.5 * static_cast<double>(N)) * cell_u_;
+  }
+  [[nodiscard]] double centre_w(std::size_t j) const {
+    return (static_cast<double>(j) + 0.5 - 0.5 * static_cast<double>(N)) * cell_w_;
+  }
+  void scale(double factor) {
+    for (double& w : weights_) {
+      w *= factor;
+    }
+  }
+  // Calls f(k) for every cell whose centre e (W) the map carries within radius of centre:
+  // ||G e - centre|| <= radius. The cells searched are the bounding box, in track coordinates,
+  // of that ellipse, {G^-1 (centre + radius n) : ||n|| <= 1}.
+  template <typename F>
+  void for_disc(const Mat2& map, const Vec2& centre, double radius, F&& f) const {
+    const double det = map.determinant();
+    if (!centre.allFinite() || !(radius > 0.0) || !map.allFinite() || !(std::abs(det) > 0.0)) {
+      return;
+    }
+    const double c = std::cos(heading_);
+    const double s = std::sin(heading_);
+    Mat2 to_track;  // R(-theta)
+    to_track << c, s, -s, c;
+    const Mat2 h = to_track * map.inverse();
+    const Mat2 track_map = map * to_track.transpose();  // G R(theta): track cell -> W error
+    const Vec2 t = h * centre;
+    const double reach_u = radius * h.row(0).norm();
+    const double reach_w = radius * h.row(1).norm();
+    const double half = 0.5 * static_cast<double>(N);
+    const auto first = [half](double x, double cell) {
+      return std::clamp(std::ceil(x / cell + half - 0.5), 0.0, static_cast<double>(N));
+    };
+    const auto last = [half](double x, double cell) {
+      return std::clamp(std::floor(x / cell + half - 0.5), -1.0, static_cast<double>(N) - 1.0);
+    };
+    const double i0 = first(t.x() - reach_u, cell_u_);
+    const double i1 = last(t.x() + reach_u, cell_u_);
+    const double j0 = first(t.y() - reach_w, cell_w_);
+    const double j1 = last(t.y() + reach_w, cell_w_);
+    const double r2 = radius * radius;
+    for (double di = i0; di <= i1; di += 1.0) {
+      const auto i = static_cast<std::size_t>(di);
+      const double u = centre_u(i);
+      for (double dj = j0; dj <= j1; dj += 1.0) {
+        const auto j = static_cast<std::size_t>(dj);
+        const Vec2 e = track_map * Vec2(u, centre_w(j));
+        if ((e - centre).squaredNorm() <= r2) {
+          f(i * N + j);
+        }
+      }
+    }
+  }
+
+  std::array<double, N * N> weights_{};
+  double cell_u_ = 0.001;
+  double cell_w_ = 0.001;
+  double heading_ = 0.0;
+};
+
+}  // namespace fidseek::search

@@ -5,6 +5,7 @@ add_library(fidseek_experiment STATIC
   mission_from_scenario.cpp
   mission_run.cpp
   paper_report.cpp
+  report_files.cpp
   results.cpp
   statistics.cpp
   sweep.cpp)

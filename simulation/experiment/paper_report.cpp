@@ -1,14 +1,9 @@
 #include "simulation/experiment/paper_report.hpp"
 
-#include <sys/stat.h>
-
-#include <cerrno>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
+#include <algorithm>
 #include <fstream>
-#include <sstream>
-#include <stdexcept>
+
+#include "simulation/experiment/report_files.hpp"
 
 namespace fidseek::sim {
 
@@ -24,32 +19,6 @@ constexpr PaperFigures kPaperSimSpiral{3.55, 5.67};
 constexpr PaperFigures kPaperHardwareStochastic{4.10, 4.18};
 constexpr PaperFigures kPaperHardwareSpiral{3.86, 5.06};
 
-void make_folder(const std::string& folder) {
-  std::string partial;
-  std::stringstream parts(folder);
-  std::string part;
-  if (!folder.empty() && folder[0] == '/') {
-    partial = "/";
-  }
-  while (std::getline(parts, part, '/')) {
-    if (part.empty()) {
-      continue;
-    }
-    partial += part + "/";
-    if (::mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST) {
-      throw std::runtime_error("cannot create folder " + partial + ": " + std::strerror(errno));
-    }
-  }
-}
-
-std::ofstream open_file(const std::string& path) {
-  std::ofstream out(path);
-  if (!out) {
-    throw std::runtime_error("cannot write " + path);
-  }
-  return out;
-}
-
 const GroupSummary* find_method(const SweepSummary& s, mission::SearchMethod m) {
   for (const GroupSummary& g : s.by_method) {
     if (g.method == m) {
@@ -57,12 +26,6 @@ const GroupSummary* find_method(const SweepSummary& s, mission::SearchMethod m) 
     }
   }
   return nullptr;
-}
-
-std::string fixed(double v, int digits) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
 }
 
 // Box-plot rows: x position (speed in cm/s, methods offset side by side), min, q1, median, q3,
@@ -344,17 +307,6 @@ void write_paper_files(const std::string& folder, const PaperReportInputs& input
   }
   std::ofstream report = open_file(folder + "/report.md");
   write_report(report, inputs);
-}
-
-bool render_plots(const std::string& folder, std::string& error) {
-  const std::string command = "cd '" + folder + "' && gnuplot plots.gp 2> gnuplot.log";
-  const int status = std::system(command.c_str());
-  if (status != 0) {
-    error = "gnuplot failed on " + folder + "/plots.gp (is gnuplot installed? see " + folder +
-            "/gnuplot.log)";
-    return false;
-  }
-  return true;
 }
 
 }  // namespace fidseek::sim

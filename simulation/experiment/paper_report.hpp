@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "simulation/experiment/report_files.hpp"
 #include "simulation/experiment/results.hpp"
 
 namespace fidseek::sim {
@@ -25,8 +26,6 @@ struct PaperReportInputs {
 // cannot write.
 void write_paper_files(const std::string& folder, const PaperReportInputs& inputs);
 
-// Runs gnuplot on folder/plots.gp (PNG and SVG of each figure). Returns false and fills
-// `error` when gnuplot is missing or fails.
-[[nodiscard]] bool render_plots(const std::string& folder, std::string& error);
+// render_plots(folder, error) of report_files.hpp draws them (PNG and SVG of each figure).
 
 }  // namespace fidseek::sim

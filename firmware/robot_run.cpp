@@ -134,6 +134,16 @@ RunOutcome run_one(const FirmwareConfig& config, const kinematics::ReachLimits* 
                        : mission::FiducialSearchMission(config.mission);
   MonotonicClock clock;
   const double epoch = clock.now();
+  {
+    // The mission clock's origin on CLOCK_MONOTONIC: lines the run up with anything else
+    // stamped on that clock on this host (fidseek-sim serve --truth-dir records the simulated
+    // world's truth on it). A note, so readers of earlier logs are not affected.
+    std::array<char, kMaxRecordLength> line{};
+    std::array<char, 96> text{};
+    std::snprintf(text.data(), text.size(), "mission clock epoch CLOCK_MONOTONIC %.9f s", epoch);
+    const std::size_t n = format_note(0, 0.0, text.data(), line.data(), line.size());
+    static_cast<void>(log.append(line.data(), n, true));
+  }
   const OdometryFrame frame{config.mission.start_position, config.start_heading};
   const CycleDevices devices{d.base, *d.arm, d.sensor->source()};
   ControlCycle cycle(devices, mission, &log, frame, epoch);

@@ -17,6 +17,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "simulation/cli/commands.hpp"
 #include "simulation/cli/scenario_option.hpp"
@@ -25,6 +26,7 @@
 #include "simulation/emulators/pioneer/unicycle_base.hpp"
 #include "simulation/emulators/sensor/sensor_line_server.hpp"
 #include "simulation/experiment/json_writer.hpp"
+#include "simulation/report/world_truth.hpp"
 #include "simulation/sil/serve_status.hpp"
 #include "simulation/sil/simulated_robot.hpp"
 
@@ -45,6 +47,7 @@ struct ServeOptionsCli {
   std::uint64_t seed = 0;
   bool seed_given = false;
   double step_ms = 1.0;
+  std::string truth_dir;  // --world: the world's truth goes to truth_dir/world-truth.txt
 };
 
 void install_stop_handlers() {
@@ -122,6 +125,13 @@ void serve_world(const ServeOptionsCli& options, const std::string& scenario_pat
     robot_options.sensor_socket = options.link_dir + "/sensor.sock";
   }
   sil::SimulatedRobot robot(scenario, seed, robot_options);
+  std::unique_ptr<WorldTruthWriter> truth;
+  if (!options.truth_dir.empty()) {
+    const auto& fiducials = robot.world_config().fiducials;
+    truth =
+        std::make_unique<WorldTruthWriter>(options.truth_dir, scenario.source, seed,
+                                           std::vector<Vec2>(fiducials.begin(), fiducials.end()));
+  }
   robot.start();
   print_ports(robot.pioneer_port(), robot.cyton_port(), robot.sensor_path(),
               "scenario " + scenario.source, seed, true);
@@ -146,6 +156,9 @@ void serve_world(const ServeOptionsCli& options, const std::string& scenario_pat
     const double mono_s = 1e-9 * static_cast<double>(now);
     for (const SensorEdge& edge : report.edges) {
       write_line(line, sil::format_sensor_edge(mono_s, edge, line, sizeof line));
+      if (truth) {  // the edge's own instant: the world stands at report.world_time at `now`
+        truth->edge(mono_s - (report.world_time - edge.time), edge.rising, edge.fiducial);
+      }
     }
     if (report.edge_overflow) {
       std::fprintf(stderr, "fidseek-sim serve: more sensor edges in one step than it holds\n");
@@ -154,6 +167,10 @@ void serve_world(const ServeOptionsCli& options, const std::string& scenario_pat
       std::fprintf(stderr, "fidseek-sim serve: sensor client connected mono_s=%.6f\n", mono_s);
     }
     const sil::WorldBaseStatus world = robot.world_status();
+    if (truth) {
+      truth->pose(mono_s - (world.time - report.world_time), world.true_pose.position,
+                  world.true_pose.heading);
+    }
     const sil::BaseStatusKey key = sil::base_status_key(robot.pioneer_status(), world);
     if (first || key != last_key) {
       write_line(line, sil::format_base_status(mono_s, key, world, line, sizeof line));
@@ -208,10 +225,15 @@ void add_serve_command(CLI::App& app, const CommonOptions& common) {
   serve->add_option("--step-ms", options->step_ms, "world thread period, ms (with --world)")
       ->check(CLI::Range(0.1, 100.0))
       ->capture_default_str();
+  serve->add_option("--truth-dir", options->truth_dir,
+                    "with --world: write the world's truth (true base path, true fiducial "
+                    "positions, sensor edges) to DIR/world-truth.txt for fidseek-sim report");
   serve->callback([options, &common] {
     install_stop_handlers();
-    if (!options->world && (!options->scenario.empty() || options->seed_given)) {
-      throw CLI::ValidationError("--scenario/--seed", "serve takes them with --world only");
+    if (!options->world &&
+        (!options->scenario.empty() || options->seed_given || !options->truth_dir.empty())) {
+      throw CLI::ValidationError("--scenario/--seed/--truth-dir",
+                                 "serve takes them with --world only");
     }
     if (options->world) {
       serve_world(*options, options->scenario.empty() ? common.scenario : options->scenario);

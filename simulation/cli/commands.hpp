@@ -16,5 +16,7 @@ void add_sweep_command(CLI::App& app, const CommonOptions& common);
 void add_paper_command(CLI::App& app, const CommonOptions& common);
 void add_samples_command(CLI::App& app, const CommonOptions& common);
 void add_serve_command(CLI::App& app, const CommonOptions& common);
+// fidseek-sim report RUN_DIR... : calibration reports of firmware run logs (no scenario).
+void add_report_command(CLI::App& app);
 
 }  // namespace fidseek::sim::cli

@@ -1,5 +1,6 @@
 // fidseek-sim: the host simulator. Runs the unchanged mission code against the simulated world
-// (run, sweep, paper, samples) and stands in for the robot's devices (serve).
+// (run, sweep, paper, samples), stands in for the robot's devices (serve) and reports the
+// firmware's run logs (report).
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   add_paper_command(app, common);
   add_samples_command(app, common);
   add_serve_command(app, common);
+  add_report_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

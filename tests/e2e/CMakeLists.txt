@@ -36,3 +36,6 @@ foreach(script mission console faults)
     # Real-time runs: they measure nothing useful while sharing two cores with each other.
     RUN_SERIAL TRUE)
 endforeach()
+
+# e2e_report: fidseek-sim report of a SIL run, same environment (tests/simulation/report).
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/simulation/report ${CMAKE_CURRENT_BINARY_DIR}/report)

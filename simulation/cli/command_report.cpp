@@ -55,7 +55,7 @@ void attach_truth(const ReportOptionsCli& options, RunReportInputs& in) {
     if (!in.log.epoch_monotonic_s) {
       in.truth_source = path +
                         " is there, but the log has no CLOCK_MONOTONIC epoch note to "
-                        "align it with (written by a firmware before 0.1.0)";
+                        "align it with (a firmware that did not log its epoch yet)";
       return;
     }
     WorldTruth truth;

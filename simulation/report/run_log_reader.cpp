@@ -219,8 +219,11 @@ LogHeader parse_header(const std::string& text, const std::string& where) {
       have[5] = true;
     }
     if (!ok) {
-      throw RunLogError(where + ": header key '" + key + "' has value '" + value +
-                        "', expected a number");
+      std::string message = where;
+      message += ": header key '" + key;
+      message += "' has value '" + value;
+      message += "', expected a number";
+      throw RunLogError(message);
     }
   }
   static const char* const kKeys[] = {"method", "speed_m_s", "heading_rad",

@@ -114,7 +114,7 @@ struct RunLogContents {
   std::vector<LoggedLoopStatistics> loop_statistics;
   std::size_t arm_commands = 0;
   std::size_t lines = 0;  // complete lines read
-  // "mission clock epoch CLOCK_MONOTONIC <s> s" (logs from 0.1.0 on carry it; older do not).
+  // "mission clock epoch CLOCK_MONOTONIC <s> s" (an added note: earlier v1 logs lack it).
   std::optional<double> epoch_monotonic_s;
   std::optional<std::string> config_text;  // config.toml, if the folder has it
   bool has_summary = false;

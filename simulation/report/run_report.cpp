@@ -200,7 +200,7 @@ void write_timing(const std::string& folder, const RunReportInputs& in, double n
     first_bin = std::min(first_bin, bin);
     last_bin = std::max(last_bin, bin);
   }
-  bins.assign(static_cast<std::size_t>(last_bin - first_bin + 1), 0);
+  bins.assign(static_cast<std::size_t>(last_bin - first_bin) + 1, 0);
   for (double p : periods) {
     const int bin = static_cast<int>(std::floor((p - nominal_period) * 1e3 / kJitterBinMs));
     ++bins[static_cast<std::size_t>(bin - first_bin)];

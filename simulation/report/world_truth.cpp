@@ -73,7 +73,9 @@ bool read_world_truth(const std::string& path, WorldTruth& truth, std::string& e
     ++number;
     if (number == 1) {
       if (line.rfind("# fidseek-sim world truth v1:", 0) != 0) {
-        error = path + ":1: not a fidseek-sim world truth v1 file: '" + line + "'";
+        error = path;
+        error += ":1: not a fidseek-sim world truth v1 file: '" + line;
+        error += "'";
         return false;
       }
       truth.header = line;
@@ -105,7 +107,10 @@ bool read_world_truth(const std::string& path, WorldTruth& truth, std::string& e
       truth.edges.push_back(e);
     }
     if (!ok) {
-      error = path + ":" + std::to_string(number) + ": not a truth record: '" + line + "'";
+      error = path;
+      error += ":" + std::to_string(number);
+      error += ": not a truth record: '" + line;
+      error += "'";
       return false;
     }
   }

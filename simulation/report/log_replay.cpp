@@ -49,6 +49,7 @@ ReplayedPlan capture_plan(const mission::FiducialSearchMission& m, const Mission
     // base_at_t0 + R(heading) s_hat_k, with base_at_t0 = planned_world - R(heading) s_k.
     p.compensated_world = w.planned_world + rotate(heading, w.target_base - w.planned_base);
     p.arrive = w.arrive;
+    p.settled = w.settled;
     plan.points.push_back(p);
   }
   return plan;

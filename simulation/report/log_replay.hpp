@@ -20,6 +20,7 @@ struct ReplayedPoint {
   Vec2 planned_world = Vec2::Zero();      // s_k in W (what is searched)
   Vec2 compensated_world = Vec2::Zero();  // eq. 7's s_hat_k, drawn in W from the base at t0
   double arrive = 0.0;                    // planned arrival, mission clock (s)
+  double settled = 0.0;                   // T_k of eq. 7: arrival plus settle time (s)
   bool started = false;                   // the arm was sent there (the move began)
   bool reached = false;                   // the mission reported it reached (point_reached)
 };

@@ -8,5 +8,7 @@ set_tests_properties(e2e_report PROPERTIES
   SKIP_RETURN_CODE 77
   RUN_SERIAL TRUE)
 
-# The reader of run logs and world truth, on hand-written logs (no SIL run).
-fidseek_add_test(NAME report_tests SOURCES run_log_reader_test.cpp LIBS fidseek_report)
+# The reader of run logs and world truth on hand-written logs, and the replay and report of a
+# spiral run written with the firmware's record formats (no SIL run).
+fidseek_add_test(NAME report_tests SOURCES run_log_reader_test.cpp log_replay_test.cpp
+  LIBS fidseek_report)

@@ -1,0 +1,180 @@
+// The replay of fidseek-sim report on a spiral run written in the firmware's log format: a
+// mission driven by the scripted world of tests/algorithms/mission (not the simulator), its
+// inputs and events formatted by the firmware's own record writers, then read back, replayed
+// and reported. Expected values come from the live mission and from eq. 1 and eq. 7 directly.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "algorithms/kinematics/inverse_kinematics.hpp"
+#include "firmware/config_file.hpp"
+#include "firmware/run_record.hpp"
+#include "simulation/report/log_replay.hpp"
+#include "simulation/report/run_report.hpp"
+#include "tests/algorithms/mission/scripted_world.hpp"
+#include "tests/firmware/temporary_folder.hpp"
+
+namespace fidseek::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kStep = 0.01;  // s, the firmware's 100 Hz
+
+// One fiducial believed at (0.40, 0.34); spiral at 2 cm/s; every other key the default.
+const char* const kConfig =
+    "[fiducials]\nx_m = [0.40]\ny_m = [0.34]\n\n[mission]\nmethod = \"spiral\"\n"
+    "speed_m_s = 0.02\n";
+const char* const kHeader =
+    "fidseek 0.1.0 run log v1: method spiral speed_m_s 0.02 heading_rad 0 seed 1 rate_hz 100 "
+    "start_heading_rad 0 config config.toml";
+
+struct LoggedRun {
+  test::TemporaryFolder folder;
+  mission::FiducialRecord record;  // the live mission's
+  int search_points = 0;           // the first search_started event's point count
+};
+
+void append(std::string& log, std::size_t n, const char* buffer) { log.append(buffer, n); }
+
+// Drives the mission against a world whose fiducial is 15 mm further along x than believed,
+// writing the log as the firmware does (header, I before the step, E after it, stop note).
+void fly(LoggedRun& run) {
+  const firmware::FirmwareConfig config = firmware::load_config_text(kConfig, "config.toml");
+  mission::FiducialSearchMission mission(config.mission);
+  test::ScriptedWorld world;
+  world.arm = config.mission.arm;
+  world.base_speed = config.mission.base_speed;
+  world.true_fiducials = {Vec2(0.415, 0.34)};
+  const kinematics::ToolDownIk ik(config.mission.arm);
+  world.joints = ik.ready_seed(Vec3(0.0, 0.25, -0.14));
+  world.goal = world.joints;
+
+  std::string log;
+  char buffer[firmware::kMaxRecordLength];
+  append(log, firmware::format_note(0, 0.0, kHeader, buffer, sizeof buffer), buffer);
+  mission::MissionInputs in;
+  mission::MissionOutputs out;
+  world.advance(0.0, in);
+  std::uint64_t cycle = 0;
+  while (!mission.done() && world.time < 40.0) {
+    ++cycle;
+    append(log, firmware::format_inputs(cycle, in, buffer, sizeof buffer), buffer);
+    mission.step(in, out);
+    for (const mission::MissionEvent& e : out.events) {
+      append(log, firmware::format_event(cycle, e, buffer, sizeof buffer), buffer);
+      if (e.kind == mission::EventKind::kSearchStarted && run.search_points == 0) {
+        run.search_points = e.point;
+      }
+    }
+    world.apply(out);
+    world.advance(kStep, in);
+  }
+  append(log,
+         firmware::format_note(cycle, world.time, "stop (finished): base STOP sent", buffer,
+                               sizeof buffer),
+         buffer);
+  run.record = mission.records()[0];
+  std::ofstream(run.folder.path() + "/events.log") << log;
+  std::ofstream(run.folder.path() + "/config.toml") << kConfig;
+  std::ofstream(run.folder.path() + "/summary.json") << "{}\n";
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+SCENARIO("a logged spiral run replays to the mission's own decisions, plans and records") {
+  GIVEN("a spiral run whose fiducial lies 15 mm past where it is believed") {
+    LoggedRun run;
+    fly(run);
+    REQUIRE(run.record.state == mission::FiducialState::kIntercepted);
+    REQUIRE(run.record.plans >= 1);
+    WHEN("its folder is read and replayed") {
+      const RunLogContents log = read_run_log(run.folder.path());
+      const ReplayResult replay = replay_run(log);
+      THEN("the replay reproduces every logged event and the live mission's record") {
+        REQUIRE(log.complete());
+        REQUIRE(replay.ran);
+        CHECK(replay.matches_log);
+        REQUIRE(replay.records.size() == 1);
+        CHECK(replay.records[0].search_time == run.record.search_time);
+        CHECK(replay.records[0].position_error == run.record.position_error);
+        CHECK(replay.records[0].points_tried == run.record.points_tried);
+        CHECK(replay.records[0].plans == run.record.plans);
+      }
+      THEN("the first search lies on eq. 1's spiral about p_i, as many points as logged") {
+        REQUIRE(replay.plans.size() >= 2);
+        CHECK(replay.plans[0].kind == PlanKind::kApproach);
+        const ReplayedPlan& search = replay.plans[1];
+        CHECK(search.kind == PlanKind::kSearch);
+        CHECK_FALSE(search.has_covariance);  // the spiral has no filter
+        CHECK(static_cast<int>(search.points.size()) == run.search_points);
+        // r = a phi, a = pitch / 2 pi (12 mm per turn), phi a multiple of pi/5, r <= 4 cm.
+        const double a = 0.012 / (2.0 * kPi);
+        for (const ReplayedPoint& p : search.points) {
+          const double r = (p.planned_world - Vec2(0.40, 0.34)).norm();
+          const double steps = r / (a * kPi / 5.0);
+          CHECK(std::abs(steps - std::round(steps)) < 1e-6);
+          CHECK(r <= 0.04 + 1e-9);
+        }
+      }
+      THEN("each compensated point trails its planned point by v_b (T_k - t0) (eq. 7)") {
+        const ReplayedPlan& search = replay.plans[1];
+        for (const ReplayedPoint& p : search.points) {
+          // heading 0, v_b = 0.02 m/s along x: s_hat_k = s_k - v_b (T_k - t0), T_k the
+          // time the point is held (arrival plus settle), so only x moves back. Alg. 2 stops
+          // after n_i = 5 iterations, so T_k and the compensation agree to the last
+          // iteration's change (README: RMSE ~1e-4 m for a spiral; 0.5 mm bounds one point), not
+          // exactly; the compensations themselves are 20 to 190 mm.
+          CHECK(std::abs(p.compensated_world.y() - p.planned_world.y()) < 1e-12);
+          CHECK(p.planned_world.x() - p.compensated_world.x() ==
+                Approx(0.02 * (p.settled - search.time)).margin(5e-4));
+        }
+      }
+      THEN("the points marked reached are the logged point_reached events, in order") {
+        std::vector<Vec2> logged;
+        for (const LoggedEvent& e : log.events) {
+          if (e.kind == "point_reached") {
+            logged.push_back(e.position);
+          }
+        }
+        std::vector<Vec2> reached;
+        for (const ReplayedPlan& plan : replay.plans) {
+          for (const ReplayedPoint& p : plan.points) {
+            if (p.reached) {
+              reached.push_back(p.planned_world);
+            }
+          }
+        }
+        CHECK(static_cast<int>(logged.size()) == run.record.points_tried);
+        CHECK(reached == logged);
+      }
+      AND_WHEN("it is reported") {
+        RunReportInputs inputs;
+        inputs.log = log;
+        inputs.replay = replay;
+        inputs.truth_source = "none in this test";
+        inputs.command = "test";
+        write_run_report(run.folder.path() + "/report", inputs);
+        const std::string report = read(run.folder.path() + "/report/report.md");
+        THEN("the report is complete, agrees with the replay and draws no ellipse for it") {
+          CHECK(report.find("**Complete** run log") != std::string::npos);
+          CHECK(report.find("reproduces all") != std::string::npos);
+          const std::string plans = read(run.folder.path() + "/report/plans.dat");
+          CHECK(plans.find(" nan nan nan ") != std::string::npos);
+          const RunFigures figures = run_figures(inputs);
+          CHECK(figures.intercepted == 1);
+          CHECK(figures.worst_error == run.record.position_error);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fidseek::sim

@@ -246,7 +246,8 @@ void write_figures(std::ostream& out, const RunReportInputs& in, const RunFigure
   const double margin = 0.06;
   out << "set terminal " << terminal << " size " << kFigureWidth << "," << kTopDownHeight << "\n"
       << "set output \"topdown.\".ext\n"
-      << "set title \"" << in.log.name << ": top-down view (W)\" noenhanced\n"
+      << "set title \"" << in.log.name << ": top-down view (W)"
+      << (in.log.complete() ? "" : ", INCOMPLETE log (the run was cut off)") << "\" noenhanced\n"
       << "set xlabel \"x (m)\"\nset ylabel \"y (m)\"\nset size ratio -1\nset grid\n"
       << "set key outside right top box opaque\n"
       << "set xrange [" << x_min - margin << ":" << x_max + margin << "]\n"

@@ -338,6 +338,29 @@ void write_gnuplot_script(std::ostream& out, const RunReportInputs& in, const Ru
   write_figures(out, in, f, "svg dynamic font \"sans,12\"");
 }
 
+// The world's rising edge at fiducial i's logged interception (the firmware's edge time is
+// the world's, carried over the sensor line): which reflector the beam really reached.
+std::string lit_reflector(const RunReportInputs& in, int fiducial) {
+  const int hit = find_fiducial_event(in.log, "intercepted", fiducial);
+  if (hit < 0 || !in.log.epoch_monotonic_s) {
+    return "-";
+  }
+  const double at = *in.log.epoch_monotonic_s + in.log.events[static_cast<std::size_t>(hit)].time;
+  const TruthEdge* nearest = nullptr;
+  for (const TruthEdge& e : in.truth->edges) {
+    if (e.rising &&
+        (nearest == nullptr || std::abs(e.mono_s - at) < std::abs(nearest->mono_s - at))) {
+      nearest = &e;
+    }
+  }
+  constexpr double kSameEdge = 0.002;  // s: the line's stamp against the world's edge
+  if (nearest == nullptr || std::abs(nearest->mono_s - at) > kSameEdge) {
+    return "no world edge within 2 ms";
+  }
+  const std::string which = "fiducial " + std::to_string(nearest->fiducial + 1);
+  return nearest->fiducial == fiducial ? which : "**" + which + "** (not the one searched)";
+}
+
 void write_markdown(std::ostream& out, const RunReportInputs& in, const RunFigures& f) {
   const RunLogContents& log = in.log;
   out << "# Run " << log.name << "\n\n";
@@ -364,7 +387,8 @@ void write_markdown(std::ostream& out, const RunReportInputs& in, const RunFigur
   out << "## Fiducials\n\n| # | p_i x (m) | p_i y (m) | state | t_i (s) | e_i (mm) | points tried "
          "| plans |";
   const bool truth = in.truth.has_value() && !in.truth->fiducials.empty();
-  out << (truth ? " true offset (mm) |\n|---|---|---|---|---|---|---|---|---|\n"
+  out << (truth ? " true offset x, y (mm) | reflector the world lit at the hit |\n"
+                  "|---|---|---|---|---|---|---|---|---|---|\n"
                 : "\n|---|---|---|---|---|---|---|---|\n");
   for (const FiducialLine& l : f.fiducials) {
     const bool hit = l.state == "intercepted";
@@ -377,7 +401,7 @@ void write_markdown(std::ostream& out, const RunReportInputs& in, const RunFigur
           << (l.true_position ? millimetres((*l.true_position - l.nominal).x()) + ", " +
                                     millimetres((*l.true_position - l.nominal).y())
                               : "-")
-          << " |";
+          << " | " << lit_reflector(in, l.index) << " |";
     }
     out << '\n';
   }

@@ -14,7 +14,8 @@ the world's truth file), without the report's code:
   jitter.dat     the histogram of consecutive I-line periods minus 1/rate_hz, 0.25 ms bins
   report.md      the run's mean and worst e_i as the table rounds them
   truth          fiducials.dat's true positions are the scenario's; truth-path.dat lies inside
-                 the run's time span
+                 the run's time span; each hit is a world rising edge of that fiducial within
+                 2 ms on CLOCK_MONOTONIC (via the log's epoch note), as report.md says
 A log cut mid-line (a killed run) is read up to its last complete line, as the report must.
 Prints one line of what was checked; exit 1 naming the first mismatch.
 """
@@ -168,7 +169,27 @@ def main():
         first, last = inputs[0][0], inputs[-1][0]
         if not all(first <= float(r[0]) <= last for r in truth_rows):
             fail("truth-path.dat has rows outside the run's time span")
-        truth_note = f"{len(truth_rows)} truth poses"
+        # The sensor line carries the world's edge instants: each logged hit is a world rising
+        # edge of the same fiducial on CLOCK_MONOTONIC, and the report names that reflector.
+        epoch = None
+        for line in complete_lines:
+            if " mission clock epoch CLOCK_MONOTONIC " in line:
+                epoch = float(line.split(" ")[7])
+        if epoch is None:
+            fail("events.log has no mission clock epoch note")
+        edges = [l.split() for l in open(args.truth) if l.startswith("edge ")]
+        rising = [(float(e[1]), int(e[3])) for e in edges if e[2] == "1"]
+        fiducial_table = report.split("## Fiducials")[1].split("## Plans")[0]
+        rows = {int(r.split("|")[1]): r for r in fiducial_table.split("\n")
+                if r.startswith("| ") and r.split("|")[1].strip().isdigit()}
+        for fid, t, _, _ in hits:
+            near = min(rising, key=lambda e: abs(e[0] - (epoch + t)), default=None)
+            if near is None or abs(near[0] - (epoch + t)) > 0.002 or near[1] != fid:
+                fail(f"hit of fiducial {fid} at {t} s: no world rising edge of it within 2 ms "
+                     f"(nearest {near})")
+            if not rows.get(fid + 1, "").rstrip().endswith(f"| fiducial {fid + 1} |"):
+                fail(f"report.md row of fiducial {fid + 1} does not name it as the lit reflector")
+        truth_note = f"{len(truth_rows)} truth poses, {len(hits)} hits on world edges"
 
     print(f"check_report_data: {len(hits)} hits, {len(reached)} points reached, "
           f"{len(odometry)} path rows, {len(inputs) - 1} periods, {truth_note}: all match the log")

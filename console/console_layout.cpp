@@ -123,12 +123,15 @@ void draw_header(const ConsoleModel& model, TextGrid& grid) {
   // Row 2: loop timing (ms) and the believed base.
   char period[16];
   char jitter[16];
+  char p99[16];
   char worst[16];
   format_fixed_width(seconds_to_milliseconds(s.loop.period), 5, 2, period, sizeof period);
   format_fixed_width(seconds_to_milliseconds(s.loop.jitter), 4, 2, jitter, sizeof jitter);
+  format_fixed_width(seconds_to_milliseconds(s.loop.jitter_p99), 4, 2, p99, sizeof p99);
   format_fixed_width(seconds_to_milliseconds(s.loop.worst_case), 5, 2, worst, sizeof worst);
   RowWriter timing(grid, 2);
-  std::snprintf(text, sizeof text, "loop %s ms  jitter %s  worst %s", period, jitter, worst);
+  std::snprintf(text, sizeof text, "loop %s ms  jitter %s  p99 %s  worst %s", period, jitter, p99,
+                worst);
   timing.add(text);
   if (s.base_valid) {
     std::snprintf(text, sizeof text, "base (%.3f, %.3f) m %.0f deg %.2f cm/s", s.base_position.x(),

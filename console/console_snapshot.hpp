@@ -43,6 +43,7 @@ struct LinkStatus {
 struct LoopTiming {
   double period = 0.0;      // measured period of the last cycle (or a short average)
   double jitter = 0.0;      // |period - nominal|, or its spread over a window
+  double jitter_p99 = 0.0;  // the 99th percentile of |period - nominal| since the run started
   double worst_case = 0.0;  // the longest period since the run (or the program) started
 };
 

@@ -8,12 +8,14 @@ add_library(fidseek_firmware_core STATIC
   cyton_arm.cpp
   loop_clock.cpp
   pioneer_base.cpp
+  realtime.cpp
   run_log.cpp
   run_record.cpp
   run_summary.cpp
   stop_signal.cpp)
 target_include_directories(fidseek_firmware_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fidseek_firmware_core PUBLIC fidseek::algorithms fidseek::drivers PRIVATE fidseek::warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(fidseek_firmware_core PUBLIC fidseek::algorithms fidseek::drivers Threads::Threads PRIVATE fidseek::warnings)
 
 add_library(fidseek_firmware_config STATIC config_file.cpp)
 target_link_libraries(fidseek_firmware_config PUBLIC fidseek_firmware_core PRIVATE fidseek::toml fidseek::warnings)

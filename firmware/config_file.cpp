@@ -271,6 +271,8 @@ class Section {
 void read_pioneer(Section& s, PioneerPortConfig& out) {
   s.text("port", out.port, 127);
   s.integer("baud", out.baud, 9600, 115200);
+  // Under the controller's 2 s watchdog (reference/pioneer-arcos.md), with room for the STOP.
+  s.number("host_stall_s", out.host_stall_s, Bounds{0.02, 1.9});
   s.reject_unknown_keys();
 }
 
@@ -433,6 +435,16 @@ void read_control(Section& s, ControlConfig& out) {
   s.reject_unknown_keys();
 }
 
+// [realtime] (firmware/realtime.hpp): SCHED_FIFO priority 1 .. 99 (sched(7)); a CPU index
+// the kernel can name (CPU_SETSIZE is 1024).
+void read_realtime(Section& s, RealtimeConfig& out) {
+  s.boolean("enabled", out.enabled);
+  s.integer("priority", out.priority, 1, 99);
+  s.boolean("lock_memory", out.lock_memory);
+  s.integer("cpu", out.cpu, -1, 1023);
+  s.reject_unknown_keys();
+}
+
 }  // namespace
 
 FirmwareConfig load_config_text(std::string_view text, const std::string& source) {
@@ -471,6 +483,13 @@ FirmwareConfig load_config_text(std::string_view text, const std::string& source
   }
   if (std::optional<Section> s = top.section("control")) {
     read_control(*s, config.control);
+  }
+  if (config.pioneer.host_stall_s <= 1.0 / config.control.rate_hz) {
+    throw ConfigError(source + ":1:1: key 'pioneer.host_stall_s': expected more than one control " +
+                      "period (1 / control.rate_hz)");
+  }
+  if (std::optional<Section> s = top.section("realtime")) {
+    read_realtime(*s, config.realtime);
   }
   if (std::optional<Section> s = top.section("log")) {
     s->text("dir", config.log.dir);

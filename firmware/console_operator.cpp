@@ -41,6 +41,7 @@ OperatorIntent ConsoleOperator::poll(const LoopView& view) {
     const CycleStatistics& s = *view.statistics;
     snapshot_.loop.period = s.period().last();
     snapshot_.loop.jitter = std::abs(s.period().last() - s.nominal_period());
+    snapshot_.loop.jitter_p99 = s.jitter_quantile(0.99);
     snapshot_.loop.worst_case = s.period().max();
   }
   model_.update(snapshot_);

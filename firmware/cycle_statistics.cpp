@@ -30,6 +30,7 @@ double RunningStatistics::stddev() const { return std::sqrt(variance()); }
 void CycleStatistics::record(double scheduled_s, double woke_s, double done_s) {
   if (cycles_ > 0) {
     period_.add(woke_s - previous_woke_);
+    jitter_.add(std::abs(period_.last() - nominal_));
   }
   previous_woke_ = woke_s;
   latency_.add(woke_s - scheduled_s);

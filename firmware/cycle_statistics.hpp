@@ -7,8 +7,12 @@
 // Jitter is the period's deviation from the nominal period T:
 //   jitter_rms = sqrt(mean((p_k - T)^2)) = sqrt(variance + (mean - T)^2)
 //   jitter_max = max |p_k - T|
+//   jitter_quantile(q): the q-quantile of |p_k - T| (p50, p99), from a fixed histogram of 10 us
+//   bins up to 50 ms (quantile_histogram.hpp: never understated, at most one bin over)
 
 #include <cstdint>
+
+#include "firmware/quantile_histogram.hpp"
 
 namespace fidseek::firmware {
 
@@ -51,6 +55,10 @@ class CycleStatistics {
   [[nodiscard]] std::uint64_t overruns() const { return overruns_; }
   [[nodiscard]] double jitter_rms() const;
   [[nodiscard]] double jitter_max() const;
+  [[nodiscard]] double jitter_quantile(double q) const { return jitter_.quantile(q); }
+
+  static constexpr double kJitterBinWidth = 10e-6;  // s
+  static constexpr std::size_t kJitterBins = 5000;  // 0 .. 50 ms (exact maximum above)
 
  private:
   double nominal_;
@@ -60,6 +68,7 @@ class CycleStatistics {
   RunningStatistics latency_;
   RunningStatistics work_;
   std::uint64_t overruns_ = 0;
+  QuantileHistogram<kJitterBins> jitter_{kJitterBinWidth};
 };
 
 }  // namespace fidseek::firmware

@@ -9,12 +9,17 @@
 #include "algorithms/mission/mission_config.hpp"
 #include "drivers/cyton/cyton_config.hpp"
 #include "drivers/sensor/sensor_input.hpp"
+#include "firmware/realtime.hpp"
 
 namespace fidseek::firmware {
 
 struct PioneerPortConfig {
   std::string port = "/dev/ttyS0";  // the HOST serial port (reference/pioneer-arcos.md)
   int baud = 9600;                  // ARCOS default, 9600 8N1
+  // The client sends STOP when two of its steps are further apart than this (drivers/pioneer/
+  // pioneer_client.hpp, "Host stall"): s, more than one control period, under the
+  // controller's own 2 s watchdog.
+  double host_stall_s = 0.3;
 };
 
 // The control loop (control_loop.hpp explains the rate).
@@ -43,6 +48,7 @@ struct FirmwareConfig {
   // SETO) is mapped into W by this pose. The mission's start_position is the same point.
   double start_heading = 0.0;  // rad, W
   ControlConfig control;
+  RealtimeConfig realtime;
   LogConfig log;
 };
 

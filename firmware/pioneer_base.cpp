@@ -13,6 +13,7 @@ drivers::PioneerConfig pioneer_client_config(const PioneerPortConfig& port) {
   drivers::PioneerConfig config;
   config.set_device(port.port.c_str());
   config.baud = port.baud;
+  config.host_stall_s = port.host_stall_s;
   return config;
 }
 

@@ -17,6 +17,7 @@
 #include "firmware/cyton_arm.hpp"
 #include "firmware/loop_clock.hpp"
 #include "firmware/pioneer_base.hpp"
+#include "firmware/realtime.hpp"
 #include "firmware/run_log.hpp"
 #include "firmware/run_summary.hpp"
 #include "firmware/stop_signal.hpp"
@@ -66,11 +67,11 @@ struct BringUp {
   const char* device = nullptr;  // null: all up
   const char* message = "";
 };
+// The base comes up last: from its first step on, the Pioneer client's host-stall guard
+// (pioneer.host_stall_s) expects a step at least that often, and only the loop steps it after
+// start-up, so nothing slow (arm start-up, the sensor wait, building the mission) may sit
+// between the base's connection and the loop's first cycle.
 BringUp bring_up(const FirmwareConfig& config, RobotDevices& d) {
-  std::fprintf(stderr, "fidseek: connecting to the base on %s\n", config.pioneer.port.c_str());
-  if (!d.base.connect(config.control.startup_timeout_s)) {
-    return {"base", d.base.message()};
-  }
   std::fprintf(stderr, "fidseek: connecting to the arm on %s\n", config.cyton.device.c_str());
   if (!d.arm->connect()) {
     return {"arm", d.arm->message()};
@@ -79,6 +80,10 @@ BringUp bring_up(const FirmwareConfig& config, RobotDevices& d) {
   if (!wait_for_sensor(d.sensor->source(), config.control.startup_timeout_s)) {
     return {"sensor",
             stop_requested() ? "start-up interrupted by a signal" : d.sensor->source().message()};
+  }
+  std::fprintf(stderr, "fidseek: connecting to the base on %s\n", config.pioneer.port.c_str());
+  if (!d.base.connect(config.control.startup_timeout_s)) {
+    return {"base", d.base.message()};
   }
   return {};
 }
@@ -126,12 +131,37 @@ void log_startup_fault(RunLog& log, const char* device, const char* message) {
   static_cast<void>(log.append(line.data(), n, true));
 }
 
-// One run with devices that are up: the mission, the loop, the summary. The devices stay up.
-RunOutcome run_one(const FirmwareConfig& config, const kinematics::ReachLimits* reach,
-                   RobotDevices& d, RunLog& log, OperatorConsole* console, std::FILE* out) {
-  mission::FiducialSearchMission mission =
-      reach != nullptr ? mission::FiducialSearchMission(config.mission, *reach)
-                       : mission::FiducialSearchMission(config.mission);
+// The loop's thread (realtime.hpp): says what real-time settings it got, then runs the loop.
+struct LoopThread {
+  ControlLoop* loop;
+  RunLog* log;
+  const RealtimeReport* realtime;
+  RunOutcome outcome = RunOutcome::kDeviceFault;
+};
+
+void run_loop_thread(void* p) {
+  LoopThread& t = *static_cast<LoopThread*>(p);
+  std::array<char, kMaxRecordLength> line{};
+  std::array<char, 640> text{};
+  // Not durable (no fdatasync here, between the base's last start-up step and the first
+  // cycle): the notes reach the medium with the first event's sync.
+  std::snprintf(text.data(), text.size(), "realtime: %s", t.realtime->summary.data());
+  std::size_t n = format_note(0, 0.0, text.data(), line.data(), line.size());
+  static_cast<void>(t.log->append(line.data(), n, false));
+  if (t.realtime->warning[0] != '\0') {
+    std::fprintf(stderr, "fidseek: warning: %s\n", t.realtime->warning.data());
+    std::snprintf(text.data(), text.size(), "realtime warning: %s", t.realtime->warning.data());
+    n = format_note(0, 0.0, text.data(), line.data(), line.size());
+    static_cast<void>(t.log->append(line.data(), n, false));
+  }
+  t.outcome = t.loop->run();
+}
+
+// One run with devices that are up and its mission built: the loop, the summary. The devices
+// stay up.
+RunOutcome run_one(const FirmwareConfig& config, mission::FiducialSearchMission& mission,
+                   const RealtimeReport& startup, RobotDevices& d, RunLog& log,
+                   OperatorConsole* console, std::FILE* out) {
   MonotonicClock clock;
   const double epoch = clock.now();
   const OdometryFrame frame{config.mission.start_position, config.start_heading};
@@ -141,7 +171,10 @@ RunOutcome run_one(const FirmwareConfig& config, const kinematics::ReachLimits* 
   std::fprintf(stderr, "fidseek: running (%s at %.2f cm/s, %.0f Hz), log %s\n",
                mission::to_string(config.mission.method), config.mission.base_speed * 100.0,
                config.control.rate_hz, log.folder().c_str());
-  const RunOutcome outcome = loop.run();
+  RealtimeReport realtime = startup;  // memory locking was done once, at start-up
+  LoopThread thread{&loop, &log, &realtime};
+  run_realtime(config.realtime, realtime, &run_loop_thread, &thread);
+  const RunOutcome outcome = thread.outcome;
   if (console != nullptr) {  // the last cycle's events and the stop reason
     LoopView view;
     view.time = clock.now() - epoch;
@@ -163,6 +196,7 @@ RunOutcome run_one(const FirmwareConfig& config, const kinematics::ReachLimits* 
   summary.lost_records = cycle.lost_records() + log.write_failures();
   summary.lost_sensor_edges = cycle.lost_sensor_edges();
   summary.statistics = &loop.statistics();
+  summary.scheduling = realtime.summary.data();
   emit_summary(summary, &log, out);
   std::fprintf(stderr, "fidseek: %s%s%s\n", to_string(outcome),
                cycle.stop_reason()[0] != '\0' ? ": " : "", cycle.stop_reason());
@@ -182,16 +216,19 @@ int run_on_robot(const FirmwareConfig& config, OperatorConsole* console, std::FI
     return kExitStartup;
   }
   std::unique_ptr<RobotDevices> devices;
-  kinematics::ReachLimits reach;
+  std::unique_ptr<mission::FiducialSearchMission> mission;
   try {
     devices = std::make_unique<RobotDevices>(config);
-    // The reach (thousands of IK solves) before the devices come up: once the base's link is
-    // open the loop must start within the client's stall bound, or the base is stopped.
-    reach = mission::FiducialSearchMission(config.mission).reach();
+    // The mission (its reach: thousands of IK solves) before the devices come up: once the
+    // base's link is open the loop must start within the client's stall bound, or the base is
+    // stopped.
+    mission = std::make_unique<mission::FiducialSearchMission>(config.mission);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fidseek: %s: %s\n", config.source.c_str(), e.what());
     return kExitConfiguration;
   }
+  RealtimeReport realtime;
+  lock_memory(config.realtime, realtime);
   std::unique_ptr<RunLog> log;
   try {
     log = open_run_log(config);
@@ -214,14 +251,8 @@ int run_on_robot(const FirmwareConfig& config, OperatorConsole* console, std::FI
     emit_summary(summary, log.get(), summary_out);
     return kExitStartup;
   }
-  RunOutcome outcome = RunOutcome::kDeviceFault;
-  try {
-    outcome = run_one(config, &reach, *devices, *log, console, summary_out);
-  } catch (const std::exception& e) {  // the mission refused its configuration (start-up)
-    std::fprintf(stderr, "fidseek: %s\n", e.what());
-    devices->shutdown();
-    return kExitConfiguration;
-  }
+  const RunOutcome outcome =
+      run_one(config, *mission, realtime, *devices, *log, console, summary_out);
   // STOP and CLOSE the base; the arm keeps torque on at its held goal.
   devices->shutdown();
   std::array<char, kMaxRecordLength> line{};
@@ -255,6 +286,8 @@ int run_console_session(const FirmwareConfig& config) {
     std::fprintf(stderr, "fidseek: %s: %s\n", config.source.c_str(), e.what());
     return kExitConfiguration;
   }
+  RealtimeReport realtime;
+  lock_memory(config.realtime, realtime);
   const BringUp up = bring_up(config, *devices);
   if (up.device != nullptr) {
     std::fprintf(stderr, "fidseek: %s: %s\n", up.device, up.message);
@@ -307,14 +340,26 @@ int run_console_session(const FirmwareConfig& config) {
     FirmwareConfig run_config = config;
     run_config.mission.method = intent.method;
     run_config.mission.base_speed = intent.speed;
+    // The log and the mission before the base is prepared: from its last start-up step on,
+    // only the loop may keep the base waiting (bring_up()).
+    std::unique_ptr<RunLog> log;
+    std::unique_ptr<mission::FiducialSearchMission> mission;
+    try {
+      log = open_run_log(run_config);
+      mission =
+          std::make_unique<mission::FiducialSearchMission>(run_config.mission, probe->reach());
+    } catch (const std::exception& e) {
+      model->note(e.what());
+      continue;
+    }
     if (!devices->base.prepare_run(config.control.startup_timeout_s)) {
       model->note(devices->base.message());
       continue;
     }
     op.set_emergency_stopped(false);
-    try {
-      std::unique_ptr<RunLog> log = open_run_log(run_config);
-      const RunOutcome outcome = run_one(run_config, &probe->reach(), *devices, *log, &op, nullptr);
+    {
+      const RunOutcome outcome =
+          run_one(run_config, *mission, realtime, *devices, *log, &op, nullptr);
       model->note(to_string(outcome));
       if (outcome == RunOutcome::kEmergencyStop) {
         op.set_emergency_stopped(true);
@@ -322,8 +367,6 @@ int run_console_session(const FirmwareConfig& config) {
       if (outcome == RunOutcome::kSignalled) {
         exit_code = kExitNotCompleted;
       }
-    } catch (const std::exception& e) {
-      model->note(e.what());
     }
     next = clock.now();
   }

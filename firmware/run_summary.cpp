@@ -108,6 +108,10 @@ std::size_t format_summary_json(const RunSummary& s, char* buffer, std::size_t s
     j.number(c.period().max());
     j.raw(", \"jitter_rms_s\": ");
     j.number(c.jitter_rms());
+    j.raw(", \"jitter_p50_s\": ");
+    j.number(c.jitter_quantile(0.5));
+    j.raw(", \"jitter_p99_s\": ");
+    j.number(c.jitter_quantile(0.99));
     j.raw(", \"jitter_max_s\": ");
     j.number(c.jitter_max());
     j.raw(", \"latency_max_s\": ");
@@ -116,7 +120,12 @@ std::size_t format_summary_json(const RunSummary& s, char* buffer, std::size_t s
     j.number(c.work().mean());
     j.raw(", \"work_max_s\": ");
     j.number(c.work().max());
-    j.raw(", \"overruns\": %llu}", static_cast<unsigned long long>(c.overruns()));
+    j.raw(", \"overruns\": %llu", static_cast<unsigned long long>(c.overruns()));
+    if (s.scheduling != nullptr) {
+      j.raw(", \"scheduling\": ");
+      j.string(s.scheduling);
+    }
+    j.raw("}");
   }
   j.raw(", \"lost_records\": %llu, \"lost_sensor_edges\": %llu}",
         static_cast<unsigned long long>(s.lost_records),

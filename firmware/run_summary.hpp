@@ -7,7 +7,8 @@
 //    "intercepted": 6, "fiducials": [{"index": 0, "state": "intercepted", "search_time_s": 0.8,
 //    "position_error_m": 0.0031, "points_tried": 3, "plans": 1}, ...],
 //    "loop": {"rate_hz": 100, "period_mean_s": ..., "period_min_s": ..., "period_max_s": ...,
-//             "jitter_rms_s": ..., "jitter_max_s": ..., "latency_max_s": ...,
+//             "jitter_rms_s": ..., "jitter_p50_s": ..., "jitter_p99_s": ..., "jitter_max_s": ...,
+//             "latency_max_s": ..., "scheduling": "SCHED_FIFO 80, memory locked",
 //             "work_mean_s": ..., "work_max_s": ..., "overruns": 0},
 //    "lost_records": 0, "lost_sensor_edges": 0}
 
@@ -29,6 +30,7 @@ struct RunSummary {
   std::uint64_t lost_sensor_edges = 0;
   const mission::FiducialSearchMission* mission = nullptr;
   const CycleStatistics* statistics = nullptr;
+  const char* scheduling = nullptr;  // the loop's real-time settings (realtime.hpp); in "loop"
 };
 
 inline constexpr std::size_t kMaxSummaryLength = 16384;

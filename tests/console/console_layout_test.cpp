@@ -94,6 +94,7 @@ SCENARIO("An 80 x 24 terminal (a default tmux pane) shows every key on one line"
   s.method = fidseek::mission::SearchMethod::kSpiral;
   s.loop.period = 0.01;
   s.loop.jitter = 0.00012;
+  s.loop.jitter_p99 = 0.00031;
   s.loop.worst_case = 0.01135;
   s.base_link.state = fidseek::console::LinkState::kConnected;
   s.arm_link.state = fidseek::console::LinkState::kFault;
@@ -110,7 +111,7 @@ SCENARIO("An 80 x 24 terminal (a default tmux pane) shows every key on one line"
     CHECK(row_text(*grid, 1).substr(0, 14) == "base connected");
     // The arm's slot starts at 80 / 3 = 26.
     CHECK(row_text(*grid, 1).substr(26, 21) == "arm fault overload j3");
-    CHECK(row_text(*grid, 2).substr(0, 39) == "loop 10.00 ms  jitter 0.12  worst 11.35");
+    CHECK(row_text(*grid, 2).substr(0, 49) == "loop 10.00 ms  jitter 0.12  p99 0.31  worst 11.35");
   }
   WHEN("q is pressed during the run") {
     model.handle_key('q');

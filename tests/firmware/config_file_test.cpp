@@ -144,3 +144,57 @@ SCENARIO("the command line's device paths and run choices override the file") {
   CHECK_THROWS_WITH(apply_overrides(bad, c),
                     "--method: expected \"stochastic\" or \"spiral\", found \"random\"");
 }
+
+// [realtime] and pioneer.host_stall_s
+SCENARIO("the example file turns real-time operation on with its documented values") {
+  const FirmwareConfig c = load_config_file(FIDSEEK_SOURCE_DIR "/firmware/fidseek.example.toml");
+  CHECK(c.realtime.enabled);
+  CHECK(c.realtime.priority == 80);
+  CHECK(c.realtime.lock_memory);
+  CHECK(c.realtime.cpu == -1);
+  CHECK(c.pioneer.host_stall_s == 0.3);
+}
+
+SCENARIO("real-time keys and the host-stall bound are read from the file") {
+  GIVEN("a file that sets them all") {
+    const FirmwareConfig c = load_config_text(
+        kLayout +
+            "[pioneer]\nhost_stall_s = 0.75\n"
+            "[realtime]\nenabled = false\npriority = 42\nlock_memory = false\ncpu = 1\n",
+        "bad.toml");
+    THEN("each value arrives") {
+      CHECK_FALSE(c.realtime.enabled);
+      CHECK(c.realtime.priority == 42);
+      CHECK_FALSE(c.realtime.lock_memory);
+      CHECK(c.realtime.cpu == 1);
+      CHECK(c.pioneer.host_stall_s == 0.75);
+    }
+  }
+  GIVEN("a file without them") {
+    const FirmwareConfig c = load_config_text(kLayout, "bad.toml");
+    THEN("real time is on (the robot's default) and the client's 0.3 s bound is kept") {
+      CHECK(c.realtime.enabled);
+      CHECK(c.realtime.priority == 80);
+      CHECK(c.pioneer.host_stall_s == 0.3);
+    }
+  }
+}
+
+SCENARIO("bad real-time values name the file, line, key and the range") {
+  CHECK(error_for(kLayout + "[realtime]\npriority = 0\n") ==
+        "bad.toml:5:12: key 'realtime.priority': expected an integer from 1 to 99, found 0");
+  CHECK(error_for(kLayout + "[realtime]\npriority = 100\n") ==
+        "bad.toml:5:12: key 'realtime.priority': expected an integer from 1 to 99, found 100");
+  CHECK(error_for(kLayout + "[realtime]\ncpu = -2\n") ==
+        "bad.toml:5:7: key 'realtime.cpu': expected an integer from -1 to 1023, found -2");
+  CHECK(error_for(kLayout + "[realtime]\nenabled = \"yes\"\n") ==
+        "bad.toml:5:11: key 'realtime.enabled': expected true or false, found \"yes\"");
+  CHECK(error_for(kLayout + "[realtime]\nprio = 80\n") ==
+        "bad.toml:5:1: key 'realtime.prio': no such key here (misspelt?)");
+  CHECK(error_for(kLayout + "[pioneer]\nhost_stall_s = 2.5\n") ==
+        "bad.toml:5:16: key 'pioneer.host_stall_s': expected a number from 0.02 to 1.9, found 2.5");
+  // 0.02 s is allowed by the range but is not more than one period at 50 Hz.
+  CHECK(error_for(kLayout + "[pioneer]\nhost_stall_s = 0.02\n[control]\nrate_hz = 50\n") ==
+        "bad.toml:1:1: key 'pioneer.host_stall_s': expected more than one control period (1 / "
+        "control.rate_hz)");
+}

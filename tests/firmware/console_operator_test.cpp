@@ -55,6 +55,8 @@ SCENARIO("the console's keys become the loop's intents") {
         // The console shows the last period (10.2 ms) and its 0.2 ms deviation.
         CHECK(model.snapshot().loop.period == Approx(0.0102));
         CHECK(model.snapshot().loop.jitter == Approx(0.0002));
+        // One period so far: its deviation is the p99 (capped at the sample, 0.2 ms).
+        CHECK(model.snapshot().loop.jitter_p99 == Approx(0.0002));
       }
     }
   }

@@ -318,3 +318,42 @@ SCENARIO("the whole loop, timing and statistics included, allocates nothing") {
   CHECK(loop.statistics().cycles() == 2000);
   CHECK(allocations == 0);
 }
+
+namespace {
+
+struct LoopOnItsThread {
+  ControlLoop* loop;
+  RunOutcome outcome = RunOutcome::kRunning;
+  std::size_t allocations = 0;
+};
+
+void run_counted(void* p) {
+  LoopOnItsThread& t = *static_cast<LoopOnItsThread*>(p);
+  t.allocations = fidseek::test::count_allocations([&] { t.outcome = t.loop->run(); });
+}
+
+}  // namespace
+
+SCENARIO("the whole loop on its real-time thread, jitter quantiles included, allocates nothing") {
+  Rig rig;
+  REQUIRE(rig.run(0, 5) == RunOutcome::kRunning);
+  ScriptedClock clock;
+  clock.now_ = kEpoch + 5 * kPeriod;
+  clock.late_at = 1000;  // one wake-up 3 ms late: one period of 13 ms, the next of 7 ms
+  clock.late_by = 0.003;
+  g_cycles_before_signal = 2000;
+  ControlConfig control;
+  ControlLoop loop(rig.cycle, control, clock, nullptr, &rig.log, &fake_signal);
+  RealtimeConfig realtime;  // enabled: its own thread, SCHED_FIFO where the system allows it
+  RealtimeReport report;
+  LoopOnItsThread t{&loop};
+  run_realtime(realtime, report, &run_counted, &t);
+  CHECK(t.outcome == RunOutcome::kSignalled);
+  CHECK(loop.statistics().cycles() == 2000);
+  // 1999 periods, two of them 3 ms off: p99 (rank 1980) is in the first 10 us bin, the rank
+  // 1999 one is the maximum.
+  CHECK(loop.statistics().jitter_quantile(0.99) <= CycleStatistics::kJitterBinWidth);
+  CHECK_THAT(loop.statistics().jitter_quantile(0.9995), Catch::Matchers::WithinAbs(0.003, 1e-9));
+  CHECK_THAT(loop.statistics().jitter_max(), Catch::Matchers::WithinAbs(0.003, 1e-9));
+  CHECK(t.allocations == 0);
+}

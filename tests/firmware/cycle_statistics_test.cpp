@@ -42,6 +42,14 @@ SCENARIO("period, jitter, latency, work and overruns of four hand-timed cycles")
       CHECK_THAT(s.jitter_rms(), WithinAbs(std::sqrt(1.31) * 1e-3, 1e-12));
       CHECK_THAT(s.jitter_max(), WithinAbs(0.0014, 1e-12));
     }
+    THEN("jitter quantiles of {0.1, 1.4, 1.4} ms: p50 is the 2nd, p99 the 3rd, both 1.4 ms") {
+      // Rounded up to the 10 us bin's edge, then capped at the largest deviation: 1.4 ms.
+      CHECK_THAT(s.jitter_quantile(0.5), WithinAbs(0.0014, 1e-12));
+      CHECK_THAT(s.jitter_quantile(0.99), WithinAbs(0.0014, 1e-12));
+      // p33 is the 1st, 0.1 ms: within one bin above it.
+      CHECK(s.jitter_quantile(0.33) >= 0.0001 - 1e-12);
+      CHECK(s.jitter_quantile(0.33) <= 0.0001 + CycleStatistics::kJitterBinWidth + 1e-12);
+    }
     THEN("latency 0.2, 0.1, 1.5, 0.1 ms; work 1, 2, 12, 0.5 ms; one overrun") {
       CHECK_THAT(s.latency().mean(), WithinAbs(0.0019 / 4.0, 1e-12));
       CHECK_THAT(s.latency().max(), WithinAbs(0.0015, 1e-12));
@@ -57,6 +65,7 @@ SCENARIO("period, jitter, latency, work and overruns of four hand-timed cycles")
       CHECK(s.period().count() == 0);
       CHECK(s.jitter_rms() == 0.0);
       CHECK(s.jitter_max() == 0.0);
+      CHECK(s.jitter_quantile(0.99) == 0.0);
     }
   }
 }

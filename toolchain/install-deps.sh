@@ -11,6 +11,7 @@ host_pkgs=(
   libeigen3-dev catch2 libserialport-dev libncurses-dev
   libbenchmark-dev libcli11-dev libtomlplusplus-dev
   gnuplot-nox tmux socat python3
+  stress-ng  # toolchain/rt-bench.sh: the CPU load beside the SIL mission
 )
 cross_pkgs=(
   crossbuild-essential-arm64 crossbuild-essential-armhf qemu-user

@@ -8,6 +8,12 @@
 #   e2e_console        the operator console in tmux: a run started with keys, the fiducial
 #                      table filling in, the e-stop confirmed by the emulator (console_e2e.sh)
 #   e2e_faults         the simulator killed mid-run, then restarted (fault_e2e.sh)
+#   e2e_fault_injection garbage, byte loss, delays and pauses on the Pioneer and Dynamixel links
+#                      through a pty man-in-the-middle, each fault's outcome and stop time
+#                      asserted, the fault table printed (fault_injection_e2e.py, short form;
+#                      --full and --repeat N for the long one)
+#   e2e_sigkill        fidseek SIGKILLed at 5 random moments, every run folder consistent
+#                      (sigkill_e2e.py; --runs N for more)
 #
 # The scripts take the binaries through $<TARGET_FILE:...>; each keeps its files in its own
 # mktemp folder and kills what it started on exit.
@@ -22,9 +28,6 @@ set(FIDSEEK_E2E_ENV
   "SCENARIO=${PROJECT_SOURCE_DIR}/simulation/scenarios/short.toml"
   "CONFIG=${CMAKE_CURRENT_SOURCE_DIR}/short.fidseek.toml"
   "LANG=C.UTF-8")
-if(FIDSEEK_SANITIZE)
-  list(APPEND FIDSEEK_E2E_ENV "E2E_SANITIZED=1")  # see skip_if_sanitized_startup_stall
-endif()
 foreach(script mission console faults)
   add_test(NAME e2e_${script}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}_e2e.sh)
@@ -34,5 +37,15 @@ foreach(script mission console faults)
     LABELS e2e
     SKIP_RETURN_CODE 77
     # Real-time runs: they measure nothing useful while sharing two cores with each other.
+    RUN_SERIAL TRUE)
+endforeach()
+
+foreach(script fault_injection sigkill)
+  add_test(NAME e2e_${script}
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/${script}_e2e.py)
+  set_tests_properties(e2e_${script} PROPERTIES
+    ENVIRONMENT "${FIDSEEK_E2E_ENV}"
+    TIMEOUT 240
+    LABELS e2e
     RUN_SERIAL TRUE)
 endforeach()

@@ -79,28 +79,11 @@ stop_serve() {
 }
 
 # The test host is a shared VM that pauses every process now and then for 100-350 ms; the
-# firmware rightly stops on such a gap (its loop-stall bound, or the Pioneer client's 0.3 s host
-# stall, which the configuration cannot raise). Only those outcomes are retried.
+# firmware rightly stops on such a gap (its loop-stall bound, or the Pioneer client's host-stall
+# guard; short.fidseek.toml raises both above the usual pauses). Only those outcomes are
+# retried, each retry is printed, and three in a row fail the test.
 host_stall() {
   [[ "$1" == *"loop-stalled"* || "$1" == *"control loop stalled"* ]]
-}
-
-# Sanitizer builds (E2E_SANITIZED=1): fidseek --headless --run builds its mission, reach
-# computation included, after the devices are up and before the first cycle; under ASan that
-# takes over 0.3 s, so the Pioneer client's host-stall guard stops the base on cycle 1. That is
-# a start-up ordering issue in firmware/robot_run.cpp (the console session computes the reach
-# before bring-up and is not affected); until it is fixed, such a run skips the test (exit 77)
-# instead of failing every sanitizer build. $1: the run's summary JSON.
-skip_if_sanitized_startup_stall() {
-  [[ "${E2E_SANITIZED:-0}" == 1 ]] || return 0
-  local cycles reason
-  cycles="$(json_field "$1" cycles 2>/dev/null)"
-  reason="$(json_field "$1" reason 2>/dev/null)"
-  if [[ "$reason" == *"control loop stalled"* && "${cycles:-0}" -le 2 ]]; then
-    echo "SKIP: sanitizer build: the host-stall guard stopped the run on cycle $cycles" \
-      "(mission construction after bring-up takes > 0.3 s under ASan; see e2e_lib.sh)"
-    exit 77
-  fi
 }
 
 # The summary's field $2 from JSON file $1.

@@ -28,7 +28,6 @@ for attempt in 1 2 3; do
     wait "$FIDSEEK_PID"
     stop_serve
     summary="$WORK/killed-$attempt.summary.json"
-    skip_if_sanitized_startup_stall "$summary"
     reason="$(json_field "$summary" reason) $(json_field "$summary" outcome)"
     host_stall "$reason" || die "the run ended before the kill: $reason"
     echo "e2e_faults: attempt $attempt was stopped by a host pause first ($reason); again"
@@ -77,7 +76,6 @@ for attempt in 1 2 3; do
   rc=$?
   stop_serve
   summary="$WORK/again-$attempt.summary.json"
-  skip_if_sanitized_startup_stall "$summary"
   reason="$(json_field "$summary" reason 2>/dev/null) $(json_field "$summary" outcome 2>/dev/null)"
   if [[ $rc -ne 0 ]] && host_stall "$reason"; then
     echo "e2e_faults: restarted run $attempt stopped by a host pause ($reason); again"

@@ -16,7 +16,6 @@ for method in stochastic spiral; do
       --method "$method" --speed 3 >"$run.summary.json" 2>"$run.fidseek.err"
     rc=$?
     stop_serve
-    skip_if_sanitized_startup_stall "$run.summary.json"
     reason="$(json_field "$run.summary.json" reason 2>/dev/null) $(json_field "$run.summary.json" outcome 2>/dev/null)"
     if [[ $rc -ne 0 ]] && host_stall "$reason"; then
       echo "e2e_mission: $method attempt $attempt stopped by a host pause ($reason); again"

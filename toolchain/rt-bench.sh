@@ -59,6 +59,22 @@ stress_pid=$!
 pids+=("$stress_pid")
 sleep 1
 
+# The floor no setting inside the machine can beat: a SCHED_FIFO 99 thread (where allowed)
+# sleeping 1 ms for 5 s under the same load; its longest gap is what the hypervisor (or anything
+# above the kernel's scheduler) takes away. On a shared VM with a CPU quota: tens to hundreds of
+# ms.
+probe=()
+chrt -f 99 true 2>/dev/null && probe=(chrt -f 99)
+"${probe[@]}" python3 -c '
+import time
+gaps, last, end = [], time.monotonic(), time.monotonic() + 5
+while last < end:
+    time.sleep(0.001)
+    now = time.monotonic(); gaps.append(now - last); last = now
+gaps.sort()
+print(f"rt-bench: probe, 1 ms sleeps for 5 s: gap p50 {1e3 * gaps[len(gaps) // 2]:.3f} ms, "
+      f"p99 {1e3 * gaps[int(len(gaps) * 0.99)]:.3f} ms, max {1e3 * gaps[-1]:.3f} ms")'
+
 results="$work/results.txt"
 : >"$results"
 for mode in off on; do

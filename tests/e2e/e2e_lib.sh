@@ -58,11 +58,18 @@ wait_for() {
   return 1
 }
 
+# The simulator stands in for the robot's hardware, which no load on the onboard computer slows
+# down: where the system allows it, serve runs at SCHED_FIFO 70, below the firmware's loop (80,
+# short.fidseek.toml [realtime]), so a loaded test host does not starve the emulated devices into
+# reply timeouts the firmware did not cause. Elsewhere it runs at normal priority.
+SERVE_PRIORITY=()
+chrt -f 70 true 2>/dev/null && SERVE_PRIORITY=(chrt -f 70)
+
 start_serve() {
   local dir="$1"
   shift
   mkdir -p "$dir"
-  "$FIDSEEK_SIM" serve --world --scenario "$SCENARIO" --link-dir "$dir" "$@" \
+  "${SERVE_PRIORITY[@]}" "$FIDSEEK_SIM" serve --world --scenario "$SCENARIO" --link-dir "$dir" "$@" \
     >"$dir.serve.out" 2>>"$dir.serve.err" &
   SERVE_PID=$!
   STARTED_PIDS+=("$SERVE_PID")

@@ -58,7 +58,7 @@ void run_realtime(const RealtimeConfig& config, RealtimeReport& report, void (*b
 // Stack touched by the loop's thread before its body runs (so its first deep call does not
 // page-fault); 256 KiB is over ten times what the loop's deepest path (mission step + planner)
 // uses.
-inline constexpr std::size_t kPrefaultStackBytes = 256 * 1024;
-inline constexpr std::size_t kLoopThreadStackBytes = 8 * 1024 * 1024;
+inline constexpr std::size_t kPrefaultStackBytes = std::size_t{256} * 1024;
+inline constexpr std::size_t kLoopThreadStackBytes = std::size_t{8} * 1024 * 1024;
 
 }  // namespace fidseek::firmware

@@ -133,9 +133,9 @@ void log_startup_fault(RunLog& log, const char* device, const char* message) {
 
 // The loop's thread (realtime.hpp): says what real-time settings it got, then runs the loop.
 struct LoopThread {
-  ControlLoop* loop;
-  RunLog* log;
-  const RealtimeReport* realtime;
+  ControlLoop* loop = nullptr;
+  RunLog* log = nullptr;
+  const RealtimeReport* realtime = nullptr;
   RunOutcome outcome = RunOutcome::kDeviceFault;
 };
 

@@ -145,10 +145,13 @@ class Case:
                  "--sensor-socket", os.path.join(d, "sensor.sock"), "--log-dir", log_dir,
                  "--speed", "3"], stdout=open(summary_path, "w"),
                 stderr=open(d + ".fidseek.err", "w"))
-            started = wait_for(lambda: events_path(log_dir) is not None and any(
-                " run_started " in line for line in read_lines(events_path(log_dir))), 30)
+            started = wait_for(lambda: fidseek.poll() is not None or (
+                events_path(log_dir) is not None and any(
+                    " run_started " in line for line in read_lines(events_path(log_dir)))), 50)
+            if fidseek.poll() is not None:  # start-up failed: not the fault under test
+                raise RuntimeError("the run stopped before the fault: " + summary_text(summary_path))
             if not started:
-                raise RuntimeError("no run_started event within 30 s")
+                raise RuntimeError("no run_started event within 50 s (start-up allows 3 x 15 s)")
             time.sleep(1.0)
             events = events_path(log_dir)
             if fidseek.poll() is not None or device_faults(events):

@@ -17,6 +17,9 @@
 // worse, not unsafe, because the loop's own stall bound and the Pioneer client's host-stall
 // guard still stop the base. The warnings go to stderr and, by the caller, into the run log.
 //
+// In sanitizer builds mlockall is the sanitizer runtime's no-op that reports success, so
+// "memory locked" there means nothing was refused, not that pages are locked.
+//
 // Why SCHED_FIFO and priority 80 by default: the loop sleeps ~90 % of each period, so a FIFO
 // thread cannot starve the rest of the system (and the kernel's RT throttling,
 // sched_rt_runtime_us, caps it at 95 % anyway); 80 is above the kernel's threaded IRQ handlers

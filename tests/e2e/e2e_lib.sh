@@ -58,11 +58,18 @@ wait_for() {
   return 1
 }
 
+# The simulator stands in for the robot's hardware, which no load on the onboard computer slows
+# down: where the system allows it, serve runs at SCHED_FIFO 70, below the firmware's loop (80,
+# short.fidseek.toml [realtime]), so a loaded test host does not starve the emulated devices into
+# reply timeouts the firmware did not cause. Elsewhere it runs at normal priority.
+SERVE_PRIORITY=()
+chrt -f 70 true 2>/dev/null && SERVE_PRIORITY=(chrt -f 70)
+
 start_serve() {
   local dir="$1"
   shift
   mkdir -p "$dir"
-  "$FIDSEEK_SIM" serve --world --scenario "$SCENARIO" --link-dir "$dir" "$@" \
+  "${SERVE_PRIORITY[@]}" "$FIDSEEK_SIM" serve --world --scenario "$SCENARIO" --link-dir "$dir" "$@" \
     >"$dir.serve.out" 2>>"$dir.serve.err" &
   SERVE_PID=$!
   STARTED_PIDS+=("$SERVE_PID")
@@ -79,28 +86,11 @@ stop_serve() {
 }
 
 # The test host is a shared VM that pauses every process now and then for 100-350 ms; the
-# firmware rightly stops on such a gap (its loop-stall bound, or the Pioneer client's 0.3 s host
-# stall, which the configuration cannot raise). Only those outcomes are retried.
+# firmware rightly stops on such a gap (its loop-stall bound, or the Pioneer client's host-stall
+# guard; short.fidseek.toml raises both above the usual pauses). Only those outcomes are
+# retried, each retry is printed, and three in a row fail the test.
 host_stall() {
   [[ "$1" == *"loop-stalled"* || "$1" == *"control loop stalled"* ]]
-}
-
-# Sanitizer builds (E2E_SANITIZED=1): fidseek --headless --run builds its mission, reach
-# computation included, after the devices are up and before the first cycle; under ASan that
-# takes over 0.3 s, so the Pioneer client's host-stall guard stops the base on cycle 1. That is
-# a start-up ordering issue in firmware/robot_run.cpp (the console session computes the reach
-# before bring-up and is not affected); until it is fixed, such a run skips the test (exit 77)
-# instead of failing every sanitizer build. $1: the run's summary JSON.
-skip_if_sanitized_startup_stall() {
-  [[ "${E2E_SANITIZED:-0}" == 1 ]] || return 0
-  local cycles reason
-  cycles="$(json_field "$1" cycles 2>/dev/null)"
-  reason="$(json_field "$1" reason 2>/dev/null)"
-  if [[ "$reason" == *"control loop stalled"* && "${cycles:-0}" -le 2 ]]; then
-    echo "SKIP: sanitizer build: the host-stall guard stopped the run on cycle $cycles" \
-      "(mission construction after bring-up takes > 0.3 s under ASan; see e2e_lib.sh)"
-    exit 77
-  fi
 }
 
 # The summary's field $2 from JSON file $1.

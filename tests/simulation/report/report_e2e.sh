@@ -22,7 +22,6 @@ for attempt in 1 2 3; do
     --method stochastic --speed 3 >"$run.summary.json" 2>"$run.fidseek.err"
   rc=$?
   stop_serve
-  skip_if_sanitized_startup_stall "$run.summary.json"
   reason="$(json_field "$run.summary.json" reason 2>/dev/null) $(json_field "$run.summary.json" outcome 2>/dev/null)"
   if [[ $rc -ne 0 ]] && host_stall "$reason"; then
     echo "report_e2e: attempt $attempt stopped by a host pause ($reason); again"

@@ -4,6 +4,7 @@ add_library(fidseek_pioneer_codec STATIC
   arcos_command.cpp
   arcos_decoder.cpp
   arcos_frame.cpp
+  config_packet.cpp
   robot_identity.cpp
   standard_sip.cpp)
 target_include_directories(fidseek_pioneer_codec PUBLIC ${PROJECT_SOURCE_DIR})

@@ -45,7 +45,9 @@ enum class Command : std::uint8_t {
   kVel = 11,
   kHead = 12,
   kDHead = 13,
+  kConfig = 18,  // the controller answers with a CONFIG packet (type 0x20)
   kRVel = 21,
+  kSetRa = 23,  // rotational (de)acceleration, deg/s^2 (+ accel, - decel)
   kStop = 29,
   kVel2 = 32,
   kHostBaud = 50,
@@ -61,6 +63,7 @@ inline constexpr std::uint8_t kSipMoving = 0x33;
 inline constexpr std::uint8_t kSipTypeFirst = 0x30;  // accept 0x30..0x34 as standard SIPs
 inline constexpr std::uint8_t kSipTypeLast = 0x34;
 inline constexpr std::uint8_t kControllerReset = 0xFF;
+inline constexpr std::uint8_t kConfigPacket = 0x20;  // reply to CONFIG (18)
 
 [[nodiscard]] constexpr bool is_standard_sip_type(std::uint8_t type) {
   return type >= kSipTypeFirst && type <= kSipTypeLast;

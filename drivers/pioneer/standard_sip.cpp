@@ -3,50 +3,11 @@
 #include <array>
 
 #include "drivers/pioneer/arcos_protocol.hpp"
+#include "drivers/pioneer/body_io.hpp"
 
 namespace fidseek::drivers::arcos {
 
 namespace {
-
-// Little-endian reader over one body; every read checks the remaining length first.
-class Reader {
- public:
-  Reader(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
-  [[nodiscard]] std::size_t remaining() const { return size_ - at_; }
-  [[nodiscard]] std::uint8_t u8() { return data_[at_++]; }
-  [[nodiscard]] std::uint16_t u16() {
-    const auto v = static_cast<std::uint16_t>(data_[at_] | (data_[at_ + 1] << 8));
-    at_ += 2;
-    return v;
-  }
-  [[nodiscard]] std::int16_t s16() { return static_cast<std::int16_t>(u16()); }
-
- private:
-  const std::uint8_t* data_;
-  std::size_t size_;
-  std::size_t at_ = 0;
-};
-
-class Writer {
- public:
-  explicit Writer(std::array<std::uint8_t, kMaxBodySize>& body) : body_(body) {}
-  void u8(std::uint8_t v) {
-    if (at_ < body_.size()) {
-      body_[at_] = v;
-    }
-    ++at_;
-  }
-  void u16(std::uint16_t v) {
-    u8(static_cast<std::uint8_t>(v & 0xFFu));
-    u8(static_cast<std::uint8_t>(v >> 8));
-  }
-  void s16(std::int16_t v) { u16(static_cast<std::uint16_t>(v)); }
-  [[nodiscard]] std::size_t size() const { return at_; }
-
- private:
-  std::array<std::uint8_t, kMaxBodySize>& body_;
-  std::size_t at_ = 0;
-};
 
 // Bytes from TYPE through COMPASS, then the sonar count.
 constexpr std::size_t kFixedHeadSize = 20;
@@ -73,7 +34,7 @@ SipDecodeStatus decode_standard_sip(const Packet& packet, StandardSip& out) {
   if (packet.size == 0 || !is_standard_sip_type(packet.body[0])) {
     return SipDecodeStatus::kNotAStandardSip;
   }
-  Reader r(packet.body.data(), packet.size);
+  BodyReader r(packet.body.data(), packet.size);
   if (r.remaining() < kFixedHeadSize) {
     return SipDecodeStatus::kTruncated;
   }
@@ -129,7 +90,7 @@ SipDecodeStatus decode_standard_sip(const Packet& packet, StandardSip& out) {
 
 EncodeStatus encode_standard_sip(const StandardSip& sip, Frame& out) {
   std::array<std::uint8_t, kMaxBodySize> body{};
-  Writer w(body);
+  BodyWriter w(body);
   w.u8(sip.type);
   w.u16(sip.xpos);
   w.u16(sip.ypos);
@@ -167,7 +128,7 @@ EncodeStatus encode_standard_sip(const StandardSip& sip, Frame& out) {
   if (fault) {
     w.u16(sip.fault_flags);
   }
-  if (w.size() > kMaxBodySize) {
+  if (w.overflowed()) {
     out.size = 0;
     return EncodeStatus::kBodyTooLong;
   }

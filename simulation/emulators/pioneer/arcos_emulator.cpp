@@ -2,6 +2,7 @@
 
 #include <poll.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include "drivers/pioneer/arcos_protocol.hpp"
 #include "drivers/pioneer/robot_identity.hpp"
 #include "drivers/pioneer/standard_sip.hpp"
+#include "simulation/emulators/pioneer/p3dx_controller_config.hpp"
 
 namespace fidseek::sim {
 
@@ -63,6 +65,13 @@ ArcosEmulator::ArcosEmulator(BaseModel& base, ArcosEmulatorConfig config)
   if (!config_.link_path.empty()) {
     pty_.link_to(config_.link_path);
   }
+  status_.controller = p3dx_controller_config(config_.robot_class, config_.subclass, config_.name,
+                                              config_.serial_number);
+  status_.controller.sip_cycle_ms = static_cast<std::uint8_t>(
+      std::lround(std::min(255.0, std::max(1.0, config_.sip_period_s * 1e3))));
+  status_.controller.watchdog_ms =
+      static_cast<std::uint16_t>(std::lround(std::min(65535.0, config_.watchdog_s * 1e3)));
+  apply_motion_limits();
   base_.set_motors_enabled(false);
   status_.base = base_.state();
 }
@@ -236,6 +245,69 @@ void ArcosEmulator::close_session() {
 
 void ArcosEmulator::apply_setpoint() { base_.set_setpoint(status_.setpoint); }
 
+void ArcosEmulator::apply_motion_limits() {
+  // CONFIG's working values (mm/s, deg/s, mm/s^2, deg/s^2) -> SI for the model.
+  const arcos::ControllerConfig& c = status_.controller;
+  BaseMotionLimits limits;
+  limits.max_v_m_s = arcos::vel_argument_to_m_s(c.trans_vel_max);
+  limits.max_w_rad_s = arcos::rvel_argument_to_rad_s(c.rot_vel_max);
+  limits.trans_accel_m_s2 = arcos::vel_argument_to_m_s(c.trans_accel);
+  limits.trans_decel_m_s2 = arcos::vel_argument_to_m_s(c.trans_decel);
+  limits.rot_accel_rad_s2 = arcos::rvel_argument_to_rad_s(c.rot_accel);
+  limits.rot_decel_rad_s2 = arcos::rvel_argument_to_rad_s(c.rot_decel);
+  base_.set_motion_limits(limits);
+}
+
+bool ArcosEmulator::set_limit(const arcos::DecodedCommand& command) {
+  if (command.kind != arcos::ArgumentKind::kInteger) {
+    return false;
+  }
+  arcos::ControllerConfig& c = status_.controller;
+  const auto capped = [](std::int32_t value, std::uint16_t top) {
+    return static_cast<std::uint16_t>(std::min<std::int32_t>(value, top));
+  };
+  const std::int32_t v = command.value;
+  switch (static_cast<arcos::Command>(command.id)) {
+    case arcos::Command::kSetV:  // max translational speed, mm/s, up to TransVelTop
+      c.trans_vel_max = capped(std::max(v, 0), c.trans_vel_top);
+      break;
+    case arcos::Command::kSetRv:  // max rotational speed, deg/s, up to RotVelTop
+      c.rot_vel_max = capped(std::max(v, 0), c.rot_vel_top);
+      break;
+    case arcos::Command::kSetA:  // + acceleration, - deceleration, mm/s^2, up to TransAccTop
+      if (v == 0) {
+        return true;  // no rate of 0: ignored
+      }
+      (v > 0 ? c.trans_accel : c.trans_decel) = capped(v > 0 ? v : -v, c.trans_accel_top);
+      break;
+    case arcos::Command::kSetRa:  // same for rotation, deg/s^2, up to RotAccTop
+      if (v == 0) {
+        return true;
+      }
+      (v > 0 ? c.rot_accel : c.rot_decel) = capped(v > 0 ? v : -v, c.rot_accel_top);
+      break;
+    default:
+      return false;
+  }
+  apply_motion_limits();
+  // Setpoints held from before are capped to the new maxima.
+  BaseSetpoint& sp = status_.setpoint;
+  const double v_max = arcos::vel_argument_to_m_s(c.trans_vel_max);
+  const double w_max = arcos::rvel_argument_to_rad_s(c.rot_vel_max);
+  sp.v_m_s = std::clamp(sp.v_m_s, -v_max, v_max);
+  sp.w_rad_s = std::clamp(sp.w_rad_s, -w_max, w_max);
+  apply_setpoint();
+  return true;
+}
+
+void ArcosEmulator::send_config() {
+  arcos::Frame frame;
+  if (arcos::encode_config_packet(status_.controller, frame) == arcos::EncodeStatus::kOk) {
+    write(frame);
+    ++status_.config_requests;
+  }
+}
+
 void ArcosEmulator::handle_session_command(const arcos::DecodedCommand& command) {
   BaseSetpoint& sp = status_.setpoint;
   const bool has_int = command.kind == arcos::ArgumentKind::kInteger;
@@ -261,14 +333,20 @@ void ArcosEmulator::handle_session_command(const arcos::DecodedCommand& command)
         sp.heading_rad = 0.0;
       }
       return;
-    case arcos::Command::kVel:
+    case arcos::Command::kVel: {
       if (!has_int) {
         break;
       }
       ++status_.motion_commands;
-      sp.v_m_s = arcos::vel_argument_to_m_s(command.value);
+      // Capped at the working maximum (SETV), as ARCOS caps it.
+      const std::int32_t max = status_.controller.trans_vel_max;
+      if (command.value > max || command.value < -max) {
+        ++status_.capped_setpoints;
+      }
+      sp.v_m_s = arcos::vel_argument_to_m_s(std::clamp(command.value, -max, max));
       apply_setpoint();
       return;
+    }
     case arcos::Command::kHead:
       if (!has_int) {
         break;
@@ -288,15 +366,31 @@ void ArcosEmulator::handle_session_command(const arcos::DecodedCommand& command)
           arcos::wrap_angle(base_.state().theta_rad + arcos::head_argument_to_rad(command.value));
       apply_setpoint();
       return;
-    case arcos::Command::kRVel:
+    case arcos::Command::kRVel: {
       if (!has_int) {
         break;
       }
       ++status_.motion_commands;
+      const std::int32_t max = status_.controller.rot_vel_max;  // SETRV
+      if (command.value > max || command.value < -max) {
+        ++status_.capped_setpoints;
+      }
       sp.rotation = BaseSetpoint::Rotation::kRate;
-      sp.w_rad_s = arcos::rvel_argument_to_rad_s(command.value);
+      sp.w_rad_s = arcos::rvel_argument_to_rad_s(std::clamp(command.value, -max, max));
       apply_setpoint();
       return;
+    }
+    case arcos::Command::kConfig:
+      send_config();
+      return;
+    case arcos::Command::kSetV:
+    case arcos::Command::kSetRv:
+    case arcos::Command::kSetA:
+    case arcos::Command::kSetRa:
+      if (set_limit(command)) {
+        return;
+      }
+      break;
     case arcos::Command::kStop:
       ++status_.stops;
       sp = BaseSetpoint{};

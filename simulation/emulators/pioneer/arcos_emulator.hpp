@@ -7,6 +7,10 @@
 //     how a host recognises a stale session; CLOSE ends it (base stopped, motors off) and the
 //     controller waits for SYNC0 again;
 //   - ENABLE, VEL, HEAD, DHEAD, RVEL, STOP, SETO, E_STOP, PULSE; others are counted and ignored;
+//   - CONFIG (18) is answered with a CONFIG packet (type 0x20, p3dx_controller_config.hpp) that
+//     carries the working limits; SETV (6) and SETRV (10) set the maximum speeds, SETA (5) and
+//     SETRA (23) the (de)accelerations (+ accel, - decel), each capped at its CONFIG "Top" as
+//     ARCOS does; VEL and RVEL setpoints above the working maximum are capped to it;
 //   - E_STOP stops the base at once, turns the motors off and sets FLAGS bit 5 until ENABLE 1
 //     (an emulator choice: the host must re-enable deliberately);
 //   - watchdog: no packet for watchdog_s (2 s) stops the base; when packets resume the base
@@ -26,6 +30,7 @@
 #include "drivers/pioneer/arcos_command.hpp"
 #include "drivers/pioneer/arcos_decoder.hpp"
 #include "drivers/pioneer/arcos_units.hpp"
+#include "drivers/pioneer/config_packet.hpp"
 #include "simulation/emulators/pioneer/base_model.hpp"
 #include "simulation/emulators/pseudo_terminal.hpp"
 
@@ -39,6 +44,7 @@ struct ArcosEmulatorConfig {
   double watchdog_s = 2.0;
   double track_m = 0.357;  // wheel track for the reported wheel speeds
   std::string link_path;   // if set, the port is also reachable through this symlink
+  std::string serial_number = "SIM-0001";  // CONFIG SerNum
 };
 
 enum class EmulatorSession { kWaitingSync0, kWaitingSync1, kWaitingSync2, kWaitingOpen, kOpen };
@@ -61,7 +67,11 @@ struct ArcosEmulatorStatus {
   std::uint64_t stops = 0;
   std::uint64_t e_stops = 0;
   std::uint64_t pulses = 0;
-  std::uint64_t motion_commands = 0;  // VEL, HEAD, DHEAD, RVEL
+  std::uint64_t motion_commands = 0;   // VEL, HEAD, DHEAD, RVEL
+  std::uint64_t config_requests = 0;   // CONFIG packets sent
+  std::uint64_t capped_setpoints = 0;  // VEL/RVEL above the working maximum, capped
+  // The controller's configuration as CONFIG reports it (working limits set by SETV etc.).
+  fidseek::drivers::arcos::ControllerConfig controller;
   fidseek::drivers::arcos::DecoderCounters decoder;
   std::string thread_error;  // why the thread stopped, if it did on an error
 };
@@ -95,6 +105,10 @@ class ArcosEmulator {
   void open_session(double now);
   void close_session();
   void apply_setpoint();
+  void apply_motion_limits();
+  // SETV / SETRV / SETA / SETRA; false when the argument is not an integer.
+  bool set_limit(const fidseek::drivers::arcos::DecodedCommand& command);
+  void send_config();
   void send_sip();
   void write(const fidseek::drivers::arcos::Frame& frame);
   void run();

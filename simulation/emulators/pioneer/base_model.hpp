@@ -16,6 +16,16 @@ struct BaseSetpoint {
   double heading_rad = 0.0;  // used with kHeading, odometric frame
 };
 
+// The controller's working motion limits (set by SETV, SETRV, SETA, SETRA), SI.
+struct BaseMotionLimits {
+  double max_v_m_s = 0.75;
+  double max_w_rad_s = 1.745;
+  double trans_accel_m_s2 = 0.3;
+  double trans_decel_m_s2 = 0.3;
+  double rot_accel_rad_s2 = 1.745;
+  double rot_decel_rad_s2 = 1.745;
+};
+
 struct BaseModelState {
   double x_m = 0.0;  // odometric frame (origin at start or the last reset_odometry())
   double y_m = 0.0;
@@ -37,6 +47,10 @@ class BaseModel {
   // Stop now, overriding the deceleration limit (E_STOP).
   virtual void emergency_stop() = 0;
   virtual void reset_odometry() = 0;
+  // The controller's working limits changed. The emulator already caps the setpoints it passes
+  // on; a model that profiles its own speed ramps (UnicycleBase) takes the accelerations too. A
+  // model with its own fixed dynamics (the simulated world's base) keeps them: the default.
+  virtual void set_motion_limits(const BaseMotionLimits& /*limits*/) {}
   virtual void advance(double dt_s) = 0;
   [[nodiscard]] virtual BaseModelState state() const = 0;
 };

@@ -39,6 +39,15 @@ void UnicycleBase::set_motors_enabled(bool on) {
   }
 }
 
+void UnicycleBase::set_motion_limits(const BaseMotionLimits& limits) {
+  limits_.max_v_m_s = std::min(limits.max_v_m_s, physical_.max_v_m_s);
+  limits_.max_w_rad_s = std::min(limits.max_w_rad_s, physical_.max_w_rad_s);
+  limits_.trans_accel_m_s2 = limits.trans_accel_m_s2;
+  limits_.trans_decel_m_s2 = limits.trans_decel_m_s2;
+  limits_.rot_accel_rad_s2 = limits.rot_accel_rad_s2;
+  limits_.rot_decel_rad_s2 = limits.rot_decel_rad_s2;
+}
+
 void UnicycleBase::emergency_stop() {
   state_.v_m_s = 0.0;
   state_.w_rad_s = 0.0;

@@ -21,12 +21,15 @@ struct UnicycleLimits {
 
 class UnicycleBase final : public BaseModel {
  public:
-  explicit UnicycleBase(const UnicycleLimits& limits = UnicycleLimits{}) : limits_(limits) {}
+  explicit UnicycleBase(const UnicycleLimits& limits = UnicycleLimits{})
+      : physical_(limits), limits_(limits) {}
 
   void set_motors_enabled(bool on) override;
   void set_setpoint(const BaseSetpoint& setpoint) override { setpoint_ = setpoint; }
   void emergency_stop() override;
   void reset_odometry() override;
+  // Speed limits above the physical ones in UnicycleLimits are clamped to them.
+  void set_motion_limits(const BaseMotionLimits& limits) override;
   void advance(double dt_s) override;
   [[nodiscard]] BaseModelState state() const override { return state_; }
 
@@ -35,7 +38,8 @@ class UnicycleBase final : public BaseModel {
  private:
   void integrate(double dt);
 
-  UnicycleLimits limits_;
+  UnicycleLimits physical_;  // as constructed
+  UnicycleLimits limits_;    // the physical ones narrowed by the controller's working limits
   BaseSetpoint setpoint_{};
   BaseModelState state_{};
 };

@@ -4,13 +4,7 @@
 
 #include "simulation/emulators/pioneer/arcos_emulator.hpp"
 
-#include <fcntl.h>
-#include <poll.h>
-#include <termios.h>
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
-#include <chrono>
 #include <string>
 #include <vector>
 
@@ -18,6 +12,7 @@
 #include "drivers/pioneer/robot_identity.hpp"
 #include "drivers/pioneer/standard_sip.hpp"
 #include "simulation/emulators/pioneer/unicycle_base.hpp"
+#include "tests/drivers/pioneer/emulator_raw_host.hpp"
 
 namespace arcos = fidseek::drivers::arcos;
 using fidseek::sim::ArcosEmulator;
@@ -25,83 +20,10 @@ using fidseek::sim::ArcosEmulatorConfig;
 using fidseek::sim::EmulatorSession;
 using fidseek::sim::UnicycleBase;
 
-namespace {
-
-double wall_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-// The host side: a raw file descriptor on the slave, commands out, packets in.
-class RawHost {
- public:
-  explicit RawHost(const std::string& path) {
-    fd_ = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
-    REQUIRE(fd_ >= 0);
-    termios tio{};
-    REQUIRE(tcgetattr(fd_, &tio) == 0);
-    cfmakeraw(&tio);
-    REQUIRE(tcsetattr(fd_, TCSANOW, &tio) == 0);
-  }
-  ~RawHost() { ::close(fd_); }
-  RawHost(const RawHost&) = delete;
-  RawHost& operator=(const RawHost&) = delete;
-
-  void send(arcos::Command c) {
-    arcos::Frame f;
-    REQUIRE(arcos::encode_command(c, f) == arcos::EncodeStatus::kOk);
-    REQUIRE(::write(fd_, f.data(), f.size) == static_cast<ssize_t>(f.size));
-  }
-  void send(arcos::Command c, std::int32_t value) {
-    arcos::Frame f;
-    REQUIRE(arcos::encode_int_command(c, value, f) == arcos::EncodeStatus::kOk);
-    REQUIRE(::write(fd_, f.data(), f.size) == static_cast<ssize_t>(f.size));
-  }
-  // Everything that arrives until the line has been quiet for 50 ms.
-  std::vector<arcos::Packet> receive() {
-    std::vector<arcos::Packet> out;
-    std::uint8_t buffer[512];
-    for (;;) {
-      pollfd pfd{fd_, POLLIN, 0};
-      if (::poll(&pfd, 1, 50) <= 0) {
-        return out;
-      }
-      const ssize_t got = ::read(fd_, buffer, sizeof buffer);
-      if (got <= 0) {
-        return out;
-      }
-      decoder_.feed(buffer, static_cast<std::size_t>(got), 0.0,
-                    [&](const arcos::Packet& p) { out.push_back(p); });
-    }
-  }
-
- private:
-  int fd_ = -1;
-  arcos::PacketDecoder decoder_;
-};
-
-// Polls at simulated time t until the emulator has seen `packets` packets (the pseudo-terminal
-// hands bytes over asynchronously, so wait for them in wall time, generously).
-void pump(ArcosEmulator& emulator, double t, std::uint64_t packets) {
-  const double deadline = wall_s() + 5.0;
-  emulator.poll(t, 0);
-  while (emulator.status().packets < packets && wall_s() < deadline) {
-    emulator.poll(t, 20);
-  }
-  REQUIRE(emulator.status().packets >= packets);
-}
-
-// Handshake and OPEN at simulated time t; returns the packet count so far.
-std::uint64_t open_session(ArcosEmulator& emulator, RawHost& host, double t) {
-  host.send(arcos::Command::kSync0);
-  host.send(arcos::Command::kSync1);
-  host.send(arcos::Command::kSync2);
-  host.send(arcos::kOpen);
-  pump(emulator, t, 4);
-  REQUIRE(emulator.status().session == EmulatorSession::kOpen);
-  return 4;
-}
-
-}  // namespace
+using fidseek::test::open_emulator_session;
+using fidseek::test::pump;
+using fidseek::test::RawHost;
+using fidseek::test::wall_s;
 
 SCENARIO("the emulator answers the handshake with its configured identity") {
   UnicycleBase base;
@@ -136,7 +58,7 @@ SCENARIO("SIPs come every 100 ms of the emulator's clock and carry the motion in
   config.subclass = "p3dx";  // 0.485 mm per position unit
   ArcosEmulator emulator(base, config);
   RawHost host(emulator.port_path());
-  std::uint64_t packets = open_session(emulator, host, 0.0);
+  std::uint64_t packets = open_emulator_session(emulator, host, 0.0);
   static_cast<void>(host.receive());  // echoes and the first SIP
 
   // Polls every 10 ms, offset by 5 ms from the SIP grid: one SIP per 100 ms.
@@ -192,7 +114,7 @@ SCENARIO("the watchdog stops the base after exactly 2 s without a packet, and re
   UnicycleBase base;
   ArcosEmulator emulator(base);
   RawHost host(emulator.port_path());
-  std::uint64_t packets = open_session(emulator, host, 0.0);
+  std::uint64_t packets = open_emulator_session(emulator, host, 0.0);
   host.send(arcos::Command::kEnable, 1);
   host.send(arcos::Command::kVel, 200);
   packets += 2;
@@ -226,7 +148,7 @@ SCENARIO("E_STOP, SYNC during a session and CLOSE") {
   UnicycleBase base;
   ArcosEmulator emulator(base);
   RawHost host(emulator.port_path());
-  std::uint64_t packets = open_session(emulator, host, 0.0);
+  std::uint64_t packets = open_emulator_session(emulator, host, 0.0);
   host.send(arcos::Command::kEnable, 1);
   host.send(arcos::Command::kVel, 300);
   packets += 2;

@@ -1,0 +1,119 @@
+// The emulated controller's configuration: CONFIG (18) answered with a CONFIG packet, SETV /
+// SETRV / SETA / SETRA change the working limits, capped at the "Top" values, and VEL/RVEL above
+// the working maximum are capped (Pioneer 3 Operations Manual, ARCOS chapter: command table and
+// "CONFIGpac configuration SIP"; reference/pioneer-arcos.md "CONFIG packet").
+#include <catch2/catch.hpp>
+#include <string>
+#include <vector>
+
+#include "drivers/pioneer/config_packet.hpp"
+#include "simulation/emulators/pioneer/arcos_emulator.hpp"
+#include "simulation/emulators/pioneer/unicycle_base.hpp"
+#include "tests/drivers/pioneer/emulator_raw_host.hpp"
+
+namespace arcos = fidseek::drivers::arcos;
+using fidseek::sim::ArcosEmulator;
+using fidseek::sim::ArcosEmulatorConfig;
+using fidseek::sim::UnicycleBase;
+using fidseek::test::open_emulator_session;
+using fidseek::test::pump;
+using fidseek::test::RawHost;
+
+namespace {
+
+// The CONFIG packets among what the host received, decoded.
+std::vector<arcos::ControllerConfig> configs_in(const std::vector<arcos::Packet>& packets) {
+  std::vector<arcos::ControllerConfig> out;
+  for (const arcos::Packet& p : packets) {
+    arcos::ControllerConfig c;
+    if (p.id() == arcos::kConfigPacket) {
+      REQUIRE(arcos::decode_config_packet(p, c) == arcos::ConfigDecodeStatus::kOk);
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+SCENARIO("CONFIG is answered with the P3-DX's identity and limits") {
+  UnicycleBase base;
+  ArcosEmulatorConfig config;
+  config.serial_number = "SN-42";
+  ArcosEmulator emulator(base, config);
+  RawHost host(emulator.port_path());
+  std::uint64_t n = open_emulator_session(emulator, host, 0.0);
+  static_cast<void>(host.receive());
+  host.send(arcos::Command::kConfig);
+  pump(emulator, 0.05, ++n);
+  const std::vector<arcos::ControllerConfig> configs = configs_in(host.receive());
+  REQUIRE(configs.size() == 1);
+  const arcos::ControllerConfig& c = configs[0];
+  CHECK(std::string(c.type.data()) == "Pioneer");
+  CHECK(std::string(c.subtype.data()) == "p3dx-sh");
+  CHECK(std::string(c.serial_number.data()) == "SN-42");
+  CHECK(c.fields == arcos::kConfigFieldCount);
+  // Tops: the emulated base's physical limits, 1.0 m/s and ~1.74 rad/s (100 deg/s).
+  CHECK(c.trans_vel_top == 1000);
+  CHECK(c.rot_vel_top == 100);
+  CHECK(c.sip_cycle_ms == 100);
+  CHECK(c.watchdog_ms == 2000);
+  CHECK(c.front_sonar == 1);
+  CHECK(c.rear_sonar == 1);
+}
+
+SCENARIO("SETV, SETRV, SETA and SETRA change the working limits, capped at the tops") {
+  UnicycleBase base;
+  ArcosEmulator emulator(base);
+  RawHost host(emulator.port_path());
+  std::uint64_t n = open_emulator_session(emulator, host, 0.0);
+  WHEN("a host asks for more than the tops (ARIA's SETV 2200, SETRV 500)") {
+    host.send(arcos::Command::kSetV, 2200);
+    host.send(arcos::Command::kSetRv, 500);
+    host.send(arcos::Command::kSetA, 5000);
+    host.send(arcos::Command::kSetRa, -900);
+    n += 4;
+    pump(emulator, 0.01, n);
+    THEN("each is capped at its top") {
+      const arcos::ControllerConfig c = emulator.status().controller;
+      CHECK(c.trans_vel_max == 1000);
+      CHECK(c.rot_vel_max == 100);
+      CHECK(c.trans_accel == 1000);
+      CHECK(c.trans_decel == 300);  // untouched: SETA was positive
+      CHECK(c.rot_decel == 300);    // SETRA -900 sets the deceleration, capped at 300
+      CHECK(c.rot_accel == 100);
+    }
+  }
+  WHEN("SETV 300, SETA -150, then VEL 500") {
+    host.send(arcos::Command::kSetV, 300);
+    host.send(arcos::Command::kSetA, -150);
+    host.send(arcos::Command::kEnable, 1);
+    host.send(arcos::Command::kVel, 500);
+    host.send(arcos::Command::kConfig);
+    n += 5;
+    pump(emulator, 0.01, n);
+    THEN("the VEL is capped at 300 mm/s and CONFIG reports the new values") {
+      CHECK(emulator.status().setpoint.v_m_s == Approx(0.3));
+      CHECK(emulator.status().capped_setpoints == 1);
+      const std::vector<arcos::ControllerConfig> configs = configs_in(host.receive());
+      REQUIRE(configs.size() == 1);
+      CHECK(configs[0].trans_vel_max == 300);
+      CHECK(configs[0].trans_decel == 150);
+      CHECK(configs[0].trans_accel == 300);
+    }
+    AND_WHEN("the base runs for 1.5 s (inside the 2 s watchdog)") {
+      for (int i = 1; i <= 150; ++i) {
+        emulator.poll(0.01 + 0.01 * i, 0);
+      }
+      // 0 -> 0.3 m/s at TransAccel 300 mm/s^2 takes 1 s.
+      THEN("it reaches 0.3 m/s, not 0.5") { CHECK(base.state().v_m_s == Approx(0.3)); }
+    }
+  }
+  WHEN("RVEL 150 deg/s against the stored 100") {
+    host.send(arcos::Command::kRVel, 150);
+    pump(emulator, 0.01, ++n);
+    THEN("the turn rate is capped at 100 deg/s") {
+      CHECK(emulator.status().setpoint.w_rad_s == Approx(100.0 * 3.14159265358979 / 180.0));
+    }
+  }
+}

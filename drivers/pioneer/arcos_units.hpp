@@ -103,6 +103,20 @@ struct ConversionFactors {
   }
   return static_cast<std::int32_t>(deg);
 }
+// SETV (mm/s), SETRV (deg/s), SETA (mm/s^2), SETRA (deg/s^2) arguments and the CONFIG packet's
+// limits in the same units.
+[[nodiscard]] inline std::int32_t m_s2_to_seta_argument(double m_s2) {
+  return static_cast<std::int32_t>(std::lround(m_to_mm(m_s2)));
+}
+[[nodiscard]] inline std::int32_t rad_s2_to_setra_argument(double rad_s2) {
+  return static_cast<std::int32_t>(std::lround(rad_to_deg(rad_s2)));
+}
+[[nodiscard]] constexpr double mm_s2_to_m_s2(std::int32_t mm_s2) {
+  return mm_to_m(static_cast<double>(mm_s2));
+}
+[[nodiscard]] constexpr double deg_s2_to_rad_s2(std::int32_t deg_s2) {
+  return deg_to_rad(static_cast<double>(deg_s2));
+}
 [[nodiscard]] constexpr double vel_argument_to_m_s(std::int32_t mm_s) {
   return mm_to_m(static_cast<double>(mm_s));
 }

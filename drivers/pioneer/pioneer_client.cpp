@@ -156,6 +156,8 @@ void PioneerClient::handle_packet(const arcos::Packet& packet, double now) {
     case PioneerState::kConnected:
       if (arcos::is_standard_sip_type(packet.id())) {
         handle_sip(packet, now);
+      } else if (packet.id() == arcos::kConfigPacket) {
+        handle_config(packet);
       } else {
         ++counters_.other_packets;
       }
@@ -201,9 +203,11 @@ void PioneerClient::handle_sync_reply(const arcos::Packet& packet, double now) {
     }
     tracker_.set_factors(*factors);
     tracker_.reset();
+    has_controller_config_ = false;
     if (!send_command(arcos::kOpen) ||
-        (config_.enable_motors && !send_int_command(Command::kEnable, 1))) {
-      fail(PioneerFault::kPortIoError, now, "OPEN/ENABLE: %s", port_->last_error());
+        (config_.enable_motors && !send_int_command(Command::kEnable, 1)) ||
+        !send_limits_and_config_request()) {
+      fail(PioneerFault::kPortIoError, now, "OPEN/ENABLE/limits: %s", port_->last_error());
       return;
     }
     state_ = PioneerState::kOpening;
@@ -223,6 +227,69 @@ void PioneerClient::handle_sync_reply(const arcos::Packet& packet, double now) {
   }
   // Wrong echo, or 0xFF (controller reset): restart at SYNC0.
   restart_sync(now);
+}
+
+bool PioneerClient::send_limits_and_config_request() {
+  if (config_.set_controller_limits) {
+    // SETA and SETRA: a positive argument sets the acceleration, a negative one the
+    // deceleration (reference "Motion commands").
+    const bool sent =
+        send_int_command(Command::kSetV, arcos::m_s_to_vel_argument(config_.max_speed_m_s)) &&
+        send_int_command(Command::kSetRv,
+                         arcos::rad_s_to_rvel_argument(config_.max_turn_rate_rad_s)) &&
+        send_int_command(Command::kSetA, arcos::m_s2_to_seta_argument(config_.accel_m_s2)) &&
+        send_int_command(Command::kSetA, -arcos::m_s2_to_seta_argument(config_.decel_m_s2)) &&
+        send_int_command(Command::kSetRa,
+                         arcos::rad_s2_to_setra_argument(config_.rot_accel_rad_s2)) &&
+        send_int_command(Command::kSetRa,
+                         -arcos::rad_s2_to_setra_argument(config_.rot_decel_rad_s2));
+    if (!sent) {
+      return false;
+    }
+  }
+  // Sent after the limits: the controller answers in order, so CONFIG reports them.
+  return !config_.request_config || send_command(Command::kConfig);
+}
+
+void PioneerClient::handle_config(const arcos::Packet& packet) {
+  arcos::ControllerConfig config;
+  if (arcos::decode_config_packet(packet, config) != arcos::ConfigDecodeStatus::kOk) {
+    ++counters_.bad_config_packets;
+    return;
+  }
+  controller_config_ = config;
+  has_controller_config_ = true;
+  ++counters_.config_packets;
+  step_result_.config_received = true;
+}
+
+ControllerLimits PioneerClient::controller_limits() const {
+  ControllerLimits l;
+  if (!has_controller_config_) {
+    return l;
+  }
+  const arcos::ControllerConfig& c = controller_config_;
+  l.max_v_m_s = arcos::vel_argument_to_m_s(c.trans_vel_max);
+  l.max_w_rad_s = arcos::rvel_argument_to_rad_s(c.rot_vel_max);
+  l.accel_m_s2 = arcos::mm_s2_to_m_s2(c.trans_accel);
+  l.decel_m_s2 = arcos::mm_s2_to_m_s2(c.trans_decel);
+  l.rot_accel_rad_s2 = arcos::deg_s2_to_rad_s2(c.rot_accel);
+  l.rot_decel_rad_s2 = arcos::deg_s2_to_rad_s2(c.rot_decel);
+  return l;
+}
+
+bool PioneerClient::limits_as_configured() const {
+  if (!has_controller_config_ || !config_.set_controller_limits) {
+    return false;
+  }
+  const arcos::ControllerConfig& c = controller_config_;
+  // Compared in the units sent: what the controller holds is what it reports.
+  return c.trans_vel_max == arcos::m_s_to_vel_argument(config_.max_speed_m_s) &&
+         c.rot_vel_max == arcos::rad_s_to_rvel_argument(config_.max_turn_rate_rad_s) &&
+         c.trans_accel == arcos::m_s2_to_seta_argument(config_.accel_m_s2) &&
+         c.trans_decel == arcos::m_s2_to_seta_argument(config_.decel_m_s2) &&
+         c.rot_accel == arcos::rad_s2_to_setra_argument(config_.rot_accel_rad_s2) &&
+         c.rot_decel == arcos::rad_s2_to_setra_argument(config_.rot_decel_rad_s2);
 }
 
 void PioneerClient::restart_sync(double now) {

@@ -7,6 +7,13 @@
 // The control loop calls step(now) every cycle with steady-clock seconds; nothing here reads a
 // clock. step() and the command calls never allocate: errors go to a fixed buffer.
 //
+// Controller limits (reference/pioneer-arcos.md "Motion commands" and "CONFIG packet"): after
+// OPEN the client sends SETV, SETRV, SETA +/- and SETRA +/- from its configuration, so the base
+// runs on our limits rather than on whatever its FLASH holds, then CONFIG (18); the CONFIG packet
+// that comes back names the controller (serial number, firmware) and reports the working limits
+// it applied (a controller caps each at its "Top"). A controller that never answers CONFIG (old
+// P2OS) still connects: has_controller_config() stays false.
+//
 // Safety rules (reference/pioneer-arcos.md, "Known defects in the public drivers"):
 //   - Link loss: no SIP for more than link_timeout_s (default 0.5 s = 5 missed SIPs at the
 //     controller's 100 ms period) closes the port, reports kLinkLost and reconnects.
@@ -27,6 +34,7 @@
 #include "drivers/pioneer/arcos_protocol.hpp"
 #include "drivers/pioneer/arcos_units.hpp"
 #include "drivers/pioneer/base_odometry.hpp"
+#include "drivers/pioneer/config_packet.hpp"
 #include "drivers/pioneer/robot_identity.hpp"
 #include "drivers/serial/byte_stream.hpp"
 #include "drivers/serial/serial_port.hpp"
@@ -49,6 +57,14 @@ struct PioneerConfig {
   bool enable_motors = true;          // send ENABLE 1 after OPEN
   double max_speed_m_s = 1.0;         // commands above are rejected (p3dx limit)
   double max_turn_rate_rad_s = 1.74;  // p3dx limit
+  // Limits sent to the controller after OPEN (SETV from max_speed_m_s, SETRV from
+  // max_turn_rate_rad_s, SETA and SETRA from these), then CONFIG to read them back.
+  bool set_controller_limits = true;
+  double accel_m_s2 = 0.3;  // ARCOS P3-DX default TransAccel 300 mm/s^2
+  double decel_m_s2 = 0.3;
+  double rot_accel_rad_s2 = 1.745;  // 100 deg/s^2
+  double rot_decel_rad_s2 = 1.745;
+  bool request_config = true;
   // Factors for a subclass the codec does not know; otherwise chosen from the SYNC2 subclass.
   std::optional<arcos::ConversionFactors> factors_override;
   double track_m = 0.357;  // used with the subclass factors
@@ -89,12 +105,23 @@ struct PioneerOdometry {
   std::uint64_t sequence = 0;  // SIPs received since construction
 };
 
+// The controller's working limits as its CONFIG packet reports them, SI.
+struct ControllerLimits {
+  double max_v_m_s = 0.0;
+  double max_w_rad_s = 0.0;
+  double accel_m_s2 = 0.0;
+  double decel_m_s2 = 0.0;
+  double rot_accel_rad_s2 = 0.0;
+  double rot_decel_rad_s2 = 0.0;
+};
+
 struct PioneerStepResult {
   PioneerState state = PioneerState::kDisconnected;
   bool odometry_updated = false;
   bool connected = false;        // became connected in this step
   bool fault = false;            // a fault was raised in this step (see fault(), last_error())
   bool host_stall_stop = false;  // STOP was sent because of a host stall
+  bool config_received = false;  // a CONFIG packet arrived in this step
 };
 
 struct PioneerCounters {
@@ -108,6 +135,8 @@ struct PioneerCounters {
   std::uint64_t pulses = 0;
   std::uint64_t host_stall_stops = 0;
   std::uint64_t link_losses = 0;
+  std::uint64_t config_packets = 0;
+  std::uint64_t bad_config_packets = 0;
 };
 
 class PioneerClient {
@@ -144,6 +173,18 @@ class PioneerClient {
   [[nodiscard]] bool has_odometry() const { return odometry_.sequence > 0; }
   [[nodiscard]] const PioneerOdometry& odometry() const { return odometry_; }
   [[nodiscard]] const arcos::RobotIdentity& identity() const { return identity_; }
+  // The last CONFIG packet of this connection (see the header comment).
+  [[nodiscard]] bool has_controller_config() const { return has_controller_config_; }
+  [[nodiscard]] const arcos::ControllerConfig& controller_config() const {
+    return controller_config_;
+  }
+  // CONFIG's working limits in SI (zeros before a CONFIG packet).
+  [[nodiscard]] ControllerLimits controller_limits() const;
+  // True when CONFIG reports the limits this client sent (false before CONFIG, or when the
+  // controller capped one at its top, or when set_controller_limits is off).
+  [[nodiscard]] bool limits_as_configured() const;
+  // The conversion factors of this connection (from the subclass or the override).
+  [[nodiscard]] const arcos::ConversionFactors& factors() const { return tracker_.factors(); }
   [[nodiscard]] PioneerFault fault() const { return fault_; }
   // Last fault in words, naming the port; empty when none has happened.
   [[nodiscard]] const char* last_error() const { return error_.data(); }
@@ -162,6 +203,9 @@ class PioneerClient {
   void handle_packet(const arcos::Packet& packet, double now);
   void handle_sync_reply(const arcos::Packet& packet, double now);
   void handle_sip(const arcos::Packet& packet, double now);
+  void handle_config(const arcos::Packet& packet);
+  // SETV .. SETRA and CONFIG after OPEN; false on a write failure.
+  [[nodiscard]] bool send_limits_and_config_request();
   void restart_sync(double now);
   void check_timeouts(double now);
   // Records the fault (message names the port), stops and closes what can be, schedules a
@@ -182,6 +226,8 @@ class PioneerClient {
   arcos::PacketDecoder decoder_;
   arcos::OdometryTracker tracker_;
   arcos::RobotIdentity identity_{};
+  arcos::ControllerConfig controller_config_{};
+  bool has_controller_config_ = false;
   PioneerOdometry odometry_{};
   PioneerCounters counters_{};
   PioneerState state_ = PioneerState::kDisconnected;

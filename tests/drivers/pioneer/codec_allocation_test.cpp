@@ -5,6 +5,7 @@
 #include "drivers/pioneer/arcos_command.hpp"
 #include "drivers/pioneer/arcos_decoder.hpp"
 #include "drivers/pioneer/base_odometry.hpp"
+#include "drivers/pioneer/config_packet.hpp"
 #include "drivers/pioneer/robot_identity.hpp"
 #include "drivers/pioneer/standard_sip.hpp"
 #include "tests/support/allocation_counter.hpp"
@@ -22,8 +23,13 @@ SCENARIO("encode, decode and SI conversion make no heap allocation") {
   for (std::uint8_t i = 0; i < 16; ++i) {
     REQUIRE(sip_in.sonars.push_back(arcos::SonarReading{i, static_cast<std::uint16_t>(100 * i)}));
   }
+  arcos::ControllerConfig config_in;
+  arcos::set_config_string(config_in.type, "Pioneer");
+  arcos::set_config_string(config_in.subtype, "p3dx-sh");
+  arcos::set_config_string(config_in.serial_number, "SIM");
   std::size_t packets = 0;
   std::size_t sips = 0;
+  std::size_t configs = 0;
   double x = 0.0;
   bool all_ok = true;
   const std::size_t allocations = fidseek::test::count_allocations([&] {
@@ -40,6 +46,8 @@ SCENARIO("encode, decode and SI conversion make no heap allocation") {
         static_cast<void>(arcos::decode_command(p, c));
         arcos::RobotIdentity id;
         static_cast<void>(arcos::parse_sync2_reply(p, id));
+        arcos::ControllerConfig config;
+        configs += arcos::decode_config_packet(p, config) == arcos::ConfigDecodeStatus::kOk;
       };
       all_ok = all_ok &&
                arcos::encode_int_command(arcos::Command::kVel, -200, f) == arcos::EncodeStatus::kOk;
@@ -52,11 +60,14 @@ SCENARIO("encode, decode and SI conversion make no heap allocation") {
       all_ok = all_ok && arcos::encode_sync2_reply("Pioneer", "Pioneer", "p3dx-sh", f) ==
                              arcos::EncodeStatus::kOk;
       decoder.feed(f.data(), f.size, 0.0, sink);
+      all_ok = all_ok && arcos::encode_config_packet(config_in, f) == arcos::EncodeStatus::kOk;
+      decoder.feed(f.data(), f.size, 0.0, sink);
     }
   });
   CHECK(allocations == 0);
   CHECK(all_ok);
-  CHECK(packets == 200);
+  CHECK(packets == 250);
   CHECK(sips == 50);
+  CHECK(configs == 50);
   CHECK(x == Approx(1.234));
 }

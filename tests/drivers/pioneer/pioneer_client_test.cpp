@@ -183,6 +183,63 @@ SCENARIO("the client connects: SYNC0-2, OPEN, ENABLE, SIPs, PULSE") {
   }
 }
 
+SCENARIO("the client sets the controller's limits from its configuration and reads CONFIG") {
+  UnicycleBase base;
+  ArcosEmulatorConfig emulator_config;
+  emulator_config.serial_number = "P3DX-0815";
+  ArcosEmulator emulator(base, emulator_config);
+  emulator.start();
+  PioneerConfig config = config_for(emulator.port_path());
+  config.max_speed_m_s = 0.5;        // SETV 500 (the emulator stores 750)
+  config.max_turn_rate_rad_s = 1.0;  // SETRV 57 (1.0 rad/s = 57.3 deg/s)
+  config.accel_m_s2 = 0.2;           // SETA 200
+  config.decel_m_s2 = 0.25;          // SETA -250
+  config.rot_accel_rad_s2 = 1.0;     // SETRA 57
+  config.rot_decel_rad_s2 = 1.2;     // SETRA -69 (68.75 deg/s^2)
+  PioneerClient client(config);
+  REQUIRE(connects(client));
+  REQUIRE(step_until(
+      client, [&] { return client.has_controller_config(); }, 5.0));
+  {  // then the controller holds our limits, and CONFIG says so
+    const arcos::ControllerConfig held = emulator.status().controller;
+    CHECK(held.trans_vel_max == 500);
+    CHECK(held.rot_vel_max == 57);
+    CHECK(held.trans_accel == 200);
+    CHECK(held.trans_decel == 250);
+    CHECK(held.rot_accel == 57);
+    CHECK(held.rot_decel == 69);
+    CHECK(client.limits_as_configured());
+    CHECK(std::string(client.controller_config().serial_number.data()) == "P3DX-0815");
+    CHECK(std::string(client.controller_config().subtype.data()) == "p3dx-sh");
+    CHECK(client.controller_limits().max_v_m_s == Approx(0.5));
+    CHECK(client.controller_limits().max_w_rad_s == Approx(57.0 * 3.14159265358979 / 180.0));
+    CHECK(client.controller_limits().decel_m_s2 == Approx(0.25));
+    CHECK(client.factors().distance_mm_per_unit == 1.0);
+  }
+  client.shutdown();
+}
+
+SCENARIO("a limit above the controller's top is capped there, and the client can tell") {
+  UnicycleBase base;
+  ArcosEmulator emulator(base);
+  emulator.start();
+  PioneerConfig config = config_for(emulator.port_path());
+  config.max_speed_m_s = 1.5;  // SETV 1500 against TransVelTop 1000
+  PioneerClient client(config);
+  REQUIRE(connects(client));
+  REQUIRE(step_until(
+      client, [&] { return client.has_controller_config(); }, 5.0));
+  CHECK_FALSE(client.limits_as_configured());
+  CHECK(client.controller_limits().max_v_m_s == Approx(1.0));
+  // A VEL of 1.2 m/s passes the client's own check (1.5) and is capped by the controller.
+  REQUIRE(client.drive(1.2, 0.0) == CommandStatus::kSent);
+  REQUIRE(step_until(
+      client, [&] { return emulator.status().motion_commands >= 2; }, 5.0));
+  CHECK(emulator.status().setpoint.v_m_s == Approx(1.0));
+  CHECK(emulator.status().capped_setpoints == 1);
+  client.shutdown();
+}
+
 SCENARIO("odometry advances at the commanded speed") {
   UnicycleBase base;
   ArcosEmulator emulator(base);

@@ -6,6 +6,7 @@ add_library(fidseek_firmware_core STATIC
   control_loop.cpp
   cycle_statistics.cpp
   cyton_arm.cpp
+  device_identity.cpp
   loop_clock.cpp
   pioneer_base.cpp
   run_log.cpp

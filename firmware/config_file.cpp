@@ -268,9 +268,24 @@ class Section {
   std::vector<std::string> keys_;
 };
 
+// [pioneer.limits]: bounds from ARIA's P3-DX parameters (MaxVelocity 2200 mm/s, MaxRVelocity
+// 500 deg/s, reference/pioneer-arcos.md "CONFIG packet"); accelerations up to 2 m/s^2, 10 rad/s^2.
+void read_pioneer_limits(Section& s, PioneerLimitsConfig& out) {
+  s.number("max_speed_m_s", out.max_speed_m_s, Bounds{0.0, 2.2, true});
+  s.number("max_turn_rate_rad_s", out.max_turn_rate_rad_s, Bounds{0.0, 8.7, true});
+  s.number("accel_m_s2", out.accel_m_s2, Bounds{0.0, 2.0, true});
+  s.number("decel_m_s2", out.decel_m_s2, Bounds{0.0, 2.0, true});
+  s.number("rot_accel_rad_s2", out.rot_accel_rad_s2, Bounds{0.0, 10.0, true});
+  s.number("rot_decel_rad_s2", out.rot_decel_rad_s2, Bounds{0.0, 10.0, true});
+  s.reject_unknown_keys();
+}
+
 void read_pioneer(Section& s, PioneerPortConfig& out) {
   s.text("port", out.port, 127);
   s.integer("baud", out.baud, 9600, 115200);
+  if (std::optional<Section> limits = s.section("limits")) {
+    read_pioneer_limits(*limits, out.limits);
+  }
   s.reject_unknown_keys();
 }
 

@@ -22,8 +22,7 @@ bool CytonArm::connect() {
   if (status != drivers::cyton::CytonStatus::kOk) {
     return fail(status, "open") == DeviceStatus::kOk;
   }
-  drivers::cyton::ScanResult scan;
-  status = client_.initialise(scan);
+  status = client_.initialise(scan_);
   if (status != drivers::cyton::CytonStatus::kOk) {
     return fail(status, "servo scan") == DeviceStatus::kOk;
   }

@@ -28,11 +28,14 @@ class CytonArm final : public ArmDevice {
   // Goals outside a joint's tick limits (clamped by the client) since start-up.
   [[nodiscard]] std::uint64_t clamped_goals() const { return clamped_goals_; }
   [[nodiscard]] const drivers::cyton::CytonClient& client() const { return client_; }
+  // The servos found at connect(): ids, models, firmware versions.
+  [[nodiscard]] const drivers::cyton::ScanResult& servos() const { return scan_; }
 
  private:
   [[nodiscard]] DeviceStatus fail(drivers::cyton::CytonStatus status, const char* what);
 
   drivers::cyton::CytonClient client_;
+  drivers::cyton::ScanResult scan_{};
   drivers::cyton::ArmState state_{};
   drivers::cyton::GoalReport report_{};
   std::uint64_t clamped_goals_ = 0;

@@ -12,9 +12,23 @@
 
 namespace fidseek::firmware {
 
+// The limits the firmware sets on the controller at connect ([pioneer.limits]; SETV, SETRV,
+// SETA +/-, SETRA +/-, reference/pioneer-arcos.md "Motion commands"), so the base runs on these
+// rather than on whatever its FLASH holds. Defaults: the client's (p3dx limits, ARCOS default
+// accelerations).
+struct PioneerLimitsConfig {
+  double max_speed_m_s = 1.0;
+  double max_turn_rate_rad_s = 1.74;
+  double accel_m_s2 = 0.3;
+  double decel_m_s2 = 0.3;
+  double rot_accel_rad_s2 = 1.745;
+  double rot_decel_rad_s2 = 1.745;
+};
+
 struct PioneerPortConfig {
   std::string port = "/dev/ttyS0";  // the HOST serial port (reference/pioneer-arcos.md)
   int baud = 9600;                  // ARCOS default, 9600 8N1
+  PioneerLimitsConfig limits;
 };
 
 // The control loop (control_loop.hpp explains the rate).

@@ -13,6 +13,12 @@ drivers::PioneerConfig pioneer_client_config(const PioneerPortConfig& port) {
   drivers::PioneerConfig config;
   config.set_device(port.port.c_str());
   config.baud = port.baud;
+  config.max_speed_m_s = port.limits.max_speed_m_s;
+  config.max_turn_rate_rad_s = port.limits.max_turn_rate_rad_s;
+  config.accel_m_s2 = port.limits.accel_m_s2;
+  config.decel_m_s2 = port.limits.decel_m_s2;
+  config.rot_accel_rad_s2 = port.limits.rot_accel_rad_s2;
+  config.rot_decel_rad_s2 = port.limits.rot_decel_rad_s2;
   return config;
 }
 

@@ -1,6 +1,7 @@
 #include "firmware/robot_run.hpp"
 
 #include <array>
+#include <cstring>
 #include <ctime>
 #include <exception>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "firmware/control_cycle.hpp"
 #include "firmware/control_loop.hpp"
 #include "firmware/cyton_arm.hpp"
+#include "firmware/device_identity.hpp"
 #include "firmware/loop_clock.hpp"
 #include "firmware/pioneer_base.hpp"
 #include "firmware/run_log.hpp"
@@ -40,7 +42,32 @@ struct RobotDevices {
   PioneerBase base;
   std::unique_ptr<CytonArm> arm;
   std::unique_ptr<drivers::SensorInput> sensor;
+  DeviceIdentity identity;  // what bring_up() found (device_identity.hpp)
 };
+
+// What the devices say they are, after bring_up(): on stderr here, in events.log and
+// summary.json by the caller.
+void take_identity(const FirmwareConfig& config, RobotDevices& d) {
+  d.identity.base = base_identity(d.base.client());
+  d.identity.servos.clear();
+  for (const drivers::cyton::ServoInfo& s : d.arm->servos().found) {
+    static_cast<void>(d.identity.servos.push_back(ServoIdentity{s.id, s.model, s.firmware}));
+  }
+  describe_sensor(config.sensor, d.identity.sensor.data(), d.identity.sensor.size());
+  std::array<char, 1024> line{};
+  static_cast<void>(format_identity_line(d.identity, line.data(), line.size()));
+  std::fprintf(stderr, "fidseek: devices: %s\n", line.data());
+}
+
+void log_identity(const DeviceIdentity& identity, RunLog& log) {
+  std::array<char, 1024> text{};
+  std::array<char, kMaxRecordLength> line{};
+  const std::size_t length = format_identity_line(identity, text.data() + 9, text.size() - 9);
+  static_cast<void>(length);
+  std::memcpy(text.data(), "devices: ", 9);
+  const std::size_t n = format_note(0, 0.0, text.data(), line.data(), line.size());
+  static_cast<void>(log.append(line.data(), n, true));
+}
 
 // Polls the sensor until it reports healthy (the socket input waits for the server's line
 // state) or the time is up.
@@ -138,6 +165,7 @@ RunOutcome run_one(const FirmwareConfig& config, const kinematics::ReachLimits* 
   const CycleDevices devices{d.base, *d.arm, d.sensor->source()};
   ControlCycle cycle(devices, mission, &log, frame, epoch);
   ControlLoop loop(cycle, config.control, clock, console, &log, &stop_requested);
+  log_identity(d.identity, log);
   std::fprintf(stderr, "fidseek: running (%s at %.2f cm/s, %.0f Hz), log %s\n",
                mission::to_string(config.mission.method), config.mission.base_speed * 100.0,
                config.control.rate_hz, log.folder().c_str());
@@ -163,6 +191,7 @@ RunOutcome run_one(const FirmwareConfig& config, const kinematics::ReachLimits* 
   summary.lost_records = cycle.lost_records() + log.write_failures();
   summary.lost_sensor_edges = cycle.lost_sensor_edges();
   summary.statistics = &loop.statistics();
+  summary.devices = &d.identity;
   emit_summary(summary, &log, out);
   std::fprintf(stderr, "fidseek: %s%s%s\n", to_string(outcome),
                cycle.stop_reason()[0] != '\0' ? ": " : "", cycle.stop_reason());
@@ -201,8 +230,10 @@ int run_on_robot(const FirmwareConfig& config, OperatorConsole* console, std::FI
   }
   std::fprintf(stderr, "fidseek: run log %s\n", log->folder().c_str());
   const BringUp up = bring_up(config, *devices);
+  take_identity(config, *devices);
   if (up.device != nullptr) {
     std::fprintf(stderr, "fidseek: %s: %s\n", up.device, up.message);
+    log_identity(devices->identity, *log);
     log_startup_fault(*log, up.device, up.message);
     devices->shutdown();
     std::array<char, 512> reason{};
@@ -211,6 +242,7 @@ int run_on_robot(const FirmwareConfig& config, OperatorConsole* console, std::FI
     summary.outcome = RunOutcome::kDeviceFault;
     summary.reason = reason.data();
     summary.run_folder = log->folder().c_str();
+    summary.devices = &devices->identity;
     emit_summary(summary, log.get(), summary_out);
     return kExitStartup;
   }
@@ -256,6 +288,7 @@ int run_console_session(const FirmwareConfig& config) {
     return kExitConfiguration;
   }
   const BringUp up = bring_up(config, *devices);
+  take_identity(config, *devices);
   if (up.device != nullptr) {
     std::fprintf(stderr, "fidseek: %s: %s\n", up.device, up.message);
     devices->shutdown();

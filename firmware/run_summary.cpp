@@ -61,6 +61,57 @@ class JsonBuffer {
   bool ok_ = true;
 };
 
+// "devices": the identity taken at bring-up (device_identity.hpp).
+void devices_json(JsonBuffer& j, const DeviceIdentity& d) {
+  const BaseIdentity& b = d.base;
+  j.raw(", \"devices\": {\"base\": {\"name\": ");
+  j.string(b.name.data());
+  j.raw(", \"class\": ");
+  j.string(b.robot_class.data());
+  j.raw(", \"subclass\": ");
+  j.string(b.subclass.data());
+  j.raw(", \"config_received\": %s", b.has_config ? "true" : "false");
+  if (b.has_config) {
+    j.raw(", \"serial_number\": ");
+    j.string(b.serial_number.data());
+    j.raw(", \"firmware\": ");
+    j.string(b.firmware.data());
+    j.raw(", \"limits\": {\"max_speed_m_s\": ");
+    j.number(b.limits.max_v_m_s);
+    j.raw(", \"max_turn_rate_rad_s\": ");
+    j.number(b.limits.max_w_rad_s);
+    j.raw(", \"accel_m_s2\": ");
+    j.number(b.limits.accel_m_s2);
+    j.raw(", \"decel_m_s2\": ");
+    j.number(b.limits.decel_m_s2);
+    j.raw(", \"rot_accel_rad_s2\": ");
+    j.number(b.limits.rot_accel_rad_s2);
+    j.raw(", \"rot_decel_rad_s2\": ");
+    j.number(b.limits.rot_decel_rad_s2);
+    j.raw("}, \"limits_as_configured\": %s", b.limits_as_configured ? "true" : "false");
+  }
+  j.raw(", \"dist_conv_factor\": ");
+  j.number(b.distance_mm_per_unit);
+  j.raw(", \"angle_conv_factor\": ");
+  j.number(b.angle_rad_per_unit);
+  j.raw(", \"vel_conv_factor\": ");
+  j.number(b.velocity_mm_s_per_unit);
+  j.raw("}, \"servos\": [");
+  bool first = true;
+  for (const ServoIdentity& s : d.servos) {
+    char model[24];
+    servo_model_name(s.model, model, sizeof model);
+    j.raw("%s{\"id\": %u, \"model\": %u, \"model_name\": ", first ? "" : ", ",
+          static_cast<unsigned>(s.id), static_cast<unsigned>(s.model));
+    j.string(model);
+    j.raw(", \"firmware\": %u}", static_cast<unsigned>(s.firmware));
+    first = false;
+  }
+  j.raw("], \"sensor\": ");
+  j.string(d.sensor.data());
+  j.raw("}");
+}
+
 }  // namespace
 
 std::size_t format_summary_json(const RunSummary& s, char* buffer, std::size_t size) {
@@ -118,9 +169,13 @@ std::size_t format_summary_json(const RunSummary& s, char* buffer, std::size_t s
     j.number(c.work().max());
     j.raw(", \"overruns\": %llu}", static_cast<unsigned long long>(c.overruns()));
   }
-  j.raw(", \"lost_records\": %llu, \"lost_sensor_edges\": %llu}",
+  j.raw(", \"lost_records\": %llu, \"lost_sensor_edges\": %llu",
         static_cast<unsigned long long>(s.lost_records),
         static_cast<unsigned long long>(s.lost_sensor_edges));
+  if (s.devices != nullptr) {
+    devices_json(j, *s.devices);
+  }
+  j.raw("}");
   return j.finish();
 }
 

@@ -9,12 +9,18 @@
 //    "loop": {"rate_hz": 100, "period_mean_s": ..., "period_min_s": ..., "period_max_s": ...,
 //             "jitter_rms_s": ..., "jitter_max_s": ..., "latency_max_s": ...,
 //             "work_mean_s": ..., "work_max_s": ..., "overruns": 0},
-//    "lost_records": 0, "lost_sensor_edges": 0}
+//    "lost_records": 0, "lost_sensor_edges": 0,
+//    "devices": {"base": {"name": "Pioneer", "class": "Pioneer", "subclass": "p3dx-sh",
+//                "serial_number": "...", "firmware": "...", "limits": {"max_speed_m_s": ...},
+//                "limits_as_configured": true, "dist_conv_factor": 1, ...},
+//                "servos": [{"id": 0, "model": 310, "model_name": "MX-64", "firmware": 36}, ...],
+//                "sensor": "socket /tmp/fidseek-sim/sensor.sock"}}
 
 #include <cstddef>
 
 #include "algorithms/mission/fiducial_search_mission.hpp"
 #include "firmware/cycle_statistics.hpp"
+#include "firmware/device_identity.hpp"
 #include "firmware/run_outcome.hpp"
 
 namespace fidseek::firmware {
@@ -29,6 +35,7 @@ struct RunSummary {
   std::uint64_t lost_sensor_edges = 0;
   const mission::FiducialSearchMission* mission = nullptr;
   const CycleStatistics* statistics = nullptr;
+  const DeviceIdentity* devices = nullptr;  // what bring-up connected to (device_identity.hpp)
 };
 
 inline constexpr std::size_t kMaxSummaryLength = 16384;

@@ -264,8 +264,11 @@ CytonStatus CytonClient::ping(std::uint8_t id, std::uint8_t& error) {
   return CytonStatus::kOk;
 }
 
-CytonStatus CytonClient::read_model(std::uint8_t id, std::uint16_t& model) {
-  if (p1::encode_read(id, mx::address::kModelNumber, 2, request_) != p1::EncodeResult::kOk) {
+CytonStatus CytonClient::read_identity(std::uint8_t id, std::uint16_t& model,
+                                       std::uint8_t& firmware) {
+  static_assert(mx::address::kFirmwareVersion == mx::address::kModelNumber + 2,
+                "model (2 bytes) and firmware version are adjacent");
+  if (p1::encode_read(id, mx::address::kModelNumber, 3, request_) != p1::EncodeResult::kOk) {
     set_error("cannot read the model of id %u", static_cast<unsigned>(id));
     return CytonStatus::kInvalidArgument;
   }
@@ -273,16 +276,22 @@ CytonStatus CytonClient::read_model(std::uint8_t id, std::uint16_t& model) {
   if (status != CytonStatus::kOk) {
     return status;
   }
-  if (reply_.params.size() != 2) {
-    set_error("%s (id %u) answered the model read with %zu bytes, not 2", servo_name(id),
+  if (reply_.params.size() != 3) {
+    set_error("%s (id %u) answered the model read with %zu bytes, not 3", servo_name(id),
               static_cast<unsigned>(id), reply_.params.size());
     return CytonStatus::kTimeout;
   }
   model = mx::read_u16(reply_.params.data());
+  firmware = reply_.params[2];
   if (reply_.error() != 0) {
     return servo_fault(id, reply_.error(), "model read");
   }
   return CytonStatus::kOk;
+}
+
+CytonStatus CytonClient::read_model(std::uint8_t id, std::uint16_t& model) {
+  std::uint8_t firmware = 0;
+  return read_identity(id, model, firmware);
 }
 
 CytonStatus CytonClient::scan(ScanResult& result) {
@@ -299,7 +308,7 @@ CytonStatus CytonClient::scan(ScanResult& result) {
     ServoInfo info;
     info.id = id;
     info.error = error;
-    const CytonStatus read = read_model(id, info.model);
+    const CytonStatus read = read_identity(id, info.model, info.firmware);
     if (read != CytonStatus::kOk && read != CytonStatus::kServoFault) {
       return read;
     }

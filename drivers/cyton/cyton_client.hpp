@@ -39,7 +39,8 @@ enum class CytonStatus {
 struct ServoInfo {
   std::uint8_t id = 0;
   std::uint16_t model = 0;
-  std::uint8_t error = 0;  // error byte of its ping reply
+  std::uint8_t firmware = 0;  // Firmware Version register (address 2)
+  std::uint8_t error = 0;     // error byte of its ping reply
 };
 
 struct ScanResult {
@@ -96,9 +97,14 @@ class CytonClient {
   [[nodiscard]] bool is_open() const { return link_->is_open(); }
 
   [[nodiscard]] CytonStatus ping(std::uint8_t id, std::uint8_t& error);
-  // Model Number register (address 0, 2 bytes).
+  // Model Number register (address 0, 2 bytes; read with the firmware version, see below).
   [[nodiscard]] CytonStatus read_model(std::uint8_t id, std::uint16_t& model);
-  // Pings ids 0..7 and reads the model of each that answers. kOk even when some are missing.
+  // Model Number and Firmware Version in one READ (MX control table addresses 0..2: model u16,
+  // firmware u8; reference/cyton-dynamixel.md "MX control table").
+  [[nodiscard]] CytonStatus read_identity(std::uint8_t id, std::uint16_t& model,
+                                          std::uint8_t& firmware);
+  // Pings ids 0..7 and reads the model and firmware version of each that answers. kOk even when
+  // some are missing.
   [[nodiscard]] CytonStatus scan(ScanResult& result);
   // scan(), then every joint (and the gripper if required) must answer with its expected model;
   // then Return Delay Time is written on each servo found.

@@ -144,3 +144,29 @@ SCENARIO("the command line's device paths and run choices override the file") {
   CHECK_THROWS_WITH(apply_overrides(bad, c),
                     "--method: expected \"stochastic\" or \"spiral\", found \"random\"");
 }
+
+SCENARIO("[pioneer.limits] sets the limits the firmware gives the controller") {
+  GIVEN("the example file") {
+    const FirmwareConfig c = load_config_file(FIDSEEK_SOURCE_DIR "/firmware/fidseek.example.toml");
+    CHECK(c.pioneer.limits.max_speed_m_s == 1.0);
+    CHECK(c.pioneer.limits.max_turn_rate_rad_s == 1.74);
+    CHECK(c.pioneer.limits.decel_m_s2 == 0.3);
+  }
+  GIVEN("a slower base") {
+    const FirmwareConfig c = load_config_text(
+        "[pioneer.limits]\nmax_speed_m_s = 0.25\nrot_decel_rad_s2 = 0.5\n" + kLayout, "t.toml");
+    CHECK(c.pioneer.limits.max_speed_m_s == 0.25);
+    CHECK(c.pioneer.limits.rot_decel_rad_s2 == 0.5);
+    CHECK(c.pioneer.limits.accel_m_s2 == 0.3);  // default kept
+  }
+  GIVEN("a speed above ARIA's P3-DX MaxVelocity") {
+    // 'max_speed_m_s = ' is 16 characters: the value starts in column 17.
+    CHECK(error_for("[pioneer.limits]\nmax_speed_m_s = 2.5\n" + kLayout) ==
+          "bad.toml:2:17: key 'pioneer.limits.max_speed_m_s': expected a number from 0 to 2.2, "
+          "found 2.5");
+  }
+  GIVEN("a misspelt limit") {
+    CHECK(error_for("[pioneer.limits]\nmax_sped_m_s = 1.0\n" + kLayout) ==
+          "bad.toml:2:1: key 'pioneer.limits.max_sped_m_s': no such key here (misspelt?)");
+  }
+}

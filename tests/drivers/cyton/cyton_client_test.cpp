@@ -131,6 +131,7 @@ SCENARIO("scan finds the arm's eight servos with their models") {
       const cyton::ServoInfo* info = scan.find(id);
       REQUIRE(info != nullptr);
       REQUIRE(info->model == (id < 7 ? 310 : 29));
+      CHECK(info->firmware == 36);  // the emulated servos' Firmware Version register
       REQUIRE(info->error == 0);
     }
   }

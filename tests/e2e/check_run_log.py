@@ -6,7 +6,8 @@ usage: check_run_log.py FOLDER --method M [--completed | --stopped] [--min-inter
 Every line of events.log must be complete (newline-terminated) and parse as one of the record
 types N I E B A F P with the field counts the README gives; the first line is the header naming
 the method. With --completed, summary.json must exist, say completed, name the method and carry
-the same intercepted count as the log's 'intercepted' events. With --stopped (a run killed from
+the same intercepted count as the log's 'intercepted' events, and name the devices (base
+identity and limits from SYNC2/CONFIG, servos 0..7 with model and firmware, the sensor). With --stopped (a run killed from
 outside), the summary may be present or not, but if present it must not say completed.
 Prints one line: method, intercepted count, the last record type. Exit 1 with the reason on
 any mismatch.
@@ -79,6 +80,29 @@ def check_line(n, line):
     return kind, rest
 
 
+def check_devices(devices, lines):
+    """A completed run names what it talked to: the base (SYNC2 and CONFIG), the arm's eight
+    servos with model and firmware, the sensor; events.log carries the same as a note."""
+    if not isinstance(devices, dict):
+        fail("summary.json has no 'devices'")
+    base = devices.get("base", {})
+    for key in ("name", "class", "subclass"):
+        if not base.get(key):
+            fail(f"summary devices.base.{key} is empty")
+    if base.get("config_received") is not True or not base.get("serial_number"):
+        fail(f"the base's CONFIG packet is not in the summary: {base!r}")
+    if base.get("limits_as_configured") is not True:
+        fail(f"the controller does not report the configured limits: {base.get('limits')!r}")
+    servos = devices.get("servos", [])
+    if [s.get("id") for s in servos] != list(range(8)) or \
+            not all(s.get("model", 0) > 0 and "firmware" in s for s in servos):
+        fail(f"summary does not list servos 0..7 with model and firmware: {servos!r}")
+    if not devices.get("sensor"):
+        fail("summary does not name the sensor source")
+    if not any(line.startswith("N 0 0 devices: base ") for line in lines):
+        fail("events.log has no 'devices:' note")
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("folder")
@@ -124,6 +148,7 @@ def main():
             fail(f"summary says not completed: {summary.get('outcome')} {summary.get('reason')}")
         if faults:
             fail(f"a completed run logged faults: {faults}")
+        check_devices(summary.get("devices"), lines)
     if args.stopped and summary is not None and summary.get("completed") is not False:
         fail("a run stopped from outside has a summary that says completed")
     if summary is not None:

@@ -10,5 +10,6 @@ add_executable(fidseek-sim
   command_serve.cpp)
 target_include_directories(fidseek-sim PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fidseek-sim PRIVATE fidseek_experiment fidseek_pioneer_emulator
-  fidseek_dynamixel_emulator fidseek_sensor_emulator fidseek_sil fidseek::cli11 fidseek::warnings)
+  fidseek_dynamixel_emulator fidseek_sensor_emulator fidseek_sil fidseek_tcp_bridge fidseek::cli11
+  fidseek::warnings)
 install(TARGETS fidseek-sim RUNTIME DESTINATION bin)

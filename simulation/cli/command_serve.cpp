@@ -3,6 +3,9 @@
 // sensor line on a Unix-domain socket. Prints the device paths as one JSON object on stdout,
 // then serves until SIGINT or SIGTERM (or --duration).
 //
+// With --tcp [PORT] the ARCOS controller is also on TCP 127.0.0.1:PORT (default 8101, the
+// MobileSim convention ARIA programs try first), beside its pseudo-terminal.
+//
 // Without --world the devices run on their own simple models (a unicycle base, MX servos moving
 // toward their goals, a sensor line that stays off). With --world the scenario's simulated world
 // stands behind them in real time (simulation/sil/simulated_robot.hpp): the base moves as the
@@ -17,6 +20,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "simulation/cli/commands.hpp"
 #include "simulation/cli/scenario_option.hpp"
@@ -24,6 +28,7 @@
 #include "simulation/emulators/pioneer/arcos_emulator.hpp"
 #include "simulation/emulators/pioneer/unicycle_base.hpp"
 #include "simulation/emulators/sensor/sensor_line_server.hpp"
+#include "simulation/emulators/tcp_line_bridge.hpp"
 #include "simulation/experiment/json_writer.hpp"
 #include "simulation/sil/serve_status.hpp"
 #include "simulation/sil/simulated_robot.hpp"
@@ -45,7 +50,19 @@ struct ServeOptionsCli {
   std::uint64_t seed = 0;
   bool seed_given = false;
   double step_ms = 1.0;
+  int tcp_port = 0;  // 0: no TCP endpoint
 };
+
+// The ARCOS controller on TCP too (--tcp), started; null without --tcp.
+std::unique_ptr<TcpLineBridge> pioneer_tcp(const ServeOptionsCli& options,
+                                           const std::string& pioneer_line) {
+  if (options.tcp_port == 0) {
+    return nullptr;
+  }
+  auto bridge = std::make_unique<TcpLineBridge>(pioneer_line, "127.0.0.1", options.tcp_port);
+  bridge->start();
+  return bridge;
+}
 
 void install_stop_handlers() {
   struct sigaction action {};
@@ -60,10 +77,14 @@ std::uint64_t monotonic_ns() { return SensorLineServer::monotonic_now_ns(); }
 double monotonic_seconds() { return 1e-9 * static_cast<double>(monotonic_ns()); }
 
 void print_ports(const std::string& pioneer, const std::string& cyton, const std::string& sensor,
-                 const std::string& world, std::uint64_t seed, bool with_seed) {
+                 const std::string& world, std::uint64_t seed, bool with_seed,
+                 const TcpLineBridge* tcp) {
   JsonWriter json(std::cout, false);
   json.begin_object();
   json.key("pioneer").value(pioneer);
+  if (tcp != nullptr) {
+    json.key("pioneer_tcp").value(tcp->endpoint());
+  }
   json.key("cyton").value(cyton);
   json.key("sensor").value(sensor);
   json.key("pioneer_baud").value(9600);
@@ -92,9 +113,10 @@ void serve_device_models(const ServeOptionsCli& options) {
   SensorLineServer sensor(sensor_path);
   pioneer.start();
   cyton.start();
+  const std::unique_ptr<TcpLineBridge> tcp = pioneer_tcp(options, pioneer.port_path());
   print_ports(pioneer.port_path(),
               options.link_dir.empty() ? cyton.port() : options.link_dir + "/cyton", sensor.path(),
-              "device models", 0, false);
+              "device models", 0, false, tcp.get());
 
   const double start = monotonic_seconds();
   while (g_stop == 0) {
@@ -123,8 +145,9 @@ void serve_world(const ServeOptionsCli& options, const std::string& scenario_pat
   }
   sil::SimulatedRobot robot(scenario, seed, robot_options);
   robot.start();
+  const std::unique_ptr<TcpLineBridge> tcp = pioneer_tcp(options, robot.pioneer_port());
   print_ports(robot.pioneer_port(), robot.cyton_port(), robot.sensor_path(),
-              "scenario " + scenario.source, seed, true);
+              "scenario " + scenario.source, seed, true, tcp.get());
 
   const auto step_ns = static_cast<std::uint64_t>(options.step_ms * 1e6);
   const std::uint64_t start = monotonic_ns();
@@ -205,10 +228,22 @@ void add_serve_command(CLI::App& app, const CommonOptions& common) {
         options->seed_given = true;
       },
       "seed of the world's run errors (default: the scenario's experiment seed)");
+  auto tcp_ports = std::make_shared<std::vector<int>>();
+  CLI::Option* tcp =
+      serve
+          ->add_option("--tcp", *tcp_ports,
+                       "also serve the ARCOS controller on TCP 127.0.0.1:PORT (default 8101, "
+                       "MobileSim's)")
+          ->expected(0, 1)
+          ->check(CLI::Range(1, 65535));
   serve->add_option("--step-ms", options->step_ms, "world thread period, ms (with --world)")
       ->check(CLI::Range(0.1, 100.0))
       ->capture_default_str();
-  serve->callback([options, &common] {
+  serve->callback([options, &common, tcp, tcp_ports] {
+    if (tcp->count() > 0) {  // --tcp alone (CLI11 gives no value, or 0): the default port
+      options->tcp_port =
+          tcp_ports->empty() || tcp_ports->front() == 0 ? kMobileSimPort : tcp_ports->front();
+    }
     install_stop_handlers();
     if (!options->world && (!options->scenario.empty() || options->seed_given)) {
       throw CLI::ValidationError("--scenario/--seed", "serve takes them with --world only");

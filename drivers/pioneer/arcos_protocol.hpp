@@ -48,6 +48,7 @@ enum class Command : std::uint8_t {
   kConfig = 18,  // the controller answers with a CONFIG packet (type 0x20)
   kRVel = 21,
   kSetRa = 23,  // rotational (de)acceleration, deg/s^2 (+ accel, - decel)
+  kSonar = 28,  // int 1 / 0: sonar arrays on / off
   kStop = 29,
   kVel2 = 32,
   kHostBaud = 50,

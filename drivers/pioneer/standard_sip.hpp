@@ -22,6 +22,8 @@ inline constexpr std::size_t kMaxSonarReadings = 32;
 // SIP FLAGS and STALL/BUMP bits.
 inline constexpr std::uint16_t kFlagMotorsOn = 1u << 0;
 inline constexpr std::uint16_t kFlagEStopMask = (1u << 5) | (1u << 6);
+// FLAGS bits 1-4: sonar arrays 1-4 on (AMRISim's P3-DX with motors on reports 0x1F).
+inline constexpr std::uint16_t kFlagSonarArraysMask = 0x1Eu;
 inline constexpr std::uint16_t kStallLeft = 1u << 0;
 inline constexpr std::uint16_t kStallRight = 1u << 8;
 

@@ -1,13 +1,45 @@
 #include "simulation/sil/simulated_robot.hpp"
 
+#include <algorithm>
+#include <vector>
+
 namespace fidseek::sim::sil {
+
+namespace {
+
+// What the sonars see of the artifact: the outline of the fixture holding the collimator tubes,
+// the fiducials' bounding box grown by 50 mm along the row and 20 mm across it (the tubes'
+// 12.7 mm bore plus a wall). An assumption, stated: the fixture stands tall enough for the
+// P3-DX's sonars; the scenario describes no walls.
+std::vector<ObstacleSegment> artifact_outline(const WorldConfig& world) {
+  if (world.fiducials.empty()) {
+    return {};
+  }
+  double x0 = world.fiducials[0].x();
+  double x1 = x0;
+  double y0 = world.fiducials[0].y();
+  double y1 = y0;
+  for (const Vec2& p : world.fiducials) {
+    x0 = std::min(x0, p.x());
+    x1 = std::max(x1, p.x());
+    y0 = std::min(y0, p.y());
+    y1 = std::max(y1, p.y());
+  }
+  x0 -= 0.05;
+  x1 += 0.05;
+  y0 -= 0.02;
+  y1 += 0.02;
+  return {{x0, y0, x1, y0}, {x1, y0, x1, y1}, {x1, y1, x0, y1}, {x0, y1, x0, y0}};
+}
+
+}  // namespace
 
 SimulatedRobot::SimulatedRobot(const Scenario& scenario, std::uint64_t seed,
                                const SimulatedRobotOptions& options)
     : scenario_(scenario),
       kinematics_(arm_config(scenario_)),
       link_(scenario_.world, kinematics_, seed),
-      base_(link_),
+      base_(link_, artifact_outline(scenario_.world)),
       pioneer_(base_, options.pioneer),
       arm_(link_, options.calibration),
       sensor_(options.sensor_socket),

@@ -4,6 +4,7 @@
 #include "simulation/sil/world_base.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "simulation/sil/world_link.hpp"
 #include "simulation/world/cyton_tool_kinematics.hpp"
@@ -103,4 +104,23 @@ SCENARIO("The world's base follows the controller's setpoint and reports its odo
       CHECK(base.state().w_rad_s == Approx(0.5).margin(1e-6));
     }
   }
+}
+
+SCENARIO("The world's base sonars see obstacles from the base's true pose") {
+  const Scenario scenario = paper_scenario();
+  const CytonToolKinematics kinematics(arm_config(scenario));
+  WorldLink link(scenario.world, kinematics, 7);
+  const BasePose truth = link.status().true_pose;
+  // A wall 0.5 m to the left of the true start, along x.
+  const double wall_y = truth.position.y() + 0.5;
+  WorldBase base(
+      link, {ObstacleSegment{truth.position.x() - 1.0, wall_y, truth.position.x() + 1.0, wall_y}});
+  std::array<std::uint16_t, kSonarCount> r{};
+  base.sonar_ranges_mm(r);
+  // Sonar 0 at (69, 136) mm, axis 90 deg from the true heading h: the perpendicular distance from
+  // the transducer to the wall over cos h (the axis ray is the nearest of the three).
+  const double h = truth.heading;
+  const double sonar_y = truth.position.y() + 0.069 * std::sin(h) + 0.136 * std::cos(h);
+  CHECK(std::abs(r[0] - 1e3 * (wall_y - sonar_y) / std::cos(h)) <= 1.0);
+  CHECK(r[7] == kSonarNoEcho_mm);  // the right side sees nothing
 }

@@ -383,6 +383,12 @@ void ArcosEmulator::handle_session_command(const arcos::DecodedCommand& command)
     case arcos::Command::kConfig:
       send_config();
       return;
+    case arcos::Command::kSonar:
+      if (!has_int) {
+        break;
+      }
+      status_.sonar_on = command.value != 0;
+      return;
     case arcos::Command::kSetV:
     case arcos::Command::kSetRv:
     case arcos::Command::kSetA:
@@ -429,7 +435,17 @@ void ArcosEmulator::send_sip() {
                                               (s.right_stalled ? arcos::kStallRight : 0));
   sip.control = arcos::rad_to_angle_units(status_.setpoint.heading_rad, factors_);
   sip.flags = static_cast<std::uint16_t>((s.motors_enabled ? arcos::kFlagMotorsOn : 0) |
-                                         (status_.e_stop ? (1u << 5) : 0));
+                                         (status_.e_stop ? (1u << 5) : 0) |
+                                         (status_.sonar_on ? arcos::kFlagSonarArraysMask : 0));
+  if (status_.sonar_on) {
+    // All 16 each SIP (AMRISim does the same; a real ARCOS cycles them, SonarCycle each).
+    std::array<std::uint16_t, kSonarCount> ranges{};
+    base_.sonar_ranges_mm(ranges);
+    for (std::size_t k = 0; k < kSonarCount; ++k) {
+      static_cast<void>(
+          sip.sonars.push_back(arcos::SonarReading{static_cast<std::uint8_t>(k), ranges[k]}));
+    }
+  }
   sip.has_battery_x10 = true;
   sip.battery_x10 = static_cast<std::uint16_t>(decivolts);
   sip.has_charge_state = true;

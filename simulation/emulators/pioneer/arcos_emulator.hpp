@@ -55,6 +55,7 @@ struct ArcosEmulatorStatus {
   BaseModelState base;
   BaseSetpoint setpoint;  // what the controller holds (the base may be held by the watchdog)
   bool e_stop = false;
+  bool sonar_on = true;
   bool watchdog_tripped = false;
   std::uint64_t packets = 0;
   std::uint64_t malformed_commands = 0;

@@ -4,6 +4,11 @@
 // so the full simulated world can replace UnicycleBase without touching the protocol code.
 // SI units throughout.
 
+#include <array>
+#include <cstdint>
+
+#include "simulation/emulators/pioneer/sonar_ring.hpp"
+
 namespace fidseek::sim {
 
 // What the controller holds after VEL/HEAD/RVEL/STOP: a translational speed and either an
@@ -51,6 +56,11 @@ class BaseModel {
   // on; a model that profiles its own speed ramps (UnicycleBase) takes the accelerations too. A
   // model with its own fixed dynamics (the simulated world's base) keeps them: the default.
   virtual void set_motion_limits(const BaseMotionLimits& /*limits*/) {}
+  // The 16 sonar ranges (mm, sonar_ring.hpp) from the base's true pose among the model's
+  // obstacles. Default: nothing in range (5000 mm, "no echo").
+  virtual void sonar_ranges_mm(std::array<std::uint16_t, kSonarCount>& out) const {
+    out.fill(kSonarNoEcho_mm);
+  }
   virtual void advance(double dt_s) = 0;
   [[nodiscard]] virtual BaseModelState state() const = 0;
 };

@@ -48,6 +48,11 @@ void UnicycleBase::set_motion_limits(const BaseMotionLimits& limits) {
   limits_.rot_decel_rad_s2 = limits.rot_decel_rad_s2;
 }
 
+void UnicycleBase::sonar_ranges_mm(std::array<std::uint16_t, kSonarCount>& out) const {
+  fidseek::sim::sonar_ranges_mm(true_x_, true_y_, true_theta_, obstacles_.data(), obstacles_.size(),
+                                out);
+}
+
 void UnicycleBase::emergency_stop() {
   state_.v_m_s = 0.0;
   state_.w_rad_s = 0.0;
@@ -92,6 +97,10 @@ void UnicycleBase::integrate(double dt) {
   state_.w_rad_s =
       ramp(state_.w_rad_s, w_target, limits_.rot_accel_rad_s2, limits_.rot_decel_rad_s2, dt);
   // Unicycle: x' = v cos(theta), y' = v sin(theta), theta' = w (midpoint heading).
+  const double true_mid = true_theta_ + 0.5 * state_.w_rad_s * dt;
+  true_x_ += state_.v_m_s * std::cos(true_mid) * dt;
+  true_y_ += state_.v_m_s * std::sin(true_mid) * dt;
+  true_theta_ = wrap(true_theta_ + state_.w_rad_s * dt);
   const double mid = state_.theta_rad + 0.5 * state_.w_rad_s * dt;
   state_.x_m += state_.v_m_s * std::cos(mid) * dt;
   state_.y_m += state_.v_m_s * std::sin(mid) * dt;

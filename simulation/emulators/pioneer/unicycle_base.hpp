@@ -4,6 +4,9 @@
 // odometry. Heading setpoints are tracked by a proportional turn rate that is also limited so the
 // base can stop turning at the target (w <= sqrt(2 a_rot |error|)).
 
+#include <utility>
+#include <vector>
+
 #include "simulation/emulators/pioneer/base_model.hpp"
 
 namespace fidseek::sim {
@@ -35,6 +38,10 @@ class UnicycleBase final : public BaseModel {
 
   [[nodiscard]] const UnicycleLimits& limits() const { return limits_; }
 
+  // Obstacles for the sonars, in the frame the base starts in (SETO does not move them).
+  void set_obstacles(std::vector<ObstacleSegment> obstacles) { obstacles_ = std::move(obstacles); }
+  void sonar_ranges_mm(std::array<std::uint16_t, kSonarCount>& out) const override;
+
  private:
   void integrate(double dt);
 
@@ -42,6 +49,11 @@ class UnicycleBase final : public BaseModel {
   UnicycleLimits limits_;    // the physical ones narrowed by the controller's working limits
   BaseSetpoint setpoint_{};
   BaseModelState state_{};
+  // The pose in the start frame, which SETO does not reset (the sonars see the world).
+  double true_x_ = 0.0;
+  double true_y_ = 0.0;
+  double true_theta_ = 0.0;
+  std::vector<ObstacleSegment> obstacles_;
 };
 
 }  // namespace fidseek::sim

@@ -10,5 +10,6 @@ fidseek_add_test(NAME pioneer_codec_tests
 if(FIDSEEK_BUILD_SIMULATOR)
   fidseek_add_test(NAME pioneer_client_tests
     SOURCES pioneer_client_test.cpp arcos_emulator_test.cpp arcos_emulator_limits_test.cpp
+            sonar_test.cpp
     LIBS fidseek_pioneer fidseek_pioneer_emulator)
 endif()

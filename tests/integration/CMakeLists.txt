@@ -6,8 +6,10 @@ add_dependencies(integration_tests fidseek-sim)
 fidseek_add_test(NAME mission_world_tests SOURCES zero_noise_mission_test.cpp LIBS fidseek_experiment)
 
 # An ARCOS host written in python3 from the manual (not our codec) finds serve --tcp on
-# 127.0.0.1:8101 with no arguments: sync, CONFIG with the P3-DX's fields, SETV capping a VEL.
-# Host only (python3); skipped (77) when port 8101 is taken on the machine.
+# 127.0.0.1:8101 with no arguments: sync, CONFIG with the P3-DX's fields, SETV capping a VEL,
+# sonar ranges changing as the world's base drives beside the short scenario's artifact.
+# Host only (python3); skipped (77) when port 8101 is taken on the machine. ~7 s.
 add_test(NAME serve_tcp_arcos_host
-  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/arcos_tcp_host.py $<TARGET_FILE:fidseek-sim>)
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/arcos_tcp_host.py $<TARGET_FILE:fidseek-sim>
+          ${PROJECT_SOURCE_DIR}/simulation/scenarios/short.toml)
 set_tests_properties(serve_tcp_arcos_host PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

@@ -5,17 +5,21 @@ table, the standard SIP and the CONFIGpac table; summarised in reference/pioneer
 ARIA program with no arguments, it looks for the robot on TCP 127.0.0.1:8101 (the MobileSim
 convention).
 
-usage: arcos_tcp_host.py FIDSEEK_SIM
-Starts `FIDSEEK_SIM serve --tcp` (no port: the default), connects, syncs, reads CONFIG and checks
-the P3-DX's fields, sends SETV 2200 and sees it capped at the controller's TransVelTop, then SETV
-200 and VEL 500 and sees the wheels settle at 200 mm/s in the SIPs. Exit 0 on success, 77 when
-port 8101 is taken on this machine (skipped), 1 with the reason otherwise.
+usage: arcos_tcp_host.py FIDSEEK_SIM SCENARIO
+Starts `FIDSEEK_SIM serve --world --scenario SCENARIO --tcp` (no port: the default), connects,
+syncs, reads CONFIG and checks the P3-DX's fields, sends SETV 2200 and sees it capped at the
+controller's TransVelTop, then SETV 200 and VEL 500 and sees the wheels settle at 200 mm/s in the
+SIPs, and the left sonar (number 0) go from no echo (5000 mm) to the artifact's range as the base
+drives beside it (short.toml: fiducials at x 0.30 .. 0.60 m, y ~ 0.34 m). Exit 0 on success, 77
+when port 8101 is taken on this machine (skipped), 1 with the reason otherwise.
 """
 import json
+import shutil
 import socket
 import struct
 import subprocess
 import sys
+import tempfile
 import time
 
 SKIP = 77
@@ -127,9 +131,15 @@ def read_config(host):
     return c
 
 
-def wheel_speeds(host, seconds):
-    """L VEL and R VEL (offsets 7 and 9 of the SIP, signed, mm/s) of the last SIP. PULSE every
-    0.5 s keeps the controller's 2 s watchdog from stopping the base."""
+def sonars(sip):
+    """SONAR count at offset 19, then count x {number byte, range int}: {number: range mm}."""
+    count = sip[19]
+    return {sip[20 + 3 * k]: struct.unpack_from("<H", sip, 21 + 3 * k)[0] for k in range(count)}
+
+
+def last_sip(host, seconds):
+    """The last SIP received within `seconds`. PULSE every 0.5 s keeps the controller's 2 s
+    watchdog from stopping the base."""
     deadline = time.monotonic() + seconds
     last = None
     next_pulse = time.monotonic()
@@ -139,14 +149,14 @@ def wheel_speeds(host, seconds):
             next_pulse += 0.5
         body = host.receive(min(0.1, max(0.0, deadline - time.monotonic())))
         if body is not None and 0x30 <= body[0] <= 0x34:
-            last = struct.unpack_from("<hh", body, 7)
+            last = body
     if last is None:
         fail("no SIPs")
     return last
 
 
 def main():
-    sim = sys.argv[1]
+    sim, scenario = sys.argv[1], sys.argv[2]
     probe = socket.socket()
     probe.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)  # as serve binds it
     try:
@@ -155,7 +165,9 @@ def main():
         print("arcos_tcp_host: port 8101 is taken on this machine: skipped", file=sys.stderr)
         sys.exit(SKIP)
     probe.close()
-    serve = subprocess.Popen([sim, "serve", "--tcp", "--duration", "60"],
+    links = tempfile.mkdtemp(prefix="fidseek-tcp-host-")
+    serve = subprocess.Popen([sim, "serve", "--world", "--scenario", scenario, "--link-dir", links,
+                              "--tcp", "--duration", "60"],
                              stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
     try:
         ports = json.loads(serve.stdout.readline())
@@ -190,20 +202,35 @@ def main():
             fail(f"SETV 2200 / SETRV 500 gave TransVelMax {capped['TransVelMax']} "
                  f"RotVelMax {capped['RotVelMax']}, expected the tops {top} / "
                  f"{capped['RotVelTop']}")
+        flags = struct.unpack_from("<H", last_sip(host, 0.5), 16)[0]
+        if flags & 0x1F != 0x1F:
+            fail(f"SIP FLAGS 0x{flags:04x}: motors on and sonar arrays 1-4 should be set")
+        before = sonars(last_sip(host, 0.3))
+        if sorted(before) != list(range(16)) or before[0] != 5000:
+            fail(f"at the start the SIP should carry 16 sonars, number 0 without echo: {before}")
         # A VEL above the SETV limit is capped: SETV 200, VEL 500, the wheels run at 200 mm/s.
         host.send(6, 200)
         host.send(11, 500)
-        left, right = wheel_speeds(host, 2.5)  # 200 mm/s at 300 mm/s^2: ~0.7 s
-        if (left, right) != (200, 200):
+        sip = last_sip(host, 2.5)  # 200 mm/s at the world's 0.3 m/s^2: ~0.7 s, then ~0.4 m on
+        left, right = struct.unpack_from("<hh", sip, 7)
+        if abs(left - 200) > 5 or abs(right - 200) > 5:
             fail(f"after SETV 200 and VEL 500 the wheels run at {left} / {right} mm/s")
+        x_mm = struct.unpack_from("<H", sip, 1)[0] & 0x7FFF
+        after = sonars(sip)
+        # Sonar 0 sits 136 mm left of the centre, facing left: the artifact's near edge
+        # (y 0.32 - 0.02 m) is ~0.30 - 0.136 = 0.16 m away once the base is beside it.
+        if not (0.25 < (x_mm + 69) / 1000 < 0.65) or not 100 <= after[0] <= 230:
+            fail(f"at x {x_mm} mm sonar 0 reads {after[0]} mm, expected the artifact at ~164 mm")
         host.send(29)  # STOP
         host.send(2)   # CLOSE
         sock.close()
         print(f"arcos_tcp_host: serial {config['serial']} TransVelTop {top} mm/s, SETV 2200 -> "
-              f"{capped['TransVelMax']}, VEL 500 under SETV 200 -> {left}/{right} mm/s")
+              f"{capped['TransVelMax']}, VEL 500 under SETV 200 -> {left}/{right} mm/s, "
+              f"sonar 0 {before[0]} -> {after[0]} mm at x {x_mm} mm")
     finally:
         serve.terminate()
         serve.wait(timeout=10)
+        shutil.rmtree(links, ignore_errors=True)
 
 
 if __name__ == "__main__":

@@ -152,14 +152,27 @@ bool parse_read(const Packet& packet, ReadRequest& out) {
   return true;
 }
 
-bool parse_write(const Packet& packet, WriteRequest& out) {
-  if (packet.instruction() != instruction::kWrite || packet.params.size() < 2) {
+namespace {
+
+// WRITE and REG_WRITE share their parameters: address, then the data.
+bool parse_write_parameters(const Packet& packet, std::uint8_t instruction, WriteRequest& out) {
+  if (packet.instruction() != instruction || packet.params.size() < 2) {
     return false;
   }
   out.address = packet.params[0];
   out.data = packet.params.data() + 1;
   out.count = packet.params.size() - 1;
   return true;
+}
+
+}  // namespace
+
+bool parse_write(const Packet& packet, WriteRequest& out) {
+  return parse_write_parameters(packet, instruction::kWrite, out);
+}
+
+bool parse_reg_write(const Packet& packet, WriteRequest& out) {
+  return parse_write_parameters(packet, instruction::kRegWrite, out);
 }
 
 bool parse_sync_write(const Packet& packet, SyncWriteRequest& out) {

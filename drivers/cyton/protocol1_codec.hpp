@@ -91,6 +91,8 @@ struct WriteRequest {
   std::size_t count = 0;
 };
 [[nodiscard]] bool parse_write(const Packet& packet, WriteRequest& out);
+// REG_WRITE (0x04): WRITE's parameters, applied at ACTION.
+[[nodiscard]] bool parse_reg_write(const Packet& packet, WriteRequest& out);
 
 struct SyncWriteRequest {
   std::uint8_t address = 0;

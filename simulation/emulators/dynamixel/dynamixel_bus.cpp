@@ -59,6 +59,37 @@ void DynamixelBus::reply(const BusDevice& device, std::uint8_t error, const std:
   ++statistics_.replies;
 }
 
+void DynamixelBus::register_write(BusDevice& device, const p1::WriteRequest& w) {
+  Registered entry;
+  entry.device = &device;
+  entry.address = w.address;
+  entry.count = w.count;
+  for (std::size_t i = 0; i < w.count && i < entry.data.size(); ++i) {
+    entry.data[i] = w.data[i];
+  }
+  for (Registered& r : registered_) {
+    if (r.device == &device) {
+      r = entry;  // one registered instruction per servo
+      return;
+    }
+  }
+  (void)registered_.push_back(entry);  // at most one per attached device: fits
+}
+
+std::uint8_t DynamixelBus::apply_registered(const BusDevice* only) {
+  std::uint8_t error = 0;
+  FixedVector<Registered, kMaxDevices> kept;
+  for (const Registered& r : registered_) {
+    if (only == nullptr || r.device == only) {
+      error = r.device->write(r.address, r.data.data(), r.count);
+    } else {
+      (void)kept.push_back(r);
+    }
+  }
+  registered_ = kept;
+  return error;
+}
+
 void DynamixelBus::receive(const std::uint8_t* data, std::size_t n, ReplyBytes& replies) {
   for (std::size_t i = 0; i < n; ++i) {
     if (!decoder_.push(data[i])) {
@@ -125,6 +156,44 @@ void DynamixelBus::handle(const p1::Packet& request, ReplyBytes& replies) {
       }
       const std::uint8_t error = well_formed ? device->write(write.address, write.data, write.count)
                                              : dxl::status_error::kInstruction;
+      if (answers(*device, ReplyKind::kOther)) {
+        reply(*device, error, nullptr, 0, replies);
+      }
+      return;
+    }
+    case inst::kRegWrite: {
+      p1::WriteRequest write;
+      const bool well_formed = p1::parse_reg_write(request, write);
+      if (broadcast) {
+        for (BusDevice* device : devices_) {
+          if (well_formed) {
+            register_write(*device, write);
+          }
+        }
+        return;
+      }
+      BusDevice* device = find(request.id);
+      if (device == nullptr) {
+        return;
+      }
+      if (well_formed) {
+        register_write(*device, write);
+      }
+      if (answers(*device, ReplyKind::kOther)) {
+        reply(*device, well_formed ? 0 : dxl::status_error::kInstruction, nullptr, 0, replies);
+      }
+      return;
+    }
+    case inst::kAction: {
+      if (broadcast) {
+        (void)apply_registered(nullptr);
+        return;
+      }
+      BusDevice* device = find(request.id);
+      if (device == nullptr) {
+        return;
+      }
+      const std::uint8_t error = apply_registered(device);
       if (answers(*device, ReplyKind::kOther)) {
         reply(*device, error, nullptr, 0, replies);
       }

@@ -8,8 +8,15 @@
 //   - status return level 0 answers PING only, 1 also READ / BULK_READ, 2 everything;
 //   - a frame with a bad checksum addressed to a present servo is answered with the checksum bit
 //     (level 2), an unknown or malformed instruction with the instruction bit.
-// REG_WRITE / ACTION / FACTORY_RESET / REBOOT are answered with the instruction bit (not modelled).
+//   - REG_WRITE stores a write per servo (one each; a newer one replaces it) without applying it;
+//     ACTION applies the stored writes, all of them when broadcast (the usual way to start
+//     several servos together) or the addressed servo's, and forgets them (e-manual, protocol
+//     1.0 "Reg Write" / "Action"). REG_WRITE is answered like WRITE; the Registered register
+//     (address 44) is not modelled.
+// FACTORY_RESET and REBOOT are answered with the instruction bit (not modelled: a real reset
+// would move the servo to id 1 at 57600 baud, off this bus).
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 
@@ -44,10 +51,21 @@ class DynamixelBus {
  private:
   void handle(const drivers::dynamixel::protocol1::Packet& request, ReplyBytes& replies);
   [[nodiscard]] BusDevice* find(std::uint8_t id);
+  // REG_WRITE's stored writes.
+  struct Registered {
+    BusDevice* device = nullptr;
+    std::uint8_t address = 0;
+    std::array<std::uint8_t, drivers::dynamixel::protocol1::kMaxParameters> data{};
+    std::size_t count = 0;
+  };
+  void register_write(BusDevice& device, const drivers::dynamixel::protocol1::WriteRequest& w);
+  // Applies and forgets the stored writes of `only` (null: all); the error bits of the last one.
+  std::uint8_t apply_registered(const BusDevice* only);
   void reply(const BusDevice& device, std::uint8_t error, const std::uint8_t* params,
              std::size_t count, ReplyBytes& replies);
 
   FixedVector<BusDevice*, kMaxDevices> devices_;
+  FixedVector<Registered, kMaxDevices> registered_;
   drivers::dynamixel::protocol1::Decoder decoder_;
   drivers::dynamixel::protocol1::PacketBytes encoded_;
   Statistics statistics_;

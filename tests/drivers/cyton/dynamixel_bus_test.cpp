@@ -89,10 +89,55 @@ SCENARIO("the emulated bus answers like the reference") {
               Bytes{0xFF, 0xFF, 0x01, 0x02, 0x10, 0xEC});
     }
   }
-  WHEN("an unmodelled instruction (ACTION) is sent to id 1") {
+  WHEN("an unmodelled instruction (FACTORY_RESET) is sent to id 1") {
     THEN("the instruction bit is set: FF FF 01 02 40 BC") {
-      REQUIRE(bench.send(Bytes{0xFF, 0xFF, 0x01, 0x02, 0x05, 0xF7}) ==
+      REQUIRE(bench.send(Bytes{0xFF, 0xFF, 0x01, 0x02, 0x06, 0xF6}) ==
               Bytes{0xFF, 0xFF, 0x01, 0x02, 0x40, 0xBC});
+    }
+  }
+}
+
+SCENARIO("REG_WRITE stores a goal and ACTION moves two servos together") {
+  Bench bench;
+  // Goal Position (30) = 2048 = 00 08 registered on id 1 and id 2; checksums by hand:
+  // ~(01 + 05 + 04 + 1E + 00 + 08) = ~30 = CF, ~(02 + 05 + 04 + 1E + 00 + 08) = ~31 = CE.
+  const Bytes reg1{0xFF, 0xFF, 0x01, 0x05, 0x04, 0x1E, 0x00, 0x08, 0xCF};
+  const Bytes reg2{0xFF, 0xFF, 0x02, 0x05, 0x04, 0x1E, 0x00, 0x08, 0xCE};
+  const Bytes read_goal1{0xFF, 0xFF, 0x01, 0x04, 0x02, 0x1E, 0x02, 0xD8};  // ~(1+4+2+1E+2)=D8
+  const Bytes read_goal2{0xFF, 0xFF, 0x02, 0x04, 0x02, 0x1E, 0x02, 0xD7};
+  // Goals before: id 1 starts at 2048 (its present position), id 2 at 1000 = E8 03.
+  REQUIRE(bench.write(1, addr::kGoalPosition, {0xD0, 0x07}).size() == 6);  // 2000, acknowledged
+  WHEN("both REG_WRITEs arrive") {
+    THEN("each is acknowledged (FF FF id 02 00 ck) and neither goal has changed yet") {
+      CHECK(bench.send(reg1) == Bytes{0xFF, 0xFF, 0x01, 0x02, 0x00, 0xFC});
+      CHECK(bench.send(reg2) == Bytes{0xFF, 0xFF, 0x02, 0x02, 0x00, 0xFB});
+      // ~(1 + 4 + 0 + D0 + 07) = ~DC = 23; ~(2 + 4 + 0 + E8 + 03) = ~F1 = 0E.
+      CHECK(bench.send(read_goal1) == Bytes{0xFF, 0xFF, 0x01, 0x04, 0x00, 0xD0, 0x07, 0x23});
+      CHECK(bench.send(read_goal2) == Bytes{0xFF, 0xFF, 0x02, 0x04, 0x00, 0xE8, 0x03, 0x0E});
+      AND_WHEN("ACTION is broadcast (FF FF FE 02 05 FA)") {
+        CHECK(bench.send(Bytes{0xFF, 0xFF, 0xFE, 0x02, 0x05, 0xFA}).empty());
+        THEN("both goals are 2048 at once; ~(1+4+0+00+08) = F2, ~(2+4+0+00+08) = F1") {
+          CHECK(bench.send(read_goal1) == Bytes{0xFF, 0xFF, 0x01, 0x04, 0x00, 0x00, 0x08, 0xF2});
+          CHECK(bench.send(read_goal2) == Bytes{0xFF, 0xFF, 0x02, 0x04, 0x00, 0x00, 0x08, 0xF1});
+        }
+        AND_WHEN("ACTION comes again") {
+          REQUIRE(bench.write(1, addr::kGoalPosition, {0xD0, 0x07}).size() == 6);
+          CHECK(bench.send(Bytes{0xFF, 0xFF, 0xFE, 0x02, 0x05, 0xFA}).empty());
+          THEN("nothing is stored any more: the goal written since stays") {
+            CHECK(bench.send(read_goal1) == Bytes{0xFF, 0xFF, 0x01, 0x04, 0x00, 0xD0, 0x07, 0x23});
+          }
+        }
+      }
+    }
+  }
+  WHEN("ACTION is addressed to id 1 only") {
+    static_cast<void>(bench.send(reg1));
+    static_cast<void>(bench.send(reg2));
+    THEN("id 1 acknowledges and moves its goal; id 2 keeps its stored write") {
+      CHECK(bench.send(Bytes{0xFF, 0xFF, 0x01, 0x02, 0x05, 0xF7}) ==
+            Bytes{0xFF, 0xFF, 0x01, 0x02, 0x00, 0xFC});
+      CHECK(bench.send(read_goal1) == Bytes{0xFF, 0xFF, 0x01, 0x04, 0x00, 0x00, 0x08, 0xF2});
+      CHECK(bench.send(read_goal2) == Bytes{0xFF, 0xFF, 0x02, 0x04, 0x00, 0xE8, 0x03, 0x0E});
     }
   }
 }

@@ -289,7 +289,19 @@ void read_pioneer(Section& s, PioneerPortConfig& out) {
   s.reject_unknown_keys();
 }
 
+// [cyton] models: the Model Number register value each servo (ids 0..7) must report (MX-28 29,
+// MX-64 310, MX-106 320, reference/cyton-dynamixel.md "Bus"; 0 = any MX). A bus that answers
+// with another model is refused at start-up, naming the joint, id, expected and found model.
+void read_cyton_models(Section& s, drivers::cyton::CytonConfig& out) {
+  if (const auto models = s.integers("models", drivers::cyton::kServoCount, 0, 65535)) {
+    for (std::size_t id = 0; id < drivers::cyton::kServoCount; ++id) {
+      out.expected_models[id] = static_cast<std::uint16_t>((*models)[id]);
+    }
+  }
+}
+
 void read_cyton(Section& s, drivers::cyton::CytonConfig& out) {
+  read_cyton_models(s, out);
   s.text("port", out.device, 127);
   s.integer("baud", out.baud, 9600, 4500000);
   s.boolean("require_gripper", out.require_gripper);

@@ -2,8 +2,10 @@
 
 #include <cstdarg>
 #include <cstdio>
+#include <cstring>
 
 #include "drivers/cyton/mx_control_table.hpp"
+#include "drivers/cyton/mx_units.hpp"
 
 namespace fidseek::firmware {
 
@@ -59,23 +61,11 @@ void describe_sensor(const drivers::SensorInputConfig& config, char* buffer, std
 }
 
 void servo_model_name(std::uint16_t model, char* buffer, std::size_t size) {
-  // Model Number register values (reference/cyton-dynamixel.md "Bus").
-  namespace m = drivers::dynamixel::mx::model;
-  switch (model) {
-    case m::kAx12:
-      std::snprintf(buffer, size, "AX-12");
-      return;
-    case m::kMx28:
-      std::snprintf(buffer, size, "MX-28");
-      return;
-    case m::kMx64:
-      std::snprintf(buffer, size, "MX-64");
-      return;
-    case m::kMx106:
-      std::snprintf(buffer, size, "MX-106");
-      return;
-    default:
-      std::snprintf(buffer, size, "model %u", static_cast<unsigned>(model));
+  const char* name = drivers::dynamixel::mx::model_name(model);
+  if (std::strcmp(name, "unknown") == 0) {
+    std::snprintf(buffer, size, "model %u", static_cast<unsigned>(model));
+  } else {
+    std::snprintf(buffer, size, "%s", name);
   }
 }
 

@@ -14,8 +14,9 @@ double steady_seconds() {
 
 }  // namespace
 
-WorldArmBus::WorldArmBus(WorldLink& link, const ArmCalibration& calibration)
-    : devices_(link, calibration) {}
+WorldArmBus::WorldArmBus(WorldLink& link, const ArmCalibration& calibration,
+                         const ServoModels& models)
+    : devices_(link, calibration, models) {}
 
 WorldArmBus::~WorldArmBus() { stop(); }
 

@@ -18,7 +18,8 @@ namespace fidseek::sim::sil {
 class WorldArmBus {
  public:
   // Opens the pseudo-terminal (throws std::system_error if it cannot).
-  WorldArmBus(WorldLink& link, const ArmCalibration& calibration);
+  WorldArmBus(WorldLink& link, const ArmCalibration& calibration,
+              const ServoModels& models = WorldConfig{}.servo_models);
   ~WorldArmBus();
   WorldArmBus(const WorldArmBus&) = delete;
   WorldArmBus& operator=(const WorldArmBus&) = delete;

@@ -9,28 +9,30 @@ namespace fidseek::sim::sil {
 namespace {
 
 std::array<WorldJointServo, kArmJoints> make_joints(const ArmCalibration& calibration,
-                                                    const JointVector& q) {
+                                                    const JointVector& q,
+                                                    const ServoModels& models) {
   const auto joint = [&](std::size_t j) {
     return WorldJointServo(static_cast<std::uint8_t>(j), calibration[j],
-                           q(static_cast<Eigen::Index>(j)));
+                           q(static_cast<Eigen::Index>(j)), models[j]);
   };
   return {joint(0), joint(1), joint(2), joint(3), joint(4), joint(5), joint(6)};
 }
 
-dynamixel::MxServoConfig gripper_config() {
+dynamixel::MxServoConfig gripper_config(std::uint16_t model) {
   dynamixel::MxServoConfig config;
   config.id = static_cast<std::uint8_t>(kArmJoints);  // id 7 (reference "Bus")
-  config.model = drivers::dynamixel::mx::model::kMx28;
+  config.model = model;
   config.initial_position = kGripperInitTick;
   return config;
 }
 
 }  // namespace
 
-WorldArmDevices::WorldArmDevices(WorldLink& link, const ArmCalibration& calibration)
+WorldArmDevices::WorldArmDevices(WorldLink& link, const ArmCalibration& calibration,
+                                 const ServoModels& models)
     : link_(link),
-      joints_(make_joints(calibration, link.arm_state().position)),
-      gripper_(gripper_config()) {
+      joints_(make_joints(calibration, link.arm_state().position, models)),
+      gripper_(gripper_config(models[kArmJoints])) {
   for (WorldJointServo& joint : joints_) {
     if (!bus_.attach(joint)) {
       throw std::logic_error("world arm devices: bus full");

@@ -26,7 +26,9 @@ inline constexpr std::uint16_t kGripperInitTick = 1902;
 class WorldArmDevices {
  public:
   // `link` must outlive the devices; the joints start where the world's arm is.
-  WorldArmDevices(WorldLink& link, const ArmCalibration& calibration);
+  // `models`: the Model Number of ids 0..7 (scenario [arm] servo_models).
+  WorldArmDevices(WorldLink& link, const ArmCalibration& calibration,
+                  const ServoModels& models = WorldConfig{}.servo_models);
   WorldArmDevices(const WorldArmDevices&) = delete;
   WorldArmDevices& operator=(const WorldArmDevices&) = delete;
 

@@ -10,10 +10,11 @@ namespace addr = drivers::dynamixel::mx::address;
 
 namespace {
 
-dynamixel::MxServoConfig registers_config(std::uint8_t id, std::uint16_t initial_tick) {
+dynamixel::MxServoConfig registers_config(std::uint8_t id, std::uint16_t initial_tick,
+                                          std::uint16_t model) {
   dynamixel::MxServoConfig config;
   config.id = id;
-  config.model = mx::model::kMx28;
+  config.model = model;
   config.initial_position = initial_tick;
   return config;
 }
@@ -37,9 +38,10 @@ bool touches(std::uint8_t address, std::size_t count, std::uint8_t reg, std::siz
 
 WorldJointServo::WorldJointServo(std::uint8_t id,
                                  const drivers::cyton::JointCalibration& calibration,
-                                 double initial_angle_rad)
+                                 double initial_angle_rad, std::uint16_t model)
     : calibration_(calibration),
-      registers_(registers_config(id, present_tick_from_radians(calibration, initial_angle_rad))) {
+      registers_(
+          registers_config(id, present_tick_from_radians(calibration, initial_angle_rad), model)) {
   set_present(initial_angle_rad, 0.0);
 }
 

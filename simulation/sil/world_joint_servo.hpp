@@ -17,8 +17,9 @@ namespace fidseek::sim::sil {
 
 class WorldJointServo final : public dynamixel::BusDevice {
  public:
+  // `model`: the Model Number it reports (MX-28 29, MX-64 310, MX-106 320).
   WorldJointServo(std::uint8_t id, const drivers::cyton::JointCalibration& calibration,
-                  double initial_angle_rad);
+                  double initial_angle_rad, std::uint16_t model = 29);
 
   [[nodiscard]] std::uint8_t id() const override { return registers_.id(); }
   [[nodiscard]] std::uint8_t status_return_level() const override {

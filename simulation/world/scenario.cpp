@@ -202,6 +202,23 @@ class TableReader {
 };
 
 // Runs `read` on the sub-table `name` of `parent` if present, then rejects its unknown keys.
+// [arm] servo_models: the Model Number register value of ids 0..7 (MX-28 29, MX-64 310, MX-106
+// 320: the MX control tables of the ROBOTIS e-manual, reference/cyton-dynamixel.md "Bus").
+void read_servo_models(TableReader& r, ServoModels& out) {
+  const toml::source_region* where = nullptr;
+  const std::vector<double> models =
+      r.numbers("servo_models", out.size(), Range::kPositive, &where);
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const double m = models[i];
+    if (m != 29.0 && m != 310.0 && m != 320.0) {
+      r.fail(*where, "servo_models",
+             "expected MX Model Numbers (29 MX-28, 310 MX-64, 320 MX-106), entry " +
+                 std::to_string(i) + " is " + std::to_string(static_cast<long long>(m)));
+    }
+    out[i] = static_cast<std::uint16_t>(m);
+  }
+}
+
 template <typename Read>
 void section(std::string_view source, TableReader& parent, std::string_view name, Read&& read) {
   const toml::table* table = parent.table(name);
@@ -290,6 +307,7 @@ void read_scenario(std::string_view source, const toml::table& root, Scenario& s
       s.arm.mount = Vec3(mount[0], mount[1], mount[2]);
     }
     r.number("mount_yaw_rad", s.arm.mount_yaw, Range::kAny);
+    read_servo_models(r, s.world.servo_models);
   });
 
   section(source, top, "search", [&](TableReader& r) {

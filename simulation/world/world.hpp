@@ -26,6 +26,8 @@
 // per-run errors and jitter and the arm's joint offsets: one seed, one byte-identical run.
 // Nothing is allocated after construction.
 
+#include <array>
+#include <cstdint>
 #include "algorithms/common/fixed_vector.hpp"
 #include "simulation/world/arm_motion.hpp"
 #include "simulation/world/base_motion.hpp"
@@ -41,8 +43,14 @@ namespace fidseek::sim {
 constexpr std::size_t kMaxFiducials = 16;
 constexpr std::size_t kMaxEdgesPerStep = 16;
 
+// Model Number register values the arm's servos report, ids 0..7 ([arm] servo_models).
+using ServoModels = std::array<std::uint16_t, 8>;
+
 struct WorldConfig {
   FixedVector<Vec2, kMaxFiducials> fiducials;  // p_i in W (m)
+  // MX-28 29, MX-64 310, MX-106 320 (reference/cyton-dynamixel.md "Bus"); the Cyton 1500's
+  // servos per joint are not documented, so the default is MX-28 everywhere.
+  ServoModels servo_models{29, 29, 29, 29, 29, 29, 29, 29};
   CollimatorGeometry collimator;
   BeamModel beam;
   double response_time = 0.001;  // s, see sensor_response.hpp

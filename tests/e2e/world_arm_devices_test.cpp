@@ -108,3 +108,24 @@ SCENARIO("A joint goal written over the bus moves the world's joint, read back i
     THEN("serving the bus and stepping the world allocates nothing") { CHECK(allocations == 0); }
   }
 }
+
+SCENARIO("The scenario's servo models are what the arm's servos report") {
+  Scenario scenario = parse_scenario(
+      "[arm]\nservo_models = [320, 320, 310, 310, 310, 29, 29, 29]\n", "models.toml");
+  const CytonToolKinematics kinematics(arm_config(scenario));
+  WorldLink link(scenario.world, kinematics, 3);
+  WorldArmDevices devices(link, cyton_default_calibration(), scenario.world.servo_models);
+  Reply replies;
+  // READ id 0 and id 3, Model Number (0), 3 bytes: ~(00+04+02+00+03) = F6, ~(03+...) = F3.
+  const std::vector<std::uint8_t> read0{0xFF, 0xFF, 0x00, 0x04, 0x02, 0x00, 0x03, 0xF6};
+  const std::vector<std::uint8_t> read3{0xFF, 0xFF, 0x03, 0x04, 0x02, 0x00, 0x03, 0xF3};
+  devices.receive(0.0, read0.data(), read0.size(), replies);
+  // MX-106 = 320 = 0x0140, firmware 36 (0x24): ~(00+05+00+40+01+24) = 0x95.
+  CHECK(std::vector<std::uint8_t>(replies.begin(), replies.end()) ==
+        std::vector<std::uint8_t>{0xFF, 0xFF, 0x00, 0x05, 0x00, 0x40, 0x01, 0x24, 0x95});
+  replies.clear();
+  devices.receive(0.0, read3.data(), read3.size(), replies);
+  // MX-64 = 310 = 0x0136: ~(03+05+00+36+01+24) = 0x9C.
+  CHECK(std::vector<std::uint8_t>(replies.begin(), replies.end()) ==
+        std::vector<std::uint8_t>{0xFF, 0xFF, 0x03, 0x05, 0x00, 0x36, 0x01, 0x24, 0x9C});
+}

@@ -170,3 +170,23 @@ SCENARIO("[pioneer.limits] sets the limits the firmware gives the controller") {
           "bad.toml:2:1: key 'pioneer.limits.max_sped_m_s': no such key here (misspelt?)");
   }
 }
+
+SCENARIO("[cyton] models names the Model Number each servo must report") {
+  GIVEN("MX-106 shoulders, MX-64 elbows and wrists, an MX-28 gripper") {
+    const FirmwareConfig c = load_config_text(
+        "[cyton]\nmodels = [320, 320, 320, 310, 310, 310, 310, 29]\n" + kLayout, "t.toml");
+    CHECK(c.cyton.expected_models[0] == 320);
+    CHECK(c.cyton.expected_models[3] == 310);
+    CHECK(c.cyton.expected_models[7] == 29);
+  }
+  GIVEN("the example file: any MX on every id") {
+    const FirmwareConfig c = load_config_file(FIDSEEK_SOURCE_DIR "/firmware/fidseek.example.toml");
+    for (const std::uint16_t m : c.cyton.expected_models) {
+      CHECK(m == fidseek::drivers::cyton::kAnyMxModel);
+    }
+  }
+  GIVEN("seven entries for eight servos") {
+    CHECK(error_for("[cyton]\nmodels = [29, 29, 29, 29, 29, 29, 29]\n" + kLayout) ==
+          "bad.toml:2:10: key 'cyton.models': expected an array of 8 integers, found 7 entries");
+  }
+}

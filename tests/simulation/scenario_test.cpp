@@ -154,3 +154,12 @@ SCENARIO("a bad scenario is refused with the file, the line and the key") {
     }
   }
 }
+
+SCENARIO("[arm] servo_models takes MX Model Numbers only") {
+  CHECK(fidseek::sim::paper_scenario().world.servo_models[0] == 29);
+  CHECK(parse_scenario("[arm]\nservo_models = [320, 320, 310, 310, 310, 29, 29, 29]\n", "m.toml")
+            .world.servo_models[2] == 310);
+  CHECK(error_of("[arm]\nservo_models = [29, 29, 29, 29, 29, 29, 29, 12]\n") ==
+        "bad.toml:2:16: key 'arm.servo_models': expected MX Model Numbers (29 MX-28, 310 MX-64, "
+        "320 MX-106), entry 7 is 12");
+}

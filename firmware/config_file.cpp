@@ -268,15 +268,42 @@ class Section {
   std::vector<std::string> keys_;
 };
 
+// [pioneer.limits]: bounds from ARIA's P3-DX parameters (MaxVelocity 2200 mm/s, MaxRVelocity
+// 500 deg/s, reference/pioneer-arcos.md "CONFIG packet"); accelerations up to 2 m/s^2, 10 rad/s^2.
+void read_pioneer_limits(Section& s, PioneerLimitsConfig& out) {
+  s.number("max_speed_m_s", out.max_speed_m_s, Bounds{0.0, 2.2, true});
+  s.number("max_turn_rate_rad_s", out.max_turn_rate_rad_s, Bounds{0.0, 8.7, true});
+  s.number("accel_m_s2", out.accel_m_s2, Bounds{0.0, 2.0, true});
+  s.number("decel_m_s2", out.decel_m_s2, Bounds{0.0, 2.0, true});
+  s.number("rot_accel_rad_s2", out.rot_accel_rad_s2, Bounds{0.0, 10.0, true});
+  s.number("rot_decel_rad_s2", out.rot_decel_rad_s2, Bounds{0.0, 10.0, true});
+  s.reject_unknown_keys();
+}
+
 void read_pioneer(Section& s, PioneerPortConfig& out) {
   s.text("port", out.port, 127);
   s.integer("baud", out.baud, 9600, 115200);
   // Under the controller's 2 s watchdog (reference/pioneer-arcos.md), with room for the STOP.
   s.number("host_stall_s", out.host_stall_s, Bounds{0.02, 1.9});
+  if (std::optional<Section> limits = s.section("limits")) {
+    read_pioneer_limits(*limits, out.limits);
+  }
   s.reject_unknown_keys();
 }
 
+// [cyton] models: the Model Number register value each servo (ids 0..7) must report (MX-28 29,
+// MX-64 310, MX-106 320, reference/cyton-dynamixel.md "Bus"; 0 = any MX). A bus that answers
+// with another model is refused at start-up, naming the joint, id, expected and found model.
+void read_cyton_models(Section& s, drivers::cyton::CytonConfig& out) {
+  if (const auto models = s.integers("models", drivers::cyton::kServoCount, 0, 65535)) {
+    for (std::size_t id = 0; id < drivers::cyton::kServoCount; ++id) {
+      out.expected_models[id] = static_cast<std::uint16_t>((*models)[id]);
+    }
+  }
+}
+
 void read_cyton(Section& s, drivers::cyton::CytonConfig& out) {
+  read_cyton_models(s, out);
   s.text("port", out.device, 127);
   s.integer("baud", out.baud, 9600, 4500000);
   s.boolean("require_gripper", out.require_gripper);

@@ -198,3 +198,49 @@ SCENARIO("bad real-time values name the file, line, key and the range") {
         "bad.toml:1:1: key 'pioneer.host_stall_s': expected more than one control period (1 / "
         "control.rate_hz)");
 }
+
+SCENARIO("[pioneer.limits] sets the limits the firmware gives the controller") {
+  GIVEN("the example file") {
+    const FirmwareConfig c = load_config_file(FIDSEEK_SOURCE_DIR "/firmware/fidseek.example.toml");
+    CHECK(c.pioneer.limits.max_speed_m_s == 1.0);
+    CHECK(c.pioneer.limits.max_turn_rate_rad_s == 1.74);
+    CHECK(c.pioneer.limits.decel_m_s2 == 0.3);
+  }
+  GIVEN("a slower base") {
+    const FirmwareConfig c = load_config_text(
+        "[pioneer.limits]\nmax_speed_m_s = 0.25\nrot_decel_rad_s2 = 0.5\n" + kLayout, "t.toml");
+    CHECK(c.pioneer.limits.max_speed_m_s == 0.25);
+    CHECK(c.pioneer.limits.rot_decel_rad_s2 == 0.5);
+    CHECK(c.pioneer.limits.accel_m_s2 == 0.3);  // default kept
+  }
+  GIVEN("a speed above ARIA's P3-DX MaxVelocity") {
+    // 'max_speed_m_s = ' is 16 characters: the value starts in column 17.
+    CHECK(error_for("[pioneer.limits]\nmax_speed_m_s = 2.5\n" + kLayout) ==
+          "bad.toml:2:17: key 'pioneer.limits.max_speed_m_s': expected a number from 0 to 2.2, "
+          "found 2.5");
+  }
+  GIVEN("a misspelt limit") {
+    CHECK(error_for("[pioneer.limits]\nmax_sped_m_s = 1.0\n" + kLayout) ==
+          "bad.toml:2:1: key 'pioneer.limits.max_sped_m_s': no such key here (misspelt?)");
+  }
+}
+
+SCENARIO("[cyton] models names the Model Number each servo must report") {
+  GIVEN("MX-106 shoulders, MX-64 elbows and wrists, an MX-28 gripper") {
+    const FirmwareConfig c = load_config_text(
+        "[cyton]\nmodels = [320, 320, 320, 310, 310, 310, 310, 29]\n" + kLayout, "t.toml");
+    CHECK(c.cyton.expected_models[0] == 320);
+    CHECK(c.cyton.expected_models[3] == 310);
+    CHECK(c.cyton.expected_models[7] == 29);
+  }
+  GIVEN("the example file: any MX on every id") {
+    const FirmwareConfig c = load_config_file(FIDSEEK_SOURCE_DIR "/firmware/fidseek.example.toml");
+    for (const std::uint16_t m : c.cyton.expected_models) {
+      CHECK(m == fidseek::drivers::cyton::kAnyMxModel);
+    }
+  }
+  GIVEN("seven entries for eight servos") {
+    CHECK(error_for("[cyton]\nmodels = [29, 29, 29, 29, 29, 29, 29]\n" + kLayout) ==
+          "bad.toml:2:10: key 'cyton.models': expected an array of 8 integers, found 7 entries");
+  }
+}

@@ -15,7 +15,7 @@ add_library(fidseek_firmware_core STATIC
 target_include_directories(fidseek_firmware_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fidseek_firmware_core PUBLIC fidseek::algorithms fidseek::drivers PRIVATE fidseek::warnings)
 
-add_library(fidseek_firmware_config STATIC config_file.cpp)
+add_library(fidseek_firmware_config STATIC config_file.cpp config_limits.cpp config_source.cpp)
 target_link_libraries(fidseek_firmware_config PUBLIC fidseek_firmware_core PRIVATE fidseek::toml fidseek::warnings)
 
 # The console hookup: the firmware's OperatorConsole over console/'s model and screen.

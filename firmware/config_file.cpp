@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <optional>
@@ -15,6 +14,8 @@
 
 #include "algorithms/mission/fiducial_search_mission.hpp"
 #include "drivers/cyton/joint_calibration.hpp"
+#include "firmware/config_limits.hpp"
+#include "firmware/config_source.hpp"
 
 namespace fidseek::firmware {
 
@@ -433,6 +434,20 @@ void read_control(Section& s, ControlConfig& out) {
   s.reject_unknown_keys();
 }
 
+// Every key of the file with "source:line:column", for config_limits.cpp's messages.
+void record_key_sources(const toml::table& table, const std::string& prefix,
+                        const std::string& source, std::map<std::string, std::string>& out) {
+  for (const auto& [name, node] : table) {
+    const std::string key = prefix + std::string(name.str());
+    if (const toml::table* sub = node.as_table()) {
+      record_key_sources(*sub, key + ".", source, out);
+      continue;
+    }
+    out[key] = source + ':' + std::to_string(node.source().begin.line) + ':' +
+               std::to_string(node.source().begin.column);
+  }
+}
+
 }  // namespace
 
 FirmwareConfig load_config_text(std::string_view text, const std::string& source) {
@@ -450,6 +465,7 @@ FirmwareConfig load_config_text(std::string_view text, const std::string& source
   // The fiducial layout is the artifact's, not the firmware's: no built-in default (paper table
   // 1 is in the example file).
   config.mission.fiducials.clear();
+  record_key_sources(root, "", source, config.key_sources);
   Section top(config.source, "", root, root.source());
   if (std::optional<Section> s = top.section("pioneer")) {
     read_pioneer(*s, config.pioneer);
@@ -485,21 +501,17 @@ FirmwareConfig load_config_text(std::string_view text, const std::string& source
 }
 
 FirmwareConfig load_config_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw ConfigError(path + ": cannot open the configuration file");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return load_config_text(text.str(), path);
+  return load_config_text(read_config_source(path), path);  // regular files up to 1 MiB
 }
 
 void apply_overrides(const ConfigOverrides& o, FirmwareConfig& config) {
   if (!o.pioneer_port.empty()) {
     config.pioneer.port = o.pioneer_port;
+    config.key_sources["pioneer.port"] = "--pioneer-port";
   }
   if (!o.cyton_port.empty()) {
     config.cyton.device = o.cyton_port;
+    config.key_sources["cyton.port"] = "--cyton-port";
   }
   if (!o.sensor_socket.empty()) {
     if (o.sensor_socket.size() > 107) {
@@ -507,6 +519,7 @@ void apply_overrides(const ConfigOverrides& o, FirmwareConfig& config) {
     }
     config.sensor.kind = drivers::SensorInputKind::kSocket;
     config.sensor.socket.socket_path = o.sensor_socket;
+    config.key_sources["sensor.socket.path"] = "--sensor-socket";
   }
   if (!o.log_dir.empty()) {
     config.log.dir = o.log_dir;
@@ -526,16 +539,29 @@ void apply_overrides(const ConfigOverrides& o, FirmwareConfig& config) {
       throw ConfigError("--speed: expected a speed > 0 and at most 100 cm/s");
     }
     config.mission.base_speed = o.speed_m_s;
+    config.key_sources["mission.speed_m_s"] = "--speed";
   }
 }
 
 void check_assembled(const FirmwareConfig& config) {
+  check_config_limits(config);
   try {
     drivers::cyton::validate(config.cyton);
-    const mission::FiducialSearchMission probe(config.mission);
-    static_cast<void>(probe);
   } catch (const std::invalid_argument& e) {
     throw ConfigError(config.source + ": " + e.what());
+  }
+  try {
+    const mission::FiducialSearchMission probe(config.mission);
+    check_fiducial_reach(config, probe.reach());
+  } catch (const std::invalid_argument&) {
+    // What is left after the limits is the arm's reach at the search height.
+    std::ostringstream height;
+    height << config.mission.planner.search_height;
+    throw ConfigError(key_source(config, "arm.search_height_m") +
+                      ": key 'arm.search_height_m': expected a height the arm reaches with the "
+                      "tool pointing down, found " +
+                      height.str() +
+                      " (arm: the reach computation found no radius at that height)");
   }
 }
 

@@ -4,6 +4,7 @@
 // parameters), the control loop and the run-log folder. A plain value built once at start-up;
 // std::string is fine here (configuration edge, never on the control-loop path).
 
+#include <map>
 #include <string>
 
 #include "algorithms/mission/mission_config.hpp"
@@ -35,6 +36,9 @@ struct LogConfig {
 
 struct FirmwareConfig {
   std::string source;  // the file it came from ("" for built-in defaults)
+  // Where each key's value came from, for messages after parsing (config_limits.hpp):
+  // "file:line:column" for a key of the file, "--speed" and the like for the command line.
+  std::map<std::string, std::string> key_sources;
   PioneerPortConfig pioneer;
   drivers::cyton::CytonConfig cyton;
   drivers::SensorInputConfig sensor;

@@ -29,3 +29,14 @@ if(FIDSEEK_BUILD_SIMULATOR)
     SOURCES devices_against_emulators_test.cpp
     LIBS fidseek_firmware_core fidseek_pioneer_emulator fidseek_dynamixel_emulator fidseek_sensor_emulator)
 endif()
+
+# The corpus of dangerous configurations (bad_configs/, one case per file, each saying what is
+# wrong and the message it must get), plus a FIFO, /dev/zero, /dev/urandom, a directory and a
+# file over 1 MiB: all refused with exit 3, file:line:key, within 1 s each. Host only (bash).
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME "fidseek --check-config refuses every bad configuration"
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_configs_test.sh $<TARGET_FILE:fidseek>
+            ${CMAKE_CURRENT_SOURCE_DIR}/bad_configs)
+  set_tests_properties("fidseek --check-config refuses every bad configuration" PROPERTIES
+    TIMEOUT 120)
+endif()

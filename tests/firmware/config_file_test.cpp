@@ -118,8 +118,10 @@ SCENARIO("each kind of bad input names file:line:column, the key and the expecta
     CHECK(message.find("not valid TOML") != std::string::npos);
   }
   GIVEN("a file that does not exist") {
-    CHECK_THROWS_WITH(load_config_file("/nonexistent/fidseek.toml"),
-                      "/nonexistent/fidseek.toml: cannot open the configuration file");
+    CHECK_THROWS_WITH(
+        load_config_file("/nonexistent/fidseek.toml"),
+        "/nonexistent/fidseek.toml: cannot read the configuration file: No such file or "
+        "directory");
   }
 }
 

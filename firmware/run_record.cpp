@@ -119,13 +119,18 @@ std::size_t format_arm_command(std::uint64_t cycle, double time, const mission::
   return finish(ok, buffer, size, used);
 }
 
+namespace {
+// Fiducials are numbered from 1 wherever a person reads them (console/README.md); 0 = none.
+int person_number(int fiducial_index) { return fiducial_index >= 0 ? fiducial_index + 1 : 0; }
+}  // namespace
+
 std::size_t format_event(std::uint64_t cycle, const mission::MissionEvent& event, char* buffer,
                          std::size_t size) {
   std::size_t used = 0;
-  const bool ok =
-      append(buffer, size, used, "E %llu %.17g %s %d %d %d %.17g %.17g",
-             static_cast<unsigned long long>(cycle), event.time, mission::to_string(event.kind),
-             event.fiducial, event.point, event.code, event.position.x(), event.position.y());
+  const bool ok = append(buffer, size, used, "E %llu %.17g %s %d %d %d %.17g %.17g",
+                         static_cast<unsigned long long>(cycle), event.time,
+                         mission::to_string(event.kind), person_number(event.fiducial), event.point,
+                         event.code, event.position.x(), event.position.y());
   return finish(ok, buffer, size, used);
 }
 

@@ -86,7 +86,8 @@ std::size_t format_summary_json(const RunSummary& s, char* buffer, std::size_t s
     const auto& records = s.mission->records();
     for (std::size_t i = 0; i < records.size(); ++i) {
       const mission::FiducialRecord& r = records[i];
-      j.raw("%s{\"index\": %zu, \"state\": ", i == 0 ? "" : ", ", i);
+      // 1-based, as on the console, in events.log and in fidseek-sim's JSON (paper table 1).
+      j.raw("%s{\"index\": %zu, \"state\": ", i == 0 ? "" : ", ", i + 1);
       j.string(mission::to_string(r.state));
       j.raw(", \"search_time_s\": ");
       j.number(r.search_time);

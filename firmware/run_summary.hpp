@@ -4,7 +4,7 @@
 //
 //   {"outcome": "finished", "completed": true, "method": "stochastic", "speed_m_s": 0.02,
 //    "reason": "", "run_folder": "...", "duration_s": 98.4, "cycles": 9840,
-//    "intercepted": 6, "fiducials": [{"index": 0, "state": "intercepted", "search_time_s": 0.8,
+//    "intercepted": 6, "fiducials": [{"index": 1, "state": "intercepted", "search_time_s": 0.8,
 //    "position_error_m": 0.0031, "points_tried": 3, "plans": 1}, ...],
 //    "loop": {"rate_hz": 100, "period_mean_s": ..., "period_min_s": ..., "period_max_s": ...,
 //             "jitter_rms_s": ..., "jitter_max_s": ..., "latency_max_s": ...,

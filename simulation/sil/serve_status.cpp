@@ -45,7 +45,8 @@ std::size_t format_sensor_edge(double mono_s, const SensorEdge& edge, char* out,
   const int n = std::snprintf(out, size,
                               "fidseek-sim serve: sensor mono_s=%.6f world_s=%.6f edge=%s "
                               "fiducial=%d\n",
-                              mono_s, edge.time, edge.rising ? "rising" : "falling", edge.fiducial);
+                              mono_s, edge.time, edge.rising ? "rising" : "falling",
+                              edge.fiducial >= 0 ? edge.fiducial + 1 : 0);  // 1-based, 0: none
   return clipped(n, size);
 }
 

@@ -7,7 +7,8 @@
 //       setpoint_v_m_s=0.030 wheel_v_m_s=0.0300 rest=no x_m=.. y_m=..      (one line)
 //     printed when the session, motors, e-stop flag, speed setpoint or rest changes
 //   fidseek-sim serve: sensor mono_s=.. world_s=.. edge=rising fiducial=1
-//     every edge the world's optics produce (fiducial: ground truth, which reflector)
+//     every edge the world's optics produce (fiducial: ground truth, which reflector, numbered
+//     from 1 as everywhere a person reads it; 0 = none)
 //
 // rest is the wheel speed as the SIP reports it: under 0.5 mm/s rounds to 0 mm/s.
 

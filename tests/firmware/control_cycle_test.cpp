@@ -91,7 +91,7 @@ SCENARIO("a cycle reads the devices in order and the mission's commands reach th
     THEN("the arm received goals with speeds (SYNC_WRITE) and the approach was logged") {
       CHECK(rig.arm.writes > 0);
       CHECK(rig.arm.last_speed.minCoeff() > 0.0);
-      CHECK(rig.log.text().find(" approach 0 ") != std::string::npos);
+      CHECK(rig.log.text().find(" approach 1 ") != std::string::npos);  // fiducial 1 of 1
       CHECK(rig.log.count('A') == rig.arm.writes);
     }
   }

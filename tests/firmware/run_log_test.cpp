@@ -42,10 +42,10 @@ SCENARIO("records are single lines with every field") {
     mission::MissionEvent e;
     e.kind = mission::EventKind::kIntercepted;
     e.time = 1.5;
-    e.fiducial = 2;
+    e.fiducial = 2;  // the third of the layout: fiducial 3 to a person
     e.position = Vec2(0.25, -0.5);
     const std::size_t n = format_event(7, e, buffer, sizeof buffer);
-    CHECK(std::string(buffer, n) == "E 7 1.5 intercepted 2 -1 0 0.25 -0.5\n");
+    CHECK(std::string(buffer, n) == "E 7 1.5 intercepted 3 -1 0 0.25 -0.5\n");
   }
   GIVEN("a fault whose message has a newline in it") {
     const std::size_t n = format_fault(3, 0.25, "arm", "bus\ngone", buffer, sizeof buffer);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "console/display_units.hpp"
 #include "console/fiducial_table.hpp"
@@ -12,7 +13,8 @@ namespace {
 
 using mission::MissionPhase;
 
-constexpr std::size_t kHeaderRows = 3;
+constexpr std::size_t kHeaderRows = 7;
+constexpr std::size_t kDetailRow = 5;  // and the row below it
 constexpr std::size_t kMinMapBoxRows = 6;
 constexpr std::size_t kSeparatorColumn = kTableColumn + kFiducialRowWidth + 1;
 constexpr double kPi = 3.14159265358979323846;
@@ -84,26 +86,104 @@ Style link_style(LinkState state) {
 
 double radians_to_degrees(double a) { return a * 180.0 / kPi; }
 
+std::size_t found_count(const ConsoleSnapshot& s) {
+  std::size_t found = 0;
+  for (const mission::FiducialRecord& r : s.records) {
+    found += r.state == mission::FiducialState::kIntercepted ? 1 : 0;
+  }
+  return found;
+}
+
+// Writes `path` in at most `width` columns, keeping its end (the file name) when it is cut.
+void path_text(TextGrid& grid, std::size_t column, std::size_t row, const char* label,
+               const char* path, std::size_t width) {
+  const std::size_t used = grid.text(column, row, label, Style::kTitle, width);
+  if (used >= width) {
+    return;
+  }
+  const std::size_t room = width - used;
+  const char* shown = path[0] != '\0' ? path : "-";
+  const std::size_t length = std::strlen(shown);
+  if (length <= room) {
+    grid.text(column + used, row, shown, Style::kNormal, room);
+  } else if (room > 3) {
+    grid.text(column + used, row, "...", Style::kDim, 3);
+    grid.text(column + used + 3, row, shown + (length - (room - 3)), Style::kNormal, room - 3);
+  }
+}
+
+// Rows 5 and 6: why the robot is stopped, in full (wrapped over both rows), or what to do.
+void draw_detail(const ConsoleModel& model, TextGrid& grid) {
+  const ConsoleSnapshot& s = model.snapshot();
+  char text[kDetailCapacity + 96];
+  Style style = Style::kNormal;
+  if (s.emergency_stopped) {
+    std::snprintf(text, sizeof text,
+                  "E-STOP LATCHED: motors held off, no run starts. x then y resets (nothing "
+                  "moves).%s%s",
+                  s.fault[0] != '\0' ? " Cause: " : "", s.fault);
+    style = Style::kAlarm;
+  } else if (s.fault[0] != '\0') {
+    std::snprintf(text, sizeof text, "FAULT %s", s.fault);
+    style = Style::kAlarm;
+  } else if (s.phase == MissionPhase::kRunning) {
+    std::snprintf(text, sizeof text, "running: SPACE/e is the e-stop, a aborts");
+  } else {
+    std::snprintf(text, sizeof text, "ready: r starts a run");
+  }
+  const std::size_t width = grid.columns();
+  const std::size_t length = std::strlen(text);
+  grid.text(0, kDetailRow, text, style, width);
+  if (length > width) {
+    grid.text(0, kDetailRow + 1, text + width, style, width);
+  }
+}
+
+const char* state_label(const ConsoleSnapshot& s) {
+  if (s.emergency_stopped) {
+    return "E-STOP LATCHED";
+  }
+  if (s.fault[0] != '\0') {
+    return "FAULT";
+  }
+  return phase_label(s.phase);
+}
+
 void draw_header(const ConsoleModel& model, TextGrid& grid) {
   const ConsoleSnapshot& s = model.snapshot();
   char text[128];
+  // Row 0: the state, found / total, the run's clock and time left, the session clock.
   RowWriter top(grid, 0);
   top.add("fidseek", Style::kTitle);
-  if (s.emergency_stopped) {
-    top.add("E-STOP", Style::kAlarm);
-  } else {
-    top.add(phase_label(s.phase), phase_style(s.phase));
+  const bool alarm = s.emergency_stopped || s.fault[0] != '\0';
+  top.add(state_label(s), alarm ? Style::kAlarm : phase_style(s.phase));
+  std::snprintf(text, sizeof text, "found %zu/%zu", found_count(s), s.fiducials.size());
+  top.add(text);
+  if (s.run_started) {
+    std::snprintf(text, sizeof text, "run t %.1f s", s.run_time);
+    top.add(text);
   }
-  if (s.phase != MissionPhase::kIdle) {
+  if (s.phase == MissionPhase::kRunning && s.run_time_left >= 0.0) {
+    std::snprintf(text, sizeof text, "left ~%.0f s", s.run_time_left);
+    top.add(text);
+  }
+  std::snprintf(text, sizeof text, "session %.1f s", s.time);
+  top.add(text);
+
+  // Row 3: this run and the next; row 4: the configuration file and the run folder.
+  RowWriter runs(grid, 3);
+  if (s.run_started) {
     std::snprintf(text, sizeof text, "run %s %.2f cm/s", mission::to_string(s.method),
                   metres_per_second_to_cm_per_second(s.commanded_speed));
-    top.add(text);
+    runs.add(text);
   }
   std::snprintf(text, sizeof text, "next %s %.2f cm/s", mission::to_string(model.selected_method()),
                 metres_per_second_to_cm_per_second(model.selected_speed()));
-  top.add(text);
-  std::snprintf(text, sizeof text, "t %.1f s", s.time);
-  top.add(text);
+  runs.add(text);
+  const std::size_t half = grid.columns() / 2;
+  path_text(grid, 0, 4, "config ", s.config_file, half - 1);
+  path_text(grid, half, 4, "log ", s.run_folder, grid.columns() - half);
+  draw_detail(model, grid);
 
   // Row 1: the links, a third of the width each.
   const std::size_t slot = grid.columns() / 3;
@@ -217,7 +297,7 @@ void draw_log(const ConsoleModel& model, const ConsoleLayout& layout, TextGrid& 
 }
 
 void draw_notice_and_keys(const ConsoleModel& model, const ConsoleLayout& layout, TextGrid& grid) {
-  if (model.quit_confirmation_pending()) {
+  if (model.quit_confirmation_pending() || model.reset_confirmation_pending()) {
     grid.fill(0, layout.notice_row, grid.columns(), 1, ' ', Style::kHighlight);
     grid.text(1, layout.notice_row, model.notice(), Style::kHighlight);
   } else {
@@ -225,7 +305,7 @@ void draw_notice_and_keys(const ConsoleModel& model, const ConsoleLayout& layout
   }
   RowWriter keys(grid, layout.keys_row);
   keys.add("SPACE/e E-STOP", Style::kAlarm);
-  keys.add("r run  m method  +/- speed  a abort  z zoom  h help  q quit");
+  keys.add("r run  a abort  x reset  p park  m +/- next run  h help  q quit");
 }
 
 void draw_help(const ConsoleModel& model, TextGrid& grid) {
@@ -245,6 +325,8 @@ void draw_help(const ConsoleModel& model, TextGrid& grid) {
       start_line,
       " m            method of the next run: stochastic / spiral",
       speed_line,
+      " x            reset e-stop latch (asks y; nothing moves)",
+      " p            park the arm: straight up, away from the tubes",
       " a            abort the run",
       " z            view: whole layout / current fiducial",
       " q            quit (y confirms while a run is active)",

@@ -2,16 +2,23 @@
 // The console's screen, laid out into a TextGrid: the one layout code path behind the ncurses
 // screen, the tests and --headless text dumps.
 //
-//   row 0          fidseek, phase (or E-STOP), the run's method and speed, the next run's, time
+//   row 0          fidseek, the state (IDLE, RUNNING, FINISHED, ABORTED, FAULTED, FAULT when a
+//                  cause is set, E-STOP LATCHED), found / total, the run's clock ("run t",
+//                  mission time) and time left, the session clock
 //   row 1          base / arm / sensor links, a third of the width each
 //   row 2          loop period, jitter and worst case; the believed base pose and speed
+//   row 3          the run's method and speed, the next run's
+//   row 4          the configuration file (left half), the run folder (right half); a path
+//                  too long keeps its end
+//   rows 5-6       detail: the fault's cause or the e-stop latch with how to reset it, in full
+//                  (wrapped over both rows), else what the operator can do
 //   map box        the top-down view (top_down_view.hpp) in a frame; the scale on the top
 //                  edge, the legend on the bottom edge
 //   lower section  fiducial table (columns 1..39) | log pane (from column 43), with headings
 //   row H-2        notice: the last key's feedback, or the quit confirmation prompt
 //   row H-1        the keys, the e-stop key first
 //
-// The body (rows 3..H-3, R = H - 5 rows) is split: the lower section gets
+// The body (rows 7..H-3, R = H - 9 rows) is split: the lower section gets
 // L = min(max(fiducials + 1, R / 2), R - 6) rows, the map box the R - L rows above it.
 // The help overlay ('h') is drawn over the middle. Below kMinColumns x kMinRows the screen
 // only says "terminal too small: need 64x20" and names the e-stop key.

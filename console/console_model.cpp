@@ -68,8 +68,22 @@ const char* to_string(IntentKind kind) {
       return "quit";
     case IntentKind::kStartRun:
       return "start_run";
+    case IntentKind::kResetEmergencyStop:
+      return "reset_emergency_stop";
+    case IntentKind::kParkArm:
+      return "park_arm";
   }
   return "?";
+}
+
+void copy_text(char* out, std::size_t size, const char* text) {
+  if (size == 0) {
+    return;
+  }
+  out[0] = '\0';
+  if (text != nullptr) {
+    append_text(out, size, text);
+  }
 }
 
 bool LinkStatus::set_message(const char* text) {
@@ -166,13 +180,24 @@ void ConsoleModel::log_event(const mission::MissionEvent& event) {
   }
   char text[kLogLineLength];
   format_event(event, snapshot_, text, sizeof text);  // a truncated line is still shown
-  log_line(event.time, "%s", text);
+  log_line(snapshot_.time, "%s", text);               // the session clock: one clock in the pane
 }
 
 KeyOutcome ConsoleModel::handle_key(int key) {
   // The e-stop first: it must act in every state of the screen.
   if (key == keys::kEmergencyStop || key == keys::kEmergencyStopAlt || key == 'E') {
     return request_emergency_stop();
+  }
+  if (reset_confirmation_) {
+    reset_confirmation_ = false;
+    if (key == keys::kConfirm || key == 'Y') {
+      reset_pending_ = true;
+      log_line(snapshot_.time, "e-stop reset confirmed");
+      set_notice("e-stop reset: motors on, nothing moves; r starts a run");
+      return KeyOutcome::kAccepted;
+    }
+    set_notice("e-stop reset cancelled: still latched");
+    return KeyOutcome::kAccepted;
   }
   if (quit_confirmation_) {
     quit_confirmation_ = false;
@@ -211,6 +236,12 @@ KeyOutcome ConsoleModel::handle_key(int key) {
     case keys::kQuit:
     case 'Q':
       return request_quit();
+    case keys::kResetEmergencyStop:
+    case 'X':
+      return request_reset();
+    case keys::kParkArm:
+    case 'P':
+      return request_park();
     case keys::kHelp:
     case '?':
       help_visible_ = !help_visible_;
@@ -238,6 +269,9 @@ KeyOutcome ConsoleModel::handle_key(int key) {
 KeyOutcome ConsoleModel::request_emergency_stop() {
   emergency_stop_pending_ = true;
   quit_confirmation_ = false;
+  reset_confirmation_ = false;
+  reset_pending_ = false;
+  park_pending_ = false;
   if (start_pending_) {
     start_pending_ = false;
     log_line(snapshot_.time, "E-STOP key, start cancelled");
@@ -248,9 +282,38 @@ KeyOutcome ConsoleModel::request_emergency_stop() {
   return KeyOutcome::kAccepted;
 }
 
+KeyOutcome ConsoleModel::request_reset() {
+  if (!snapshot_.emergency_stopped || run_active()) {
+    set_notice("no e-stop latched: nothing to reset");
+    return KeyOutcome::kRefused;
+  }
+  reset_confirmation_ = true;
+  set_notice("RESET E-STOP? y turns the motors on (nothing moves), any other key cancels");
+  return KeyOutcome::kAccepted;
+}
+
+KeyOutcome ConsoleModel::request_park() {
+  if (run_active()) {
+    set_notice("a run is active: the mission moves the arm (a aborts the run)");
+    return KeyOutcome::kRefused;
+  }
+  if (snapshot_.emergency_stopped) {
+    set_notice("E-STOP LATCHED: nothing moves until x resets it");
+    return KeyOutcome::kRefused;
+  }
+  park_pending_ = true;
+  log_line(snapshot_.time, "park key");
+  set_notice("parking the arm: straight up, away from the tubes");
+  return KeyOutcome::kAccepted;
+}
+
 KeyOutcome ConsoleModel::request_start() {
   if (run_active()) {
     set_notice("a run is active: a aborts it");
+    return KeyOutcome::kRefused;
+  }
+  if (snapshot_.emergency_stopped || reset_pending_) {
+    set_notice("E-STOP LATCHED: x resets it (asks first), then r starts a run");
     return KeyOutcome::kRefused;
   }
   start_intent_.kind = IntentKind::kStartRun;
@@ -304,6 +367,12 @@ OperatorIntent ConsoleModel::poll_intent() {
   } else if (quit_pending_) {
     quit_pending_ = false;
     intent.kind = IntentKind::kQuit;
+  } else if (reset_pending_) {
+    reset_pending_ = false;
+    intent.kind = IntentKind::kResetEmergencyStop;
+  } else if (park_pending_) {
+    park_pending_ = false;
+    intent.kind = IntentKind::kParkArm;
   } else if (start_pending_) {
     start_pending_ = false;
     intent = start_intent_;

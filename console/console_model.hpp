@@ -16,7 +16,12 @@
 // Keys (console_keys.hpp), and what they do in every state:
 //   SPACE, e, E  e-stop: always, also with the help shown or a quit waiting for confirmation
 //                (which it cancels); a start typed in the same cycle is discarded.
-//   r            start a run with the selected method and speed, unless a run is active.
+//   r            start a run with the selected method and speed, unless a run is active or
+//                the e-stop is latched (the notice says x resets it).
+//   x, X         reset a latched e-stop: asks first, only y/Y confirms; the firmware turns
+//                the motors on and commands no motion.
+//   p, P         park the arm (straight up, away from the tubes) between runs; refused during
+//                a run and while the e-stop is latched.
 //   m            toggle the selected method (stochastic / spiral) for the next run.
 //   + = / - _    selected speed one step up / down, within [min_speed, max_speed].
 //   a            abort the run (sent even if none seems active: the firmware ignores it then).
@@ -65,7 +70,8 @@ class ConsoleModel {
   // operator the same.
   KeyOutcome handle_key(int key);
 
-  // The next intent to act on, most urgent first (e-stop, abort, quit, start run), or kNone.
+  // The next intent to act on, most urgent first (e-stop, abort, quit, reset, park, start
+  // run), or kNone.
   // Each intent is returned once.
   [[nodiscard]] OperatorIntent poll_intent();
 
@@ -87,11 +93,14 @@ class ConsoleModel {
   [[nodiscard]] bool run_active() const;
   [[nodiscard]] bool help_visible() const { return help_visible_; }
   [[nodiscard]] bool quit_confirmation_pending() const { return quit_confirmation_; }
+  [[nodiscard]] bool reset_confirmation_pending() const { return reset_confirmation_; }
   [[nodiscard]] ViewMode view_mode() const { return view_mode_; }
 
  private:
   KeyOutcome request_emergency_stop();
   KeyOutcome request_start();
+  KeyOutcome request_reset();
+  KeyOutcome request_park();
   KeyOutcome change_speed(int steps);
   KeyOutcome request_quit();
   void set_notice(const char* format, ...) __attribute__((format(printf, 2, 3)));
@@ -113,10 +122,13 @@ class ConsoleModel {
   bool abort_pending_ = false;
   bool quit_pending_ = false;
   bool start_pending_ = false;
+  bool reset_pending_ = false;
+  bool park_pending_ = false;
   OperatorIntent start_intent_;
 
   bool help_visible_ = false;
   bool quit_confirmation_ = false;
+  bool reset_confirmation_ = false;
   ViewMode view_mode_ = ViewMode::kLayout;
 
   ConsoleLog log_;

@@ -48,14 +48,36 @@ struct LoopTiming {
 
 inline constexpr std::size_t kMaxConsolePlanPoints = mission::kMaxPlanPoints;
 
+inline constexpr std::size_t kDetailCapacity = 192;  // bytes: two rows of 80 columns and more
+inline constexpr std::size_t kPathCapacity = 128;
+
+// Copies `text` into `out` (capacity `size`), cut to fit; nullptr clears.
+void copy_text(char* out, std::size_t size, const char* text);
+
 struct ConsoleSnapshot {
-  double time = 0.0;  // s, mission clock
+  // One clock for the screen: the session's monotonic clock, s since the session started.
+  // Log lines are stamped with it and the screen redraws on it.
+  double time = 0.0;
+  // The run's own clock (mission time: 0 at the run's first cycle), shown as "run t", and the
+  // time left, estimated by fill_from_mission (< 0: unknown). run_started is false before the
+  // first run of the session.
+  bool run_started = false;
+  double run_time = 0.0;        // s
+  double run_time_left = -1.0;  // s
+
+  // Why the robot is stopped when it is faulted, in full ("base: pioneer on /dev/ttyS0: link
+  // lost: ..."); empty when nothing is wrong. The screen shows it on its detail rows.
+  char fault[kDetailCapacity] = {};
+  // Where the current (or last) run logs and which configuration file the firmware read.
+  char run_folder[kPathCapacity] = {};
+  char config_file[kPathCapacity] = {};
 
   LinkStatus base_link;
   LinkStatus arm_link;
   LinkStatus sensor_link;
   LoopTiming loop;
-  // The firmware has stopped everything on an e-stop and has not released it.
+  // The firmware has stopped everything on an e-stop and holds the motors off until the
+  // operator resets it (x, then y): no run starts meanwhile.
   bool emergency_stopped = false;
 
   mission::MissionPhase phase = mission::MissionPhase::kIdle;

@@ -65,7 +65,7 @@ bool format_fiducial_row(const ConsoleSnapshot& snapshot, std::size_t i, char* o
       break;
     case FiducialState::kSearching:
       if (record.arrival_time >= 0.0) {
-        format_fixed_width(snapshot.time - record.arrival_time, 5, 2, t, sizeof t);
+        format_fixed_width(snapshot.run_time - record.arrival_time, 5, 2, t, sizeof t);
       }
       std::snprintf(points, sizeof points, "%3d", record.points_tried);
       break;

@@ -10,10 +10,12 @@ namespace fidseek::console {
 
 enum class IntentKind : std::uint8_t {
   kNone,
-  kEmergencyStop,  // stop the base and hold the arm now, whatever is going on
-  kAbort,          // end the run in progress as aborted (OperatorRequest::kAbort)
-  kQuit,           // leave the program (after stopping the robot)
-  kStartRun,       // start a run with `method` at `speed`
+  kEmergencyStop,       // stop the base and hold the arm now, whatever is going on
+  kAbort,               // end the run in progress as aborted (OperatorRequest::kAbort)
+  kQuit,                // leave the program (after stopping the robot)
+  kStartRun,            // start a run with `method` at `speed`
+  kResetEmergencyStop,  // the operator confirmed the e-stop reset: motors on, nothing moves
+  kParkArm,             // between runs: the arm to its park pose, away from the tubes
 };
 
 const char* to_string(IntentKind kind);

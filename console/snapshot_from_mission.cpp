@@ -1,5 +1,8 @@
 #include "console/snapshot_from_mission.hpp"
 
+#include <cmath>
+
+#include "algorithms/kinematics/arm_config.hpp"
 #include "algorithms/kinematics/forward_kinematics.hpp"
 
 namespace fidseek::console {
@@ -7,11 +10,31 @@ namespace fidseek::console {
 static_assert(kMaxConsolePlanPoints >= mission::kMaxPlanPoints,
               "the snapshot must hold every point of a mission plan");
 
+double estimated_time_left(const mission::FiducialSearchMission& mission,
+                           const ConsoleSnapshot& snapshot) {
+  const mission::MissionConfig& config = mission.config();
+  if (mission.phase() != mission::MissionPhase::kRunning || config.fiducials.empty() ||
+      !snapshot.base_valid || !(std::fabs(config.base_speed) > 0.0)) {
+    return -1.0;
+  }
+  // The run ends when the last fiducial has left reach behind the mount axis: at the latest
+  // when the axis is r past it along the track.
+  const Vec2 direction(std::cos(config.base_heading), std::sin(config.base_heading));
+  const Vec2 mount =
+      snapshot.base_position +
+      rotate(snapshot.base_heading, kinematics::mount_axis_in_base(config.arm.mount));
+  const double to_go = (config.fiducials[config.fiducials.size() - 1] - mount).dot(direction) +
+                       mission.reach().outer_radius;
+  return to_go > 0.0 ? to_go / std::fabs(config.base_speed) : 0.0;
+}
+
 void fill_from_mission(const mission::FiducialSearchMission& mission,
                        const mission::MissionInputs& inputs, const mission::MissionOutputs& outputs,
                        ConsoleSnapshot& snapshot) {
   const mission::MissionConfig& config = mission.config();
-  snapshot.time = inputs.time;
+  // snapshot.time is the session's clock, the caller's; the mission's clock is the run's.
+  snapshot.run_started = true;
+  snapshot.run_time = inputs.time;
   snapshot.phase = mission.phase();
   snapshot.method = config.method;
   snapshot.commanded_speed = config.base_speed;
@@ -49,6 +72,8 @@ void fill_from_mission(const mission::FiducialSearchMission& mission,
     const Vec2 ground_in_base(tool.position.x(), tool.position.y());
     snapshot.tool_point = snapshot.base_position + rotate(snapshot.base_heading, ground_in_base);
   }
+
+  snapshot.run_time_left = estimated_time_left(mission, snapshot);
 
   snapshot.events = outputs.events;
   snapshot.events_overflowed = outputs.events_overflowed;

@@ -115,7 +115,8 @@ void print_help(const char* program) {
       "      --log-dir DIR     run logs go to DIR/<UTC time>-<method>/ (overrides log.dir)\n"
       "\n"
       "Exit status: 0 completed, 1 the run ended without completing, 2 usage,\n"
-      "3 configuration error, 4 a device did not come up.\n",
+      "3 configuration error, 4 a device did not come up, 5 the run-log folder cannot be\n"
+      "written.\n",
       program, program, program, program, kDefaultConfigPath);
 }
 

@@ -8,7 +8,7 @@
 namespace fidseek::firmware {
 
 ConsoleOperator::ConsoleOperator(console::ConsoleModel& model, console::ConsoleScreen* screen)
-    : model_(model), screen_(screen) {}
+    : model_(model), screen_(screen), session_start_(clock_.now()) {}
 
 void ConsoleOperator::keys_and_draw(double time) {
   if (screen_ != nullptr) {
@@ -18,7 +18,7 @@ void ConsoleOperator::keys_and_draw(double time) {
 }
 
 OperatorIntent ConsoleOperator::poll(const LoopView& view) {
-  snapshot_.time = view.time;
+  snapshot_.time = session_time();
   if (view.mission != nullptr && view.inputs != nullptr && view.outputs != nullptr) {
     console::fill_from_mission(*view.mission, *view.inputs, *view.outputs, snapshot_);
   }
@@ -43,8 +43,12 @@ OperatorIntent ConsoleOperator::poll(const LoopView& view) {
     snapshot_.loop.jitter = std::abs(s.period().last() - s.nominal_period());
     snapshot_.loop.worst_case = s.period().max();
   }
+  // A run that ended on anything but its own completion leaves its reason on screen.
+  if (view.outcome != RunOutcome::kRunning && view.outcome != RunOutcome::kFinished) {
+    set_fault(view.stop_reason);
+  }
   model_.update(snapshot_);
-  keys_and_draw(view.time);
+  keys_and_draw(snapshot_.time);
   OperatorIntent result = OperatorIntent::kNone;
   for (console::OperatorIntent i = model_.poll_intent(); i.kind != console::IntentKind::kNone;
        i = model_.poll_intent()) {
@@ -63,7 +67,9 @@ OperatorIntent ConsoleOperator::poll(const LoopView& view) {
           result = OperatorIntent::kAbort;
         }
         break;
-      case console::IntentKind::kStartRun:  // a run is already active: nothing to start
+      case console::IntentKind::kStartRun:            // a run is already active: nothing to start
+      case console::IntentKind::kResetEmergencyStop:  // no latch while a run is going
+      case console::IntentKind::kParkArm:             // the mission moves the arm
       case console::IntentKind::kNone:
         break;
     }
@@ -72,9 +78,9 @@ OperatorIntent ConsoleOperator::poll(const LoopView& view) {
 }
 
 console::OperatorIntent ConsoleOperator::poll_idle(
-    double time, const console::LinkStatus& base, const console::LinkStatus& arm,
+    const console::LinkStatus& base, const console::LinkStatus& arm,
     const console::LinkStatus& sensor, const FixedVector<Vec2, mission::kMaxFiducials>& fiducials) {
-  snapshot_.time = time;
+  snapshot_.time = session_time();
   snapshot_.base_link = base;
   snapshot_.arm_link = arm;
   snapshot_.sensor_link = sensor;
@@ -85,7 +91,7 @@ console::OperatorIntent ConsoleOperator::poll_idle(
     snapshot_.phase = mission::MissionPhase::kIdle;
   }
   model_.update(snapshot_);
-  keys_and_draw(time);
+  keys_and_draw(snapshot_.time);
   console::OperatorIntent chosen;
   for (console::OperatorIntent i = model_.poll_intent(); i.kind != console::IntentKind::kNone;
        i = model_.poll_intent()) {

@@ -6,28 +6,44 @@
 
 #include "console/console_model.hpp"
 #include "console/console_screen.hpp"
+#include "firmware/loop_clock.hpp"
 #include "firmware/operator_console.hpp"
 
 namespace fidseek::firmware {
 
 class ConsoleOperator final : public OperatorConsole {
  public:
-  // `screen` may be null (tests drive the model's keys themselves).
+  // `screen` may be null (tests drive the model's keys themselves). The session clock starts
+  // here: the screen shows it and redraws on it, during runs and between them alike.
   ConsoleOperator(console::ConsoleModel& model, console::ConsoleScreen* screen);
 
   // During a run: the run's view in, the intent out (e-stop > abort > quit, which aborts).
   [[nodiscard]] OperatorIntent poll(const LoopView& view) override;
 
   // Between runs: links and layout only. Returns the intent the operator gave (kStartRun,
-  // kQuit, kEmergencyStop, or kNone).
+  // kQuit, kEmergencyStop, kResetEmergencyStop, or kNone).
   [[nodiscard]] console::OperatorIntent poll_idle(
-      double time, const console::LinkStatus& base, const console::LinkStatus& arm,
+      const console::LinkStatus& base, const console::LinkStatus& arm,
       const console::LinkStatus& sensor,
       const FixedVector<Vec2, mission::kMaxFiducials>& fiducials);
 
   // The operator asked to leave (honoured once the run is stopped).
   [[nodiscard]] bool quit_requested() const { return quit_requested_; }
   void set_emergency_stopped(bool stopped) { snapshot_.emergency_stopped = stopped; }
+  [[nodiscard]] const char* fault() const { return snapshot_.fault; }
+  [[nodiscard]] bool snapshot_fault_empty() const { return snapshot_.fault[0] == '\0'; }
+  // Why the robot is stopped, in full (null or "" clears: nothing is wrong).
+  void set_fault(const char* cause) {
+    console::copy_text(snapshot_.fault, sizeof snapshot_.fault, cause);
+  }
+  void set_run_folder(const char* folder) {
+    console::copy_text(snapshot_.run_folder, sizeof snapshot_.run_folder, folder);
+  }
+  void set_config_file(const char* path) {
+    console::copy_text(snapshot_.config_file, sizeof snapshot_.config_file, path);
+  }
+  // s since construction, CLOCK_MONOTONIC.
+  [[nodiscard]] double session_time() { return clock_.now() - session_start_; }
   [[nodiscard]] console::ConsoleModel& model() { return model_; }
 
  private:
@@ -36,6 +52,8 @@ class ConsoleOperator final : public OperatorConsole {
   console::ConsoleModel& model_;
   console::ConsoleScreen* screen_;
   console::ConsoleSnapshot snapshot_;
+  MonotonicClock clock_;
+  double session_start_ = 0.0;
   bool quit_requested_ = false;
 };
 

@@ -24,7 +24,27 @@ bool PioneerBase::connect(double timeout_s) {
   return wait_for_odometry(timeout_s, false);
 }
 
-bool PioneerBase::prepare_run(double timeout_s) { return wait_for_odometry(timeout_s, true); }
+bool PioneerBase::prepare_run(double timeout_s) {
+  if (latched_off_) {
+    format_message(message_.data(), message_.size(),
+                   "%s: the e-stop is latched: reset it (x, then y) before a run",
+                   client_.config().device.data());
+    return false;
+  }
+  return wait_for_odometry(timeout_s, true);
+}
+
+void PioneerBase::latch_motors_off() {
+  latched_off_ = true;
+  client_.set_enable_on_connect(false);
+  static_cast<void>(client_.enable_motors(false));  // not connected: OPEN leaves them off
+}
+
+bool PioneerBase::reset_emergency_stop() {
+  latched_off_ = false;
+  client_.set_enable_on_connect(true);
+  return client_.enable_motors(true) == drivers::CommandStatus::kSent;
+}
 
 bool PioneerBase::wait_for_odometry(double timeout_s, bool enable_first) {
   MonotonicClock clock;

@@ -25,6 +25,14 @@ class PioneerBase final : public BaseDevice {
   // Before a further run: motors on (they are off after an e-stop), SETO, fresh SIPs. Same
   // waiting and failure reporting as connect().
   [[nodiscard]] bool prepare_run(double timeout_s);
+  // The e-stop latch: motors off now (ENABLE 0 if the session is open) and no ENABLE on any
+  // reconnect, until reset_emergency_stop(). prepare_run() refuses while latched.
+  void latch_motors_off();
+  // The operator's reset: ENABLE 1 (the controller clears its e-stop flag) and reconnects may
+  // enable again. Sends no motion command: the base stays where it is. False when the
+  // session is not open (the latch is released anyway; the next connect enables).
+  [[nodiscard]] bool reset_emergency_stop();
+  [[nodiscard]] bool motors_latched_off() const { return latched_off_; }
   // STOP, CLOSE, port closed.
   void shutdown() { client_.shutdown(); }
 
@@ -42,6 +50,7 @@ class PioneerBase final : public BaseDevice {
   [[nodiscard]] bool wait_for_odometry(double timeout_s, bool enable_first);
 
   drivers::PioneerClient client_;
+  bool latched_off_ = false;
   std::array<char, drivers::PioneerClient::kMaxErrorLength + 64> message_{};
 };
 

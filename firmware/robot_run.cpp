@@ -1,6 +1,8 @@
 #include "firmware/robot_run.hpp"
 
 #include <array>
+#include <cmath>
+#include <cstring>
 #include <ctime>
 #include <exception>
 #include <memory>
@@ -169,6 +171,27 @@ RunOutcome run_one(const FirmwareConfig& config, const kinematics::ReachLimits* 
   return outcome;
 }
 
+// The park pose: every joint at 0, the arm straight up (reference/cyton-dynamixel.md: ~0.72 m
+// from the plate to the tool), the tool far above the 66.7 mm tubes and its beam pointing up,
+// so nothing reflects it. Slow (0.3 rad/s per joint): an operator is watching.
+constexpr double kParkSpeed = 0.3;  // rad/s
+
+// A run starts from the configured start pose: the base within 2 cm of it (the start-pose
+// error the mission expects is 99 % inside 1 cm, DESIGN.md), or the operator confirms it is
+// there by pressing r again within 10 s (the odometry may not know it was carried back).
+constexpr double kStartTolerance = 0.02;      // m
+constexpr double kStartConfirmWindow = 10.0;  // s
+
+void park_arm(CytonArm& arm, console::ConsoleModel& model, bool latched) {
+  if (latched) {  // the console refuses too: nothing moves while the e-stop is latched
+    model.note("park refused: the e-stop is latched");
+    return;
+  }
+  const bool sent =
+      arm.write_goal(JointVector::Zero(), JointVector::Constant(kParkSpeed)) == DeviceStatus::kOk;
+  model.note(sent ? "arm parking: straight up at 0.3 rad/s" : arm.message());
+}
+
 void link_status(console::LinkStatus& status, bool ok, const char* message) {
   status.state = ok ? console::LinkState::kConnected : console::LinkState::kFault;
   status.set_message(ok ? "" : message);
@@ -196,8 +219,8 @@ int run_on_robot(const FirmwareConfig& config, OperatorConsole* console, std::FI
   try {
     log = open_run_log(config);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "fidseek: %s\n", e.what());
-    return kExitStartup;
+    std::fprintf(stderr, "fidseek: run log: %s\n", e.what());
+    return kExitLogFolder;
   }
   std::fprintf(stderr, "fidseek: run log %s\n", log->folder().c_str());
   const BringUp up = bring_up(config, *devices);
@@ -270,12 +293,21 @@ int run_console_session(const FirmwareConfig& config) {
     return kExitUsage;
   }
   ConsoleOperator op(*model, screen.get());
+  op.set_config_file(config.source.c_str());
   model->note("devices up: r starts a run, SPACE is the e-stop");
 
   int exit_code = kExitCompleted;
   MonotonicClock clock;
-  const double session_start = clock.now();
-  double next = session_start;
+  double next = clock.now();
+  // The e-stop latch (key, signal-free controller e-stop, or a run that ended on one): the
+  // base's motors stay off, reconnects do not ENABLE, no run starts, until the operator's reset.
+  std::uint64_t e_stop_ignored_until = 0;  // SIP sequence
+  double start_confirmed_until = 0.0;      // a second r before this starts anyway
+  const auto latch = [&](const char* cause) {
+    devices->base.latch_motors_off();
+    op.set_emergency_stopped(true);
+    op.set_fault(cause);
+  };
   std::array<drivers::SensorEdge, mission::kMaxEdgesPerStep> edges{};
   console::LinkStatus base_link;
   console::LinkStatus arm_link;
@@ -287,23 +319,77 @@ int run_console_session(const FirmwareConfig& config) {
     const double now = clock.now();
     // Idle: keep the base's link alive and show what the devices say.
     const BaseReading base = devices->base.update(now);
+    const drivers::PioneerClient& client = devices->base.client();
+    const bool controller_e_stop = client.connected() && client.has_odometry() &&
+                                   client.odometry().base.e_stop &&
+                                   client.odometry().sequence > e_stop_ignored_until;
     link_status(base_link, !base.fault, devices->base.message());
+    if (controller_e_stop && devices->base.motors_latched_off()) {
+      link_status(base_link, true, "");  // an e-stop, not a broken link: the header says so
+      static_cast<void>(base_link.set_message("motors off (e-stop)"));
+    }
     ArmReading arm;
     link_status(arm_link, devices->arm->read(arm) == DeviceStatus::kOk, devices->arm->message());
     const drivers::SensorPoll poll =
         devices->sensor->source().poll(edges.data(), edges.size(), now);
     link_status(sensor_link, poll.health == drivers::SensorHealth::kOk,
                 devices->sensor->source().message());
-    const console::OperatorIntent intent = op.poll_idle(now - session_start, base_link, arm_link,
-                                                        sensor_link, config.mission.fiducials);
+    // A sensor fault (the driver's stuck line, or the mission's) clears once the sensor is
+    // healthy and reads off again: the next run can start.
+    if (poll.health == drivers::SensorHealth::kOk && !poll.fired() && !op.snapshot_fault_empty() &&
+        (std::strncmp(op.fault(), "sensor:", 7) == 0 ||
+         std::strstr(op.fault(), "sensor stuck") != nullptr)) {
+      op.set_fault(nullptr);
+      model->note("sensor reads off again: sensor fault cleared");
+    }
+    // The controller's own e-stop (its button, or the E_STOP of a run) latches like the key.
+    if (controller_e_stop && !devices->base.motors_latched_off()) {
+      latch("base: the controller reports its e-stop");
+      model->note("controller e-stop: latched, x resets");
+    }
+    const console::OperatorIntent intent =
+        op.poll_idle(base_link, arm_link, sensor_link, config.mission.fiducials);
     if (intent.kind == console::IntentKind::kEmergencyStop) {
       static_cast<void>(devices->base.emergency_stop());
-      op.set_emergency_stopped(true);
-      model->note("e-stop: E_STOP sent");
+      latch("operator: e-stop key");
+      model->note("e-stop: E_STOP sent, motors held off");
+    }
+    if (intent.kind == console::IntentKind::kResetEmergencyStop &&
+        devices->base.motors_latched_off()) {
+      const bool sent = devices->base.reset_emergency_stop();
+      // SIPs sent before the controller saw ENABLE still carry its e-stop flag.
+      e_stop_ignored_until = client.odometry().sequence + 3;
+      op.set_emergency_stopped(false);
+      op.set_fault(nullptr);
+      model->note(sent ? "e-stop reset: ENABLE sent, no motion commanded"
+                       : "e-stop reset: base not connected, motors on at its next connect");
+    }
+    if (intent.kind == console::IntentKind::kParkArm) {
+      park_arm(*devices->arm, *model, devices->base.motors_latched_off());
     }
     if (intent.kind != console::IntentKind::kStartRun) {
       continue;
     }
+    if (devices->base.motors_latched_off()) {  // the console refuses too: belt and braces
+      model->note("start refused: the e-stop is latched (x resets it)");
+      continue;
+    }
+    // The start pose: the odometry counts from the last SETO, which was at the configured
+    // start (the session's connect, or the last run's start, itself checked here).
+    const double away = client.has_odometry()
+                            ? std::hypot(client.odometry().base.x_m, client.odometry().base.y_m)
+                            : 0.0;
+    if (away > kStartTolerance && now > start_confirmed_until) {
+      std::array<char, 160> text{};
+      std::snprintf(text.data(), text.size(),
+                    "start refused: base %.2f m from the start (> %.2f m); move it back, or r "
+                    "again within %.0f s if it is back",
+                    away, kStartTolerance, kStartConfirmWindow);
+      model->note(text.data());
+      start_confirmed_until = now + kStartConfirmWindow;
+      continue;
+    }
+    start_confirmed_until = 0.0;
     FirmwareConfig run_config = config;
     run_config.mission.method = intent.method;
     run_config.mission.base_speed = intent.speed;
@@ -311,13 +397,14 @@ int run_console_session(const FirmwareConfig& config) {
       model->note(devices->base.message());
       continue;
     }
-    op.set_emergency_stopped(false);
+    op.set_fault(nullptr);
     try {
       std::unique_ptr<RunLog> log = open_run_log(run_config);
+      op.set_run_folder(log->folder().c_str());
       const RunOutcome outcome = run_one(run_config, &probe->reach(), *devices, *log, &op, nullptr);
       model->note(to_string(outcome));
       if (outcome == RunOutcome::kEmergencyStop) {
-        op.set_emergency_stopped(true);
+        latch("operator: emergency stop during the run");
       }
       if (outcome == RunOutcome::kSignalled) {
         exit_code = kExitNotCompleted;

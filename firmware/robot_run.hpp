@@ -11,12 +11,15 @@
 
 namespace fidseek::firmware {
 
+// One code per class of failure, so a script or the systemd unit can tell them apart (unit:
+// restart on 4 only; 2, 3 and 5 would fail the same way again).
 enum ExitCode : int {
-  kExitCompleted = 0,
-  kExitNotCompleted = 1,
-  kExitUsage = 2,
-  kExitConfiguration = 3,
-  kExitStartup = 4,
+  kExitCompleted = 0,      // the mission completed / the operator quit
+  kExitNotCompleted = 1,   // the run ended otherwise (abort, fault, e-stop, signal, time-out)
+  kExitUsage = 2,          // the command line, or no terminal for the console
+  kExitConfiguration = 3,  // the configuration file or an override
+  kExitStartup = 4,        // a device did not come up
+  kExitLogFolder = 5,      // the run-log folder cannot be created or written
 };
 
 // Runs one mission. The summary JSON goes to `summary_out` (stdout for --headless; may be null)

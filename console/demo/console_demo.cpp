@@ -106,6 +106,13 @@ bool act(console::ConsoleModel& console, IdealRobot& robot) {
         console.note("demo: computing the reach...");
         robot.start(i.method, i.speed);
         break;
+      case console::IntentKind::kResetEmergencyStop:
+        robot.estop = false;  // the ideal robot has no motors to enable
+        console.note("demo: e-stop reset");
+        break;
+      case console::IntentKind::kParkArm:
+        console.note("demo: the ideal arm is always parked");
+        break;
       case console::IntentKind::kNone:
         break;
     }

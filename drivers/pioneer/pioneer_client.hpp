@@ -136,6 +136,10 @@ class PioneerClient {
   [[nodiscard]] CommandStatus stop();
   [[nodiscard]] CommandStatus emergency_stop();
   [[nodiscard]] CommandStatus enable_motors(bool on);
+  // Whether a (re)connect sends ENABLE 1 after OPEN (PioneerConfig::enable_motors). An e-stop
+  // latch turns it off, so a reconnect after a lost link cannot power the motors by itself;
+  // only the operator's reset turns it back on.
+  void set_enable_on_connect(bool on) { config_.enable_motors = on; }
   // SETO: the controller's odometry restarts at 0, 0, 0.
   [[nodiscard]] CommandStatus reset_odometry();
 

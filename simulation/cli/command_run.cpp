@@ -30,6 +30,7 @@ void add_run_command(CLI::App& app, const CommonOptions& common) {
       ->check(CLI::Range(0.1, 20.0))
       ->capture_default_str();
   run->add_option("--seed", options->seed, "world seed (same seed, same run)")
+      ->check(CLI::NonNegativeNumber)  // "-1" would otherwise wrap to 2^64 - 1
       ->capture_default_str();
   run->callback([options, &common] {
     const Scenario scenario = load_scenario_option(common.scenario);

@@ -281,8 +281,68 @@ SCENARIO("Help, view and unknown keys do not command the robot") {
     CHECK(model.view_mode() == fidseek::console::ViewMode::kLayout);
   }
   THEN("a key without a meaning is reported as unknown") {
-    CHECK(model.handle_key('x') == KeyOutcome::kUnknown);
+    CHECK(model.handle_key('k') == KeyOutcome::kUnknown);
     CHECK(model.handle_key(0x1b5) == KeyOutcome::kUnknown);  // a curses function key
     CHECK(drain(model).empty());
+  }
+}
+
+SCENARIO("A latched e-stop blocks every start until a confirmed reset") {
+  ConsoleModel model{ConsoleConfig{}};
+  ConsoleSnapshot latched = in_phase(MissionPhase::kAborted);
+  latched.emergency_stopped = true;
+  model.update(latched);
+  GIVEN("the firmware reports the e-stop latched") {
+    WHEN("r is pressed") {
+      THEN("it is refused, no start comes out, and the notice names the reset key") {
+        CHECK(model.handle_key('r') == KeyOutcome::kRefused);
+        CHECK(drain(model).empty());
+        CHECK(std::string(model.notice()).find("x resets") != std::string::npos);
+      }
+    }
+    WHEN("x is pressed") {
+      CHECK(model.handle_key('x') == KeyOutcome::kAccepted);
+      THEN("it only asks: nothing is reset yet") {
+        CHECK(model.reset_confirmation_pending());
+        CHECK(drain(model).empty());
+      }
+      AND_WHEN("y confirms") {
+        CHECK(model.handle_key('y') == KeyOutcome::kAccepted);
+        THEN("the reset intent comes out once, and no start with it") {
+          CHECK(drain(model) == Kinds{IntentKind::kResetEmergencyStop});
+          CHECK(drain(model).empty());
+        }
+      }
+      AND_WHEN("any other key answers") {
+        CHECK(model.handle_key('r') == KeyOutcome::kAccepted);
+        THEN("the reset is cancelled and the start is not taken either") {
+          CHECK_FALSE(model.reset_confirmation_pending());
+          CHECK(drain(model).empty());
+        }
+      }
+      AND_WHEN("SPACE comes instead") {
+        CHECK(model.handle_key(' ') == KeyOutcome::kAccepted);
+        THEN("the e-stop wins and the prompt is gone") {
+          CHECK_FALSE(model.reset_confirmation_pending());
+          CHECK(drain(model) == Kinds{IntentKind::kEmergencyStop});
+        }
+      }
+    }
+    WHEN("y is pressed and then r, while the reset is not yet acted on") {
+      static_cast<void>(model.handle_key('x'));
+      static_cast<void>(model.handle_key('y'));
+      THEN("r is still refused: the firmware has not released the latch") {
+        CHECK(model.handle_key('r') == KeyOutcome::kRefused);
+        CHECK(drain(model) == Kinds{IntentKind::kResetEmergencyStop});
+      }
+    }
+  }
+  GIVEN("no e-stop latched") {
+    model.update(in_phase(MissionPhase::kIdle));
+    THEN("x does nothing but say so") {
+      CHECK(model.handle_key('x') == KeyOutcome::kRefused);
+      CHECK_FALSE(model.reset_confirmation_pending());
+      CHECK(drain(model).empty());
+    }
   }
 }

@@ -47,42 +47,44 @@ SCENARIO("The smallest screen, 64 x 20, puts each part where the layout rules sa
   auto grid = std::make_unique<TextGrid>(64, 20);
   render_console(model, *grid);
 
-  // R = 20 - 5 = 15 body rows; L = min(max(2 + 1, 15 / 2), 15 - 6) = 7; the map box takes
-  // rows 3..10, its inside rows 4..9 and columns 1..62 (62 x 6 cells); the lower section rows
-  // 11..17; the notice row 18, the keys row 19.
-  THEN("the frame's corners are at (0, 3) and (63, 10)") {
-    CHECK(grid->ascii_at(0, 3) == '+');
-    CHECK(grid->ascii_at(63, 3) == '+');
-    CHECK(grid->ascii_at(0, 10) == '+');
-    CHECK(grid->ascii_at(63, 10) == '+');
-    CHECK(grid->ascii_at(0, 5) == '|');
+  // 7 header rows; R = 20 - 7 - 2 = 11 body rows; L = min(max(2 + 1, 11 / 2), 11 - 6) = 5;
+  // the map box takes rows 7..12, its inside rows 8..11 and columns 1..62 (62 x 4 cells); the
+  // lower section rows 13..17; the notice row 18, the keys row 19.
+  THEN("the frame's corners are at (0, 7) and (63, 12)") {
+    CHECK(grid->ascii_at(0, 7) == '+');
+    CHECK(grid->ascii_at(63, 7) == '+');
+    CHECK(grid->ascii_at(0, 12) == '+');
+    CHECK(grid->ascii_at(63, 12) == '+');
+    CHECK(grid->ascii_at(0, 9) == '|');
   }
   THEN("the fiducials are where the fitted mapping puts them") {
     // Content bounds with the 0.05 m margin: x [-0.05, 1.19], y [-0.05, 0.11].
-    // w = max(1.24 / 62, 0.16 / (6 x 2)) = 0.02 m, h = 0.04 m,
-    // x_left = 0.57 - 31 x 0.02 = -0.05, y_top = 0.03 + 3 x 0.04 = 0.15.
-    // (0, 0): column floor(0.05 / 0.02) = 2, row floor(0.15 / 0.04) = 3 -> grid (3, 7).
-    // (1.14, 0.06): column floor(1.19 / 0.02) = 59, row floor(0.09 / 0.04) = 2 -> grid (60, 6).
-    CHECK(grid->ascii_at(3, 7) == 'O');
-    CHECK(grid->ascii_at(60, 6) == 'O');
+    // w = max(1.24 / 62, 0.16 / (4 x 2)) = 0.02 m, h = 0.04 m,
+    // x_left = 0.57 - 31 x 0.02 = -0.05, y_top = 0.03 + 2 x 0.04 = 0.11.
+    // (0, 0): column floor(0.05 / 0.02) = 2, row floor(0.11 / 0.04) = 2 -> grid (3, 10).
+    // (1.14, 0.06): column floor(1.19 / 0.02) = 59, row floor(0.05 / 0.04) = 1 -> grid (60, 9).
+    CHECK(grid->ascii_at(3, 10) == 'O');
+    CHECK(grid->ascii_at(60, 9) == 'O');
   }
-  THEN("the table starts at row 11 with its header, one row per fiducial below") {
-    CHECK(row_text(*grid, 11).substr(1, 39) == " #   x m   y m state      t s  e mm pts");
-    CHECK(row_text(*grid, 12).substr(1, 39) == " 1  0.00  0.00 pending      -     -   -");
-    CHECK(row_text(*grid, 13).substr(1, 39) == " 2  1.14  0.06 pending      -     -   -");
+  THEN("the table starts at row 13 with its header, one row per fiducial below") {
+    CHECK(row_text(*grid, 13).substr(1, 39) == " #   x m   y m state      t s  e mm pts");
+    CHECK(row_text(*grid, 14).substr(1, 39) == " 1  0.00  0.00 pending      -     -   -");
+    CHECK(row_text(*grid, 15).substr(1, 39) == " 2  1.14  0.06 pending      -     -   -");
   }
   THEN("the log pane starts at column 43 behind a separator at column 41") {
-    CHECK(grid->ascii_at(41, 11) == '|');
-    CHECK(row_text(*grid, 11).substr(43, 3) == "log");
+    CHECK(grid->ascii_at(41, 13) == '|');
+    CHECK(row_text(*grid, 13).substr(43, 3) == "log");
     // 64 - 43 = 21 columns: the first log line, "   0.0 base connecting", loses its last g.
-    CHECK(row_text(*grid, 12).substr(43) == "   0.0 base connectin");
+    CHECK(row_text(*grid, 14).substr(43) == "   0.0 base connectin");
   }
   THEN("the last row starts with the e-stop key") {
     CHECK(row_text(*grid, 19).substr(0, 14) == "SPACE/e E-STOP");
   }
-  THEN("the header names the program, the phase and the next run") {
-    CHECK(row_text(*grid, 0).substr(0, 15) == "fidseek  IDLE  ");
-    CHECK(screen_contains(*grid, "next stochastic 2.00 cm/s"));
+  THEN("the header names the program, the state, found / total and the next run") {
+    CHECK(row_text(*grid, 0).substr(0, 40) == "fidseek  IDLE  found 0/2  session 0.0 s ");
+    CHECK(row_text(*grid, 3).substr(0, 25) == "next stochastic 2.00 cm/s");
+    CHECK(row_text(*grid, 4).substr(0, 9) == "config - ");
+    CHECK(row_text(*grid, 5).substr(0, 21) == "ready: r starts a run");
   }
 }
 
@@ -90,6 +92,10 @@ SCENARIO("An 80 x 24 terminal (a default tmux pane) shows every key on one line"
   ConsoleModel model{ConsoleConfig{}};
   ConsoleSnapshot s = two_fiducials();
   s.phase = MissionPhase::kRunning;
+  s.time = 40.0;
+  s.run_started = true;
+  s.run_time = 3.0;
+  s.run_time_left = 12.4;
   s.commanded_speed = 0.0175;
   s.method = fidseek::mission::SearchMethod::kSpiral;
   s.loop.period = 0.01;
@@ -102,11 +108,13 @@ SCENARIO("An 80 x 24 terminal (a default tmux pane) shows every key on one line"
   auto grid = std::make_unique<TextGrid>(80, 24);
   render_console(model, *grid);
   THEN("the keys row names them all, the e-stop first") {
-    CHECK(row_text(*grid, 23).substr(0, 75) ==
-          "SPACE/e E-STOP  r run  m method  +/- speed  a abort  z zoom  h help  q quit");
+    CHECK(row_text(*grid, 23).substr(0, 79) ==
+          "SPACE/e E-STOP  r run  a abort  x reset  p park  m +/- next run  h help  q quit");
   }
   THEN("the run, the links and the loop timing are in the header") {
-    CHECK(row_text(*grid, 0).substr(0, 48) == "fidseek  RUNNING  run spiral 1.75 cm/s  next sto");
+    CHECK(row_text(*grid, 0).substr(0, 66) ==
+          "fidseek  RUNNING  found 0/2  run t 3.0 s  left ~12 s  session 40.0");
+    CHECK(row_text(*grid, 3).substr(0, 47) == "run spiral 1.75 cm/s  next stochastic 2.00 cm/s");
     CHECK(row_text(*grid, 1).substr(0, 14) == "base connected");
     // The arm's slot starts at 80 / 3 = 26.
     CHECK(row_text(*grid, 1).substr(26, 21) == "arm fault overload j3");
@@ -167,22 +175,63 @@ SCENARIO("The search view zooms on the fiducial being worked on") {
   s.current_fiducial = 1;
   model.update(s);
   model.handle_key('z');
-  // 65 x 22: R = 17, L = min(max(3, 8), 11) = 8, map box rows 3..11, inside 63 x 7 cells at
-  // rows 4..10, columns 1..63 (odd sizes, so the centre of the view is a cell's centre).
-  auto grid = std::make_unique<TextGrid>(65, 22);
+  // 65 x 26: R = 26 - 9 = 17, L = min(max(3, 8), 11) = 8, map box rows 7..15, inside 63 x 7
+  // cells at rows 8..14, columns 1..63 (odd sizes, so the centre of the view is a cell's
+  // centre).
+  auto grid = std::make_unique<TextGrid>(65, 26);
   render_console(model, *grid);
-  THEN("the fiducial is in the middle cell (31, 3) of the view, grid (32, 7)") {
+  THEN("the fiducial is in the middle cell (31, 3) of the view, grid (32, 11)") {
     // A 0.16 m square about (1.14, 0.06): w = max(0.16 / 63, 0.16 / (7 x 2)) = 0.16 / 14,
     // centred, so (1.14, 0.06) is at (31.5, 3.5) cells from the view's corner.
-    CHECK(grid->ascii_at(32, 7) == '@');
+    CHECK(grid->ascii_at(32, 11) == '@');
   }
   THEN("the other fiducial, 1.14 m away, is outside the view") {
     std::size_t others = 0;
-    for (std::size_t r = 4; r <= 10; ++r) {
+    for (std::size_t r = 8; r <= 14; ++r) {
       for (std::size_t c = 1; c <= 63; ++c) {
         others += grid->ascii_at(c, r) == 'O' ? 1 : 0;
       }
     }
     CHECK(others == 0);
+  }
+}
+
+SCENARIO("A latched e-stop and a long fault are readable in full at 80 x 24") {
+  ConsoleModel model{ConsoleConfig{}};
+  ConsoleSnapshot s = two_fiducials();
+  s.phase = MissionPhase::kAborted;
+  s.emergency_stopped = true;
+  fidseek::console::copy_text(s.config_file, sizeof s.config_file, "/etc/fidseek/fidseek.toml");
+  fidseek::console::copy_text(s.run_folder, sizeof s.run_folder,
+                              "/var/lib/fidseek/runs/20261215T101010Z-stochastic");
+  model.update(s);
+  auto grid = std::make_unique<TextGrid>(80, 24);
+  render_console(model, *grid);
+  THEN("the header says E-STOP LATCHED and the detail row how to reset it") {
+    CHECK(row_text(*grid, 0).substr(0, 31) == "fidseek  E-STOP LATCHED  found ");
+    CHECK(row_text(*grid, 5).substr(0, 64) ==
+          "E-STOP LATCHED: motors held off, no run starts. x then y resets ");
+  }
+  THEN("the configuration file and the run folder are on row 4, each in its half") {
+    CHECK(row_text(*grid, 4).substr(0, 32) == "config /etc/fidseek/fidseek.toml");
+    // 40 columns from column 40: "log ", then "..." and the last 33 of the folder's 49
+    // characters.
+    CHECK(row_text(*grid, 4).substr(40) == "log .../runs/20261215T101010Z-stochastic");
+  }
+  WHEN("a fault of 105 characters is the cause") {
+    const std::string cause =
+        "base: pioneer on /tmp/fidseek-e2e-console.abcdef/robot/pioneer: link lost: no SIP for "
+        "0.6 s (limit 0.5 s)";
+    REQUIRE(cause.size() == 105);
+    s.emergency_stopped = false;
+    fidseek::console::copy_text(s.fault, sizeof s.fault, cause.c_str());
+    model.update(s);
+    render_console(model, *grid);
+    THEN("FAULT is the state and the cause wraps onto the second detail row, nothing cut") {
+      CHECK(row_text(*grid, 0).substr(0, 16) == "fidseek  FAULT  ");
+      const std::string detail = "FAULT " + cause;
+      CHECK(row_text(*grid, 5) == detail.substr(0, 80));
+      CHECK(row_text(*grid, 6).substr(0, detail.size() - 80) == detail.substr(80));
+    }
   }
 }

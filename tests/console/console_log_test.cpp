@@ -87,10 +87,11 @@ SCENARIO("Mission events become log lines with their time") {
     static_cast<void>(s.events.push_back(event(EventKind::kSearchStarted, 2.7, 0, 17)));
     static_cast<void>(s.events.push_back(event(EventKind::kMissed, 3.0, 0)));
     model.update(s);
-    THEN("both lines are there in order") {
+    THEN("both lines are there in order, stamped with the session clock of the cycle") {
+      // One clock in the pane: the events' own mission times (2.7 s) are not mixed in.
       const auto& log = model.log();
       REQUIRE(log.size() >= 2);
-      CHECK(std::string(log.line(log.size() - 2)) == "   2.7 f1 search, 17 points");
+      CHECK(std::string(log.line(log.size() - 2)) == "   3.0 f1 search, 17 points");
       CHECK(std::string(log.line(log.size() - 1)) == "   3.0 f1 MISSED");
     }
   }

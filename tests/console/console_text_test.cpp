@@ -45,7 +45,8 @@ TEST_CASE("Numbers keep their field width, losing decimals first") {
 
 SCENARIO("The fiducial table shows each fiducial's state, t_i, e_i and points") {
   ConsoleSnapshot s;
-  s.time = 12.5;
+  s.run_time = 12.5;  // the run clock (s.time is the session's)
+  s.time = 99.0;
   for (const Vec2& p : {Vec2(0.94, 0.34), Vec2(1.14, 0.32), Vec2(1.37, 0.37), Vec2(1.57, 0.32)}) {
     static_cast<void>(s.fiducials.push_back(p));
     static_cast<void>(s.records.push_back(FiducialRecord{}));

@@ -7,6 +7,9 @@
 #                      and leaves a valid run log (mission_e2e.sh)
 #   e2e_console        the operator console in tmux: a run started with keys, the fiducial
 #                      table filling in, the e-stop confirmed by the emulator (console_e2e.sh)
+#   e2e_console_latch  the console at 80x24, no key during a run: its clock and table keep up;
+#                      SPACE latches the e-stop (motors off at the emulator for 30 s, r
+#                      refused), x + y resets it with no motion (console_latch_e2e.sh, ~60 s)
 #   e2e_faults         the simulator killed mid-run, then restarted (fault_e2e.sh)
 #
 # The scripts take the binaries through $<TARGET_FILE:...>; each keeps its files in its own
@@ -25,7 +28,7 @@ set(FIDSEEK_E2E_ENV
 if(FIDSEEK_SANITIZE)
   list(APPEND FIDSEEK_E2E_ENV "E2E_SANITIZED=1")  # see skip_if_sanitized_startup_stall
 endif()
-foreach(script mission console faults)
+foreach(script mission console console_latch faults)
   add_test(NAME e2e_${script}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}_e2e.sh)
   set_tests_properties(e2e_${script} PROPERTIES

@@ -20,14 +20,7 @@ keys() { tmux -S "$TMUX_SOCKET" send-keys -t fidseek "$@"; }
 base_moving() { grep ' base ' "$serve_err" | tail -n 1 | grep -q 'e_stop=off.*setpoint_v_m_s=0.0300.*rest=no'; }
 
 start_serve "$devices"
-tmux -S "$TMUX_SOCKET" new-session -d -s fidseek -x 100 -y 30 \
-  "LANG=C.UTF-8 '$FIDSEEK' --config '$CONFIG' --pioneer-port '$devices/pioneer' \
-   --cyton-port '$devices/cyton' --sensor-socket '$devices/sensor.sock' --log-dir '$WORK/logs' \
-   2>'$WORK/fidseek.err'; echo \$? >'$WORK/fidseek.exit'; sleep 600" ||
-  die "tmux did not start"
-
-wait_for "pane | grep -q 'sensor connected' && pane | grep -q IDLE" 20 ||
-  die "the console did not come up: $(pane)"
+start_console_in_tmux "$devices" 100 30
 pane >"$WORK/idle.txt"
 [[ "$(grep -Ec '^ +[0-9]+ +[0-9.]+ +[0-9.]+ pending ' "$WORK/idle.txt")" -eq 3 ]] || die "the table does not list 3 pending fiducials"
 grep -q 'base connected' "$WORK/idle.txt" && grep -q 'arm connected' "$WORK/idle.txt" ||
@@ -45,8 +38,9 @@ grep -E '^ +# +x m|^ +[0-9]+ +[0-9.]+ +[0-9.]+ ' "$WORK/found.txt" | cut -c1-41
 measured=""
 for attempt in 1 2 3; do
   if ! wait_for base_moving 15; then
-    # The run may have ended (all found) before the key: start another one.
-    pane | grep -q RUNNING || keys r
+    # The run may have ended (all found) before the key: start another one (the base is away
+    # from the start now: the second r confirms it may start from there).
+    pane | grep -q RUNNING || { keys r; sleep 0.5; keys r; }
     wait_for base_moving 15 || die "the base never moved for the e-stop: $(pane)"
   fi
   result="$(python3 "$E2E_DIR/estop_latency.py" "$TMUX_SOCKET" "$serve_err")" ||
@@ -56,7 +50,8 @@ for attempt in 1 2 3; do
   if awk -v g="$gap" 'BEGIN { exit !(g > 0.05) }'; then
     echo "e2e_console: the host paused ${gap} s during the measurement; measuring again"
     wait_for "pane | grep -q E-STOP" 5
-    keys r  # a new run moves the base again
+    # A new run moves the base again: reset the latch (x, y), then r twice (start pose).
+    keys x; sleep 0.5; keys y; sleep 1; keys r; sleep 0.5; keys r
     continue
   fi
   measured="$result"

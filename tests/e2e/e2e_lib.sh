@@ -4,6 +4,10 @@
 #                           background; waits (bounded) for its JSON line; sets SERVE_PID
 #   stop_serve              SIGTERM, bounded wait, SIGKILL if it hangs
 #   host_stall REASON       true when a run ended because the host paused the processes
+#   start_console_in_tmux DIR COLUMNS ROWS
+#                           fidseek's console in tmux session "fidseek" on $TMUX_SOCKET against
+#                           serve's devices in DIR, logs in $WORK/logs, stderr in
+#                           $WORK/fidseek.err, exit code in $WORK/fidseek.exit; waits for IDLE
 set -u
 
 : "${FIDSEEK:?}" "${FIDSEEK_SIM:?}" "${SCENARIO:?}" "${CONFIG:?}"
@@ -106,4 +110,19 @@ skip_if_sanitized_startup_stall() {
 # The summary's field $2 from JSON file $1.
 json_field() {
   python3 -c "import json,sys; print(json.load(open(sys.argv[1])).get(sys.argv[2]))" "$1" "$2"
+}
+
+start_console_in_tmux() {
+  local dir="$1" shown=""
+  tmux -S "$TMUX_SOCKET" new-session -d -s fidseek -x "$2" -y "$3" \
+    "LANG=C.UTF-8 '$FIDSEEK' --config '$CONFIG' --pioneer-port '$dir/pioneer' \
+     --cyton-port '$dir/cyton' --sensor-socket '$dir/sensor.sock' --log-dir '$WORK/logs' \
+     2>'$WORK/fidseek.err'; echo \$? >'$WORK/fidseek.exit'; sleep 600" ||
+    die "tmux did not start"
+  for _ in $(seq 1 200); do
+    shown="$(tmux -S "$TMUX_SOCKET" capture-pane -p -t fidseek 2>/dev/null)"
+    [[ "$shown" == *"sensor connected"* && "$shown" == *IDLE* ]] && return 0
+    sleep 0.1
+  done
+  die "the console did not come up: $shown"
 }

@@ -65,7 +65,7 @@ SCENARIO("the console's keys become the loop's intents") {
     REQUIRE(layout.push_back(fidseek::Vec2(0.94, 0.34)));
     WHEN("r is pressed") {
       static_cast<void>(model.handle_key(keys::kStartRun));
-      const console::OperatorIntent intent = op.poll_idle(0.0, up, up, up, layout);
+      const console::OperatorIntent intent = op.poll_idle(up, up, up, layout);
       THEN("a run is asked for with the console's method and speed (2 cm/s default)") {
         CHECK(intent.kind == console::IntentKind::kStartRun);
         CHECK(intent.method == fidseek::mission::SearchMethod::kStochastic);
@@ -74,7 +74,7 @@ SCENARIO("the console's keys become the loop's intents") {
     }
     WHEN("q is pressed") {
       static_cast<void>(model.handle_key(keys::kQuit));
-      const console::OperatorIntent intent = op.poll_idle(0.0, up, up, up, layout);
+      const console::OperatorIntent intent = op.poll_idle(up, up, up, layout);
       THEN("the session is asked to end") {
         CHECK(intent.kind == console::IntentKind::kQuit);
         CHECK(op.quit_requested());

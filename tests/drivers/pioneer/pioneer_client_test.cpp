@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <thread>
@@ -543,4 +544,38 @@ SCENARIO("a stream handed to the client carries its bytes instead of its own ser
       }
     }
   }
+}
+
+SCENARIO("an e-stop latch keeps the motors off across a lost link and its reconnect") {
+  UnicycleBase base;
+  ArcosEmulator emulator(base);
+  emulator.start();
+  PioneerConfig config = config_for(emulator.port_path());
+  config.backoff_initial_s = 0.1;
+  PioneerClient client(config);
+  REQUIRE(connects(client));
+  REQUIRE(client.odometry().base.motors_on);  // ENABLE 1 after OPEN, by default
+  // The latch: E_STOP, and no ENABLE on any later connect.
+  REQUIRE(client.emergency_stop() == CommandStatus::kSent);
+  client.set_enable_on_connect(false);
+  REQUIRE(step_until(
+      client, [&] { return client.odometry().base.e_stop; }, 10.0));
+  // The controller goes silent, comes back, and the client opens a new session by itself.
+  emulator.stop();
+  REQUIRE(step_until(
+      client, [&] { return client.fault() == PioneerFault::kLinkLost; }, 10.0));
+  emulator.start();
+  REQUIRE(step_until(
+      client, [&] { return client.connected() && client.counters().connections == 2; }, 10.0));
+  // SIPs of the new session keep saying motors off: the reconnect sent no ENABLE.
+  const std::uint64_t after = client.odometry().sequence + 5;
+  REQUIRE(step_until(
+      client, [&] { return client.odometry().sequence > after; }, 10.0));
+  CHECK_FALSE(client.odometry().base.motors_on);
+  // The operator's reset: ENABLE 1, and the motors are on; no motion was commanded.
+  client.set_enable_on_connect(true);
+  REQUIRE(client.enable_motors(true) == CommandStatus::kSent);
+  REQUIRE(step_until(
+      client, [&] { return client.odometry().base.motors_on; }, 10.0));
+  CHECK(client.odometry().base.v_m_s == 0.0);
 }

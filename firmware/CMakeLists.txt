@@ -23,7 +23,7 @@ add_library(fidseek_firmware_console STATIC console_operator.cpp)
 target_link_libraries(fidseek_firmware_console PUBLIC fidseek_firmware_core fidseek::console PRIVATE fidseek::warnings)
 
 # The onboard executable. Fully static (FIDSEEK_STATIC) so one file deploys to the robot.
-add_executable(fidseek main.cpp command_line.cpp robot_run.cpp)
+add_executable(fidseek main.cpp command_line.cpp device_paths.cpp robot_run.cpp)
 target_include_directories(fidseek PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fidseek PRIVATE fidseek_firmware_config fidseek_firmware_console fidseek_firmware_core fidseek::algorithms fidseek::drivers fidseek::console fidseek::warnings)
 if(FIDSEEK_STATIC)

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "algorithms/common/version.hpp"
 #include "console/console_model.hpp"
@@ -17,6 +18,7 @@
 #include "firmware/control_cycle.hpp"
 #include "firmware/control_loop.hpp"
 #include "firmware/cyton_arm.hpp"
+#include "firmware/device_paths.hpp"
 #include "firmware/loop_clock.hpp"
 #include "firmware/pioneer_base.hpp"
 #include "firmware/run_log.hpp"
@@ -68,7 +70,34 @@ struct BringUp {
   const char* device = nullptr;  // null: all up
   const char* message = "";
 };
+// The device paths' permanent problems (device_paths.hpp), before any retry; static text so
+// BringUp can point at it.
+BringUp check_device_paths(const FirmwareConfig& config) {
+  static std::string problem;
+  const bool socket = config.sensor.kind == drivers::SensorInputKind::kSocket;
+  const struct {
+    const char* device;
+    const std::string& path;
+    DeviceKind kind;
+  } devices[] = {
+      {"base", config.pioneer.port, DeviceKind::kSerialPort},
+      {"arm", config.cyton.device, DeviceKind::kSerialPort},
+      {"sensor", socket ? config.sensor.socket.socket_path : config.sensor.gpio.chip_path,
+       socket ? DeviceKind::kUnixSocket : DeviceKind::kGpioChip},
+  };
+  for (const auto& d : devices) {
+    problem = permanent_device_problem(d.path, d.kind);
+    if (!problem.empty()) {
+      return {d.device, problem.c_str()};
+    }
+  }
+  return {};
+}
+
 BringUp bring_up(const FirmwareConfig& config, RobotDevices& d) {
+  if (const BringUp permanent = check_device_paths(config); permanent.device != nullptr) {
+    return permanent;
+  }
   std::fprintf(stderr, "fidseek: connecting to the base on %s\n", config.pioneer.port.c_str());
   if (!d.base.connect(config.control.startup_timeout_s)) {
     return {"base", d.base.message()};
@@ -219,7 +248,7 @@ int run_on_robot(const FirmwareConfig& config, OperatorConsole* console, std::FI
   try {
     log = open_run_log(config);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "fidseek: run log: %s\n", e.what());
+    std::fprintf(stderr, "fidseek: %s\n", e.what());  // "run log: cannot create ..."
     return kExitLogFolder;
   }
   std::fprintf(stderr, "fidseek: run log %s\n", log->folder().c_str());

@@ -1,6 +1,7 @@
 // fidseek-sim run: one mission in the simulated world, its result as JSON on stdout.
 #include <iostream>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "simulation/cli/commands.hpp"
@@ -30,7 +31,11 @@ void add_run_command(CLI::App& app, const CommonOptions& common) {
       ->check(CLI::Range(0.1, 20.0))
       ->capture_default_str();
   run->add_option("--seed", options->seed, "world seed (same seed, same run)")
-      ->check(CLI::NonNegativeNumber)  // "-1" would otherwise wrap to 2^64 - 1
+      // "-1" would otherwise wrap to 2^64 - 1.
+      ->check([](const std::string& text) {
+        return text.find('-') != std::string::npos ? std::string("a seed is a whole number >= 0")
+                                                   : std::string();
+      })
       ->capture_default_str();
   run->callback([options, &common] {
     const Scenario scenario = load_scenario_option(common.scenario);

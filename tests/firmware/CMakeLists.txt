@@ -40,3 +40,11 @@ if(NOT CMAKE_CROSSCOMPILING)
   set_tests_properties("fidseek --check-config refuses every bad configuration" PROPERTIES
     TIMEOUT 120)
 endif()
+
+# Permanent device and log-folder errors: at once, with their cause and exit code (4, 5).
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME "fidseek reports permanent device errors at once"
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/device_errors_test.sh $<TARGET_FILE:fidseek>
+            ${PROJECT_SOURCE_DIR}/tests/e2e/short.fidseek.toml)
+  set_tests_properties("fidseek reports permanent device errors at once" PROPERTIES TIMEOUT 60)
+endif()

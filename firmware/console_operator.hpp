@@ -30,6 +30,14 @@ class ConsoleOperator final : public OperatorConsole {
   // The operator asked to leave (honoured once the run is stopped).
   [[nodiscard]] bool quit_requested() const { return quit_requested_; }
   void set_emergency_stopped(bool stopped) { snapshot_.emergency_stopped = stopped; }
+  // Between runs: the base as its odometry says now (W), so the screen never shows the last
+  // run's speed after a stop.
+  void set_idle_base(bool valid, const Vec2& position, double heading, double speed) {
+    snapshot_.base_valid = valid;
+    snapshot_.base_position = position;
+    snapshot_.base_heading = heading;
+    snapshot_.base_speed = valid ? speed : 0.0;
+  }
   [[nodiscard]] const char* fault() const { return snapshot_.fault; }
   [[nodiscard]] bool snapshot_fault_empty() const { return snapshot_.fault[0] == '\0'; }
   // Why the robot is stopped, in full (null or "" clears: nothing is wrong).

@@ -353,6 +353,10 @@ int run_console_session(const FirmwareConfig& config) {
                                    client.odometry().base.e_stop &&
                                    client.odometry().sequence > e_stop_ignored_until;
     link_status(base_link, !base.fault, devices->base.message());
+    op.set_idle_base(
+        base.has_odometry,
+        config.mission.start_position + rotate(config.start_heading, Vec2(base.x, base.y)),
+        config.start_heading + base.heading, base.speed);
     if (controller_e_stop && devices->base.motors_latched_off()) {
       link_status(base_link, true, "");  // an e-stop, not a broken link: the header says so
       static_cast<void>(base_link.set_message("motors off (e-stop)"));

@@ -14,9 +14,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <system_error>
 
 #include "simulation/cli/commands.hpp"
 #include "simulation/cli/scenario_option.hpp"
@@ -182,10 +185,9 @@ void add_serve_command(CLI::App& app, const CommonOptions& common) {
   auto options = std::make_shared<ServeOptionsCli>();
   CLI::App* serve = app.add_subcommand(
       "serve", "Emulate the Pioneer, the Cyton bus and the sensor line until interrupted");
-  serve
-      ->add_option("--link-dir", options->link_dir,
-                   "also create stable links pioneer and cyton (and sensor.sock) in this folder")
-      ->check(CLI::ExistingDirectory);
+  serve->add_option("--link-dir", options->link_dir,
+                    "also create stable links pioneer and cyton (and sensor.sock) in this folder "
+                    "(created if missing)");
   serve
       ->add_option("--sensor-socket", options->sensor_socket,
                    "Unix-domain socket path of the sensor line")
@@ -212,6 +214,14 @@ void add_serve_command(CLI::App& app, const CommonOptions& common) {
     install_stop_handlers();
     if (!options->world && (!options->scenario.empty() || options->seed_given)) {
       throw CLI::ValidationError("--scenario/--seed", "serve takes them with --world only");
+    }
+    if (!options->link_dir.empty()) {  // the README's commands name a folder that is not there
+      std::error_code error;
+      std::filesystem::create_directories(options->link_dir, error);
+      if (error) {
+        throw std::runtime_error("--link-dir " + options->link_dir +
+                                 ": cannot create it: " + error.message());
+      }
     }
     if (options->world) {
       serve_world(*options, options->scenario.empty() ? common.scenario : options->scenario);

@@ -7,7 +7,8 @@ add_executable(fidseek-sim
   command_sweep.cpp
   command_paper.cpp
   command_samples.cpp
-  command_serve.cpp)
+  command_serve.cpp
+  output_check.cpp)
 target_include_directories(fidseek-sim PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fidseek-sim PRIVATE fidseek_experiment fidseek_pioneer_emulator
   fidseek_dynamixel_emulator fidseek_sensor_emulator fidseek_sil fidseek::cli11 fidseek::warnings)

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "simulation/cli/commands.hpp"
+#include "simulation/cli/output_check.hpp"
 #include "simulation/cli/progress_bar.hpp"
 #include "simulation/cli/scenario_option.hpp"
 #include "simulation/experiment/paper_report.hpp"
@@ -31,6 +32,7 @@ void add_paper_command(CLI::App& app, const CommonOptions& common) {
   paper->add_option("--threads", options->threads, "worker threads (default: one per core)");
   paper->add_flag("!--no-plots", options->plots, "skip running gnuplot (data and script only)");
   paper->callback([options, &common] {
+    check_output_folder(options->output, "--output");  // before the first mission
     const Scenario scenario = load_scenario_option(common.scenario);
     SweepSpec spec = sweep_from_scenario(scenario);
     spec.threads = options->threads;

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "simulation/cli/commands.hpp"
+#include "simulation/cli/output_check.hpp"
 #include "simulation/cli/progress_bar.hpp"
 #include "simulation/cli/scenario_option.hpp"
 #include "simulation/experiment/results.hpp"
@@ -51,6 +52,8 @@ void add_sweep_command(CLI::App& app, const CommonOptions& common) {
   sweep->add_flag("!--no-compensation", options->compensate,
                   "command search points uncompensated (ablation of eq. 7)");
   sweep->callback([options, &common] {
+    check_output_file(options->csv, "--csv");  // before the first mission, not after the last
+    check_output_file(options->summary, "--summary");
     const Scenario scenario = load_scenario_option(common.scenario);
     SweepSpec spec = sweep_from_scenario(scenario);
     spec.methods.clear();

@@ -6,6 +6,7 @@
 
 #include "algorithms/common/version.hpp"
 #include "simulation/cli/commands.hpp"
+#include "simulation/cli/output_check.hpp"
 
 int main(int argc, char** argv) {
   using namespace fidseek::sim::cli;
@@ -27,6 +28,9 @@ int main(int argc, char** argv) {
     // --help and --version exit 0; every other parse error is a usage error, exit 2 as in
     // fidseek (firmware/README.md), not CLI11's own codes (105, 106, ...).
     return app.exit(e) == 0 ? 0 : 2;
+  } catch (const OutputError& e) {
+    std::cerr << "fidseek-sim: " << e.what() << '\n';
+    return 5;  // as fidseek's run-log folder error
   } catch (const std::exception& e) {
     std::cerr << "fidseek-sim: " << e.what() << '\n';
     return 1;

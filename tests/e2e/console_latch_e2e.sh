@@ -24,15 +24,17 @@ keys() { tmux -S "$TMUX_SOCKET" send-keys -t fidseek "$@"; }
 last_base() { grep ' base ' "$serve_err" | tail -n 1; }
 session_clock() { pane | sed -n 's/.*session \([0-9.]*\) s.*/\1/p' | head -n 1; }
 # The shared VM pauses every process for 100-350 ms now and then, and the firmware rightly
-# stops a run on such a gap (e2e_lib.sh host_stall). Only such a stop is retried: r again (twice:
-# the base is off its start now, the second r confirms it may start there).
+# stops a run on such a gap (e2e_lib.sh host_stall); the short mission may also finish before
+# the e-stop. Only those are retried: r again (twice: the base is off its start now, the second
+# r confirms it may start there).
 stalls=0
 ensure_running() {
   pane | grep -q RUNNING && return 0
-  host_stall "$(pane)" || die "the run ended, not by a host stall: $(pane)"
+  { host_stall "$(pane)" || pane | grep -q FINISHED; } ||
+    die "the run ended, not by a host stall nor finished: $(pane)"
   stalls=$((stalls + 1))
-  ((stalls <= 4)) || die "more than 4 runs stopped by host stalls"
-  echo "latch_e2e: a host stall stopped the run; starting another"
+  ((stalls <= 4)) || die "more than 4 runs ended before the test could use them"
+  echo "latch_e2e: the run ended (host stall or finished); starting another"
   keys r; sleep 0.5; pane | grep -q RUNNING || keys r
   wait_for "pane | grep -q RUNNING" 10 || die "r did not start another run: $(pane)"
 }
@@ -55,6 +57,7 @@ keys r
 wait_for "pane | grep -q RUNNING" 10 || die "'r' did not start a run: $(pane)"
 # This shared VM pauses every process for 100-250 ms now and then (short.fidseek.toml): a
 # window with such a pause is measured again, up to three 3 s windows while the run lasts.
+most_tables=0  # the fiducial table's distinct contents in the busiest window
 for attempt in 1 2 3 4 5; do
   ensure_running
   clock="$(python3 "$E2E_DIR/console_clock.py" "$TMUX_SOCKET" 3)" || die "console_clock.py failed"
@@ -62,11 +65,12 @@ for attempt in 1 2 3 4 5; do
   spread=$(json_field <(echo "$clock") lag_spread_s)
   tables=$(json_field <(echo "$clock") table_states)
   [[ "$spread" != None ]] || die "no 'run t' on the screen during the run: $(pane)"
-  awk -v s="$spread" 'BEGIN { exit !(s <= 0.3) }' && break
+  ((tables > most_tables)) && most_tables=$tables
+  awk -v s="$spread" 'BEGIN { exit !(s <= 0.3) }' && ((most_tables >= 2)) && break
 done
 awk -v s="$spread" 'BEGIN { exit !(s <= 0.3) }' ||
   die "the run's clock on screen lagged by up to ${spread} s beyond its redraw (limit 0.3 s)"
-((tables >= 2)) || die "the fiducial table did not change during 3 s of the run"
+((most_tables >= 2)) || die "the fiducial table did not change during any 3 s window of the run"
 pane | grep -q "log .*stochastic" || die "the run folder is not shown: $(pane)"
 
 # 3. The e-stop latches.

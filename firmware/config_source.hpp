@@ -9,7 +9,7 @@
 
 namespace fidseek::firmware {
 
-inline constexpr std::size_t kMaxConfigBytes = 1024 * 1024;
+inline constexpr std::size_t kMaxConfigBytes = std::size_t{1024} * 1024;
 
 [[nodiscard]] std::string read_config_source(const std::string& path);
 

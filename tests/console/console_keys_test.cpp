@@ -346,3 +346,37 @@ SCENARIO("A latched e-stop blocks every start until a confirmed reset") {
     }
   }
 }
+
+SCENARIO("p parks the arm between runs, never during a run or a latched e-stop") {
+  ConsoleModel model{ConsoleConfig{}};
+  GIVEN("no run and no latch") {
+    model.update(in_phase(MissionPhase::kFinished));
+    THEN("p asks the firmware to park, once") {
+      CHECK(model.handle_key('p') == KeyOutcome::kAccepted);
+      CHECK(drain(model) == Kinds{IntentKind::kParkArm});
+      CHECK(drain(model).empty());
+    }
+  }
+  GIVEN("a run in progress") {
+    model.update(in_phase(MissionPhase::kRunning));
+    THEN("p is refused: the mission moves the arm") {
+      CHECK(model.handle_key('p') == KeyOutcome::kRefused);
+      CHECK(drain(model).empty());
+    }
+  }
+  GIVEN("a latched e-stop") {
+    ConsoleSnapshot latched = in_phase(MissionPhase::kAborted);
+    latched.emergency_stopped = true;
+    model.update(latched);
+    THEN("p is refused: nothing moves until the reset") {
+      CHECK(model.handle_key('p') == KeyOutcome::kRefused);
+      CHECK(drain(model).empty());
+    }
+  }
+  GIVEN("p then SPACE in one cycle") {
+    model.update(in_phase(MissionPhase::kIdle));
+    static_cast<void>(model.handle_key('p'));
+    static_cast<void>(model.handle_key(' '));
+    THEN("only the e-stop comes out") { CHECK(drain(model) == Kinds{IntentKind::kEmergencyStop}); }
+  }
+}

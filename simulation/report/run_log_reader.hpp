@@ -57,8 +57,8 @@ struct LoggedEvent {
   std::uint64_t cycle = 0;
   int line = 0;  // in events.log, from 1
   double time = 0.0;
-  std::string kind;  // mission::to_string(EventKind)
-  int fiducial = -1;
+  std::string kind;   // mission::to_string(EventKind)
+  int fiducial = -1;  // index from 0, -1 = none (the log's E line numbers them from 1)
   int point = -1;
   int code = 0;
   Vec2 position = Vec2::Zero();

@@ -73,7 +73,8 @@ def main():
         if f[0] == "I":
             inputs.append((float(f[2]), int(f[3]), float(f[4]), float(f[5])))
         elif f[0] == "E":
-            kind, fid, x, y = f[3], int(f[4]), float(f[7]), float(f[8])
+            # E lines number fiducials from 1 (0: none); fid is the index from 0, as in the .dat files
+            kind, fid, x, y = f[3], int(f[4]) - 1, float(f[7]), float(f[8])
             if kind == "intercepted":
                 hits.append((fid, float(f[2]), x, y))
             elif kind == "point_reached":

@@ -75,8 +75,8 @@ SCENARIO("a complete run folder reads as complete, with every record") {
     test::TemporaryFolder folder;
     write(folder.path() + "/events.log",
           std::string(kHeader) + "N 0 0 mission clock epoch CLOCK_MONOTONIC 1234.500000000 s\n" +
-              kInput1 + "E 1 0.01 run_started -1 -1 0 0 0\n" + "B 1 0.01 1 0.025 0\n" + kInput2 +
-              "E 2 0.015 intercepted 0 3 0 0.296 0.33800000000000002\n" +
+              kInput1 + "E 1 0.01 run_started 0 -1 0 0 0\n" + "B 1 0.01 1 0.025 0\n" + kInput2 +
+              "E 2 0.015 intercepted 1 3 0 0.296 0.33800000000000002\n" +
               "P 2 0.02 2 0.01 0.01 0.01 0 0 0.0001 0.0002 0.0003 0.0004 0\n" +
               "N 2 0.02 stop (finished): base STOP sent, arm held at its present position\n");
     write(folder.path() + "/summary.json", "{}\n");
@@ -90,7 +90,9 @@ SCENARIO("a complete run folder reads as complete, with every record") {
       CHECK(log.inputs[0].inputs.edges[0].rising);
       CHECK(log.inputs[1].stepped);
       REQUIRE(log.events.size() == 2);
+      CHECK(log.events[0].fiducial == -1);  // the log's 0: no fiducial
       CHECK(log.events[1].kind == "intercepted");
+      CHECK(log.events[1].fiducial == 0);  // the log's fiducial 1, the mission's index 0
       CHECK(log.events[1].point == 3);
       CHECK(log.events[1].position.y() == 0.338);
       CHECK(log.events[1].line == 7);
@@ -138,7 +140,7 @@ SCENARIO("a device fault read in a cycle marks that cycle as not stepped") {
   GIVEN("an F line straight after its cycle's I line (README: Replay)") {
     test::TemporaryFolder folder;
     write(folder.path() + "/events.log", std::string(kHeader) + kInput1 +
-                                             "E 1 0.01 run_started -1 -1 0 0 0\n" + kInput2 +
+                                             "E 1 0.01 run_started 0 -1 0 0 0\n" + kInput2 +
                                              "F 2 0.02 arm no reply from servo 3\n");
     const RunLogContents log = read_run_log(folder.path());
     THEN("cycle 1 was stepped, cycle 2 was not, and the fault keeps its message") {

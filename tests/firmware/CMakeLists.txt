@@ -11,6 +11,8 @@ add_test(NAME "fidseek --check-config accepts the example file"
   COMMAND fidseek --check-config ${PROJECT_SOURCE_DIR}/firmware/fidseek.example.toml)
 add_test(NAME "fidseek --check-config accepts the simulator file"
   COMMAND fidseek --check-config ${PROJECT_SOURCE_DIR}/firmware/fidseek.sim.toml)
+add_test(NAME "fidseek --check-config accepts the e2e file"
+  COMMAND fidseek --check-config ${PROJECT_SOURCE_DIR}/tests/e2e/short.fidseek.toml)
 add_test(NAME "fidseek --check-config rejects a bad file"
   COMMAND fidseek --check-config ${CMAKE_CURRENT_SOURCE_DIR}/bad_baud.toml)
 set_tests_properties("fidseek --check-config rejects a bad file" PROPERTIES

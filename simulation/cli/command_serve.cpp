@@ -55,7 +55,7 @@ struct ServeOptionsCli {
   bool seed_given = false;
   double step_ms = 1.0;
   std::string truth_dir;  // --world: the world's truth goes to truth_dir/world-truth.txt
-  int tcp_port = 0;  // 0: no TCP endpoint
+  int tcp_port = 0;       // 0: no TCP endpoint
 };
 
 // The ARCOS controller on TCP too (--tcp), started; null without --tcp.

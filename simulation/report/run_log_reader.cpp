@@ -106,12 +106,12 @@ bool parse_record(const std::string& line, int number, RunLogContents& log) {
       e.time = time;
       double x = 0.0;
       double y = 0.0;
-      int number = 0;  // the log numbers fiducials from 1, 0 = none (firmware/README.md)
-      if (f.size() != 9 || !to_int(f[4], number) || number < 0 || !to_int(f[5], e.point) ||
+      int logged = 0;  // the log numbers fiducials from 1, 0 = none (firmware/README.md)
+      if (f.size() != 9 || !to_int(f[4], logged) || logged < 0 || !to_int(f[5], e.point) ||
           !to_int(f[6], e.code) || !to_double(f[7], x) || !to_double(f[8], y)) {
         return false;
       }
-      e.fiducial = number - 1;
+      e.fiducial = logged - 1;
       e.kind = f[3];
       e.position = Vec2(x, y);
       log.events.push_back(e);

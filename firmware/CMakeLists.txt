@@ -6,16 +6,19 @@ add_library(fidseek_firmware_core STATIC
   control_loop.cpp
   cycle_statistics.cpp
   cyton_arm.cpp
+  device_identity.cpp
   loop_clock.cpp
   pioneer_base.cpp
+  realtime.cpp
   run_log.cpp
   run_record.cpp
   run_summary.cpp
   stop_signal.cpp)
 target_include_directories(fidseek_firmware_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fidseek_firmware_core PUBLIC fidseek::algorithms fidseek::drivers PRIVATE fidseek::warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(fidseek_firmware_core PUBLIC fidseek::algorithms fidseek::drivers Threads::Threads PRIVATE fidseek::warnings)
 
-add_library(fidseek_firmware_config STATIC config_file.cpp)
+add_library(fidseek_firmware_config STATIC config_file.cpp config_limits.cpp config_source.cpp)
 target_link_libraries(fidseek_firmware_config PUBLIC fidseek_firmware_core PRIVATE fidseek::toml fidseek::warnings)
 
 # The console hookup: the firmware's OperatorConsole over console/'s model and screen.
@@ -23,7 +26,7 @@ add_library(fidseek_firmware_console STATIC console_operator.cpp)
 target_link_libraries(fidseek_firmware_console PUBLIC fidseek_firmware_core fidseek::console PRIVATE fidseek::warnings)
 
 # The onboard executable. Fully static (FIDSEEK_STATIC) so one file deploys to the robot.
-add_executable(fidseek main.cpp command_line.cpp robot_run.cpp)
+add_executable(fidseek main.cpp command_line.cpp device_paths.cpp robot_run.cpp)
 target_include_directories(fidseek PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fidseek PRIVATE fidseek_firmware_config fidseek_firmware_console fidseek_firmware_core fidseek::algorithms fidseek::drivers fidseek::console fidseek::warnings)
 if(FIDSEEK_STATIC)

@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <optional>
@@ -15,6 +14,8 @@
 
 #include "algorithms/mission/fiducial_search_mission.hpp"
 #include "drivers/cyton/joint_calibration.hpp"
+#include "firmware/config_limits.hpp"
+#include "firmware/config_source.hpp"
 
 namespace fidseek::firmware {
 
@@ -268,13 +269,42 @@ class Section {
   std::vector<std::string> keys_;
 };
 
-void read_pioneer(Section& s, PioneerPortConfig& out) {
-  s.text("port", out.port, 127);
-  s.integer("baud", out.baud, 9600, 115200);
+// [pioneer.limits]: bounds from ARIA's P3-DX parameters (MaxVelocity 2200 mm/s, MaxRVelocity
+// 500 deg/s, reference/pioneer-arcos.md "CONFIG packet"); accelerations up to 2 m/s^2, 10 rad/s^2.
+void read_pioneer_limits(Section& s, PioneerLimitsConfig& out) {
+  s.number("max_speed_m_s", out.max_speed_m_s, Bounds{0.0, 2.2, true});
+  s.number("max_turn_rate_rad_s", out.max_turn_rate_rad_s, Bounds{0.0, 8.7, true});
+  s.number("accel_m_s2", out.accel_m_s2, Bounds{0.0, 2.0, true});
+  s.number("decel_m_s2", out.decel_m_s2, Bounds{0.0, 2.0, true});
+  s.number("rot_accel_rad_s2", out.rot_accel_rad_s2, Bounds{0.0, 10.0, true});
+  s.number("rot_decel_rad_s2", out.rot_decel_rad_s2, Bounds{0.0, 10.0, true});
   s.reject_unknown_keys();
 }
 
+void read_pioneer(Section& s, PioneerPortConfig& out) {
+  s.text("port", out.port, 127);
+  s.integer("baud", out.baud, 9600, 115200);
+  // Under the controller's 2 s watchdog (reference/pioneer-arcos.md), with room for the STOP.
+  s.number("host_stall_s", out.host_stall_s, Bounds{0.02, 1.9});
+  if (std::optional<Section> limits = s.section("limits")) {
+    read_pioneer_limits(*limits, out.limits);
+  }
+  s.reject_unknown_keys();
+}
+
+// [cyton] models: the Model Number register value each servo (ids 0..7) must report (MX-28 29,
+// MX-64 310, MX-106 320, reference/cyton-dynamixel.md "Bus"; 0 = any MX). A bus that answers
+// with another model is refused at start-up, naming the joint, id, expected and found model.
+void read_cyton_models(Section& s, drivers::cyton::CytonConfig& out) {
+  if (const auto models = s.integers("models", drivers::cyton::kServoCount, 0, 65535)) {
+    for (std::size_t id = 0; id < drivers::cyton::kServoCount; ++id) {
+      out.expected_models[id] = static_cast<std::uint16_t>((*models)[id]);
+    }
+  }
+}
+
 void read_cyton(Section& s, drivers::cyton::CytonConfig& out) {
+  read_cyton_models(s, out);
   s.text("port", out.device, 127);
   s.integer("baud", out.baud, 9600, 4500000);
   s.boolean("require_gripper", out.require_gripper);
@@ -451,6 +481,30 @@ void read_control(Section& s, ControlConfig& out) {
   s.reject_unknown_keys();
 }
 
+// [realtime] (firmware/realtime.hpp): SCHED_FIFO priority 1 .. 99 (sched(7)); a CPU index
+// the kernel can name (CPU_SETSIZE is 1024).
+void read_realtime(Section& s, RealtimeConfig& out) {
+  s.boolean("enabled", out.enabled);
+  s.integer("priority", out.priority, 1, 99);
+  s.boolean("lock_memory", out.lock_memory);
+  s.integer("cpu", out.cpu, -1, 1023);
+  s.reject_unknown_keys();
+}
+
+// Every key of the file with "source:line:column", for config_limits.cpp's messages.
+void record_key_sources(const toml::table& table, const std::string& prefix,
+                        const std::string& source, std::map<std::string, std::string>& out) {
+  for (const auto& [name, node] : table) {
+    const std::string key = prefix + std::string(name.str());
+    if (const toml::table* sub = node.as_table()) {
+      record_key_sources(*sub, key + ".", source, out);
+      continue;
+    }
+    out[key] = source + ':' + std::to_string(node.source().begin.line) + ':' +
+               std::to_string(node.source().begin.column);
+  }
+}
+
 }  // namespace
 
 FirmwareConfig load_config_text(std::string_view text, const std::string& source) {
@@ -468,6 +522,7 @@ FirmwareConfig load_config_text(std::string_view text, const std::string& source
   // The fiducial layout is the artifact's, not the firmware's: no built-in default (paper table
   // 1 is in the example file).
   config.mission.fiducials.clear();
+  record_key_sources(root, "", source, config.key_sources);
   Section top(config.source, "", root, root.source());
   if (std::optional<Section> s = top.section("pioneer")) {
     read_pioneer(*s, config.pioneer);
@@ -490,6 +545,13 @@ FirmwareConfig load_config_text(std::string_view text, const std::string& source
   if (std::optional<Section> s = top.section("control")) {
     read_control(*s, config.control);
   }
+  if (config.pioneer.host_stall_s <= 1.0 / config.control.rate_hz) {
+    throw ConfigError(source + ":1:1: key 'pioneer.host_stall_s': expected more than one control " +
+                      "period (1 / control.rate_hz)");
+  }
+  if (std::optional<Section> s = top.section("realtime")) {
+    read_realtime(*s, config.realtime);
+  }
   if (std::optional<Section> s = top.section("log")) {
     s->text("dir", config.log.dir);
     s->reject_unknown_keys();
@@ -503,21 +565,17 @@ FirmwareConfig load_config_text(std::string_view text, const std::string& source
 }
 
 FirmwareConfig load_config_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw ConfigError(path + ": cannot open the configuration file");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return load_config_text(text.str(), path);
+  return load_config_text(read_config_source(path), path);  // regular files up to 1 MiB
 }
 
 void apply_overrides(const ConfigOverrides& o, FirmwareConfig& config) {
   if (!o.pioneer_port.empty()) {
     config.pioneer.port = o.pioneer_port;
+    config.key_sources["pioneer.port"] = "--pioneer-port";
   }
   if (!o.cyton_port.empty()) {
     config.cyton.device = o.cyton_port;
+    config.key_sources["cyton.port"] = "--cyton-port";
   }
   if (!o.sensor_socket.empty()) {
     if (o.sensor_socket.size() > 107) {
@@ -525,6 +583,7 @@ void apply_overrides(const ConfigOverrides& o, FirmwareConfig& config) {
     }
     config.sensor.kind = drivers::SensorInputKind::kSocket;
     config.sensor.socket.socket_path = o.sensor_socket;
+    config.key_sources["sensor.socket.path"] = "--sensor-socket";
   }
   if (!o.log_dir.empty()) {
     config.log.dir = o.log_dir;
@@ -540,16 +599,29 @@ void apply_overrides(const ConfigOverrides& o, FirmwareConfig& config) {
       throw ConfigError("--speed: expected a speed > 0 and at most 100 cm/s");
     }
     config.mission.base_speed = o.speed_m_s;
+    config.key_sources["mission.speed_m_s"] = "--speed";
   }
 }
 
 void check_assembled(const FirmwareConfig& config) {
+  check_config_limits(config);
   try {
     drivers::cyton::validate(config.cyton);
-    const mission::FiducialSearchMission probe(config.mission);
-    static_cast<void>(probe);
   } catch (const std::invalid_argument& e) {
     throw ConfigError(config.source + ": " + e.what());
+  }
+  try {
+    const mission::FiducialSearchMission probe(config.mission);
+    check_fiducial_reach(config, probe.reach());
+  } catch (const std::invalid_argument&) {
+    // What is left after the limits is the arm's reach at the search height.
+    std::ostringstream height;
+    height << config.mission.planner.search_height;
+    throw ConfigError(key_source(config, "arm.search_height_m") +
+                      ": key 'arm.search_height_m': expected a height the arm reaches with the "
+                      "tool pointing down, found " +
+                      height.str() +
+                      " (arm: the reach computation found no radius at that height)");
   }
 }
 

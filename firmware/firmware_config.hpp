@@ -4,17 +4,37 @@
 // parameters), the control loop and the run-log folder. A plain value built once at start-up;
 // std::string is fine here (configuration edge, never on the control-loop path).
 
+#include <map>
 #include <string>
 
 #include "algorithms/mission/mission_config.hpp"
 #include "drivers/cyton/cyton_config.hpp"
 #include "drivers/sensor/sensor_input.hpp"
+#include "firmware/realtime.hpp"
 
 namespace fidseek::firmware {
+
+// The limits the firmware sets on the controller at connect ([pioneer.limits]; SETV, SETRV,
+// SETA +/-, SETRA +/-, reference/pioneer-arcos.md "Motion commands"), so the base runs on these
+// rather than on whatever its FLASH holds. Defaults: the client's (p3dx limits, ARCOS default
+// accelerations).
+struct PioneerLimitsConfig {
+  double max_speed_m_s = 1.0;
+  double max_turn_rate_rad_s = 1.74;
+  double accel_m_s2 = 0.3;
+  double decel_m_s2 = 0.3;
+  double rot_accel_rad_s2 = 1.745;
+  double rot_decel_rad_s2 = 1.745;
+};
 
 struct PioneerPortConfig {
   std::string port = "/dev/ttyS0";  // the HOST serial port (reference/pioneer-arcos.md)
   int baud = 9600;                  // ARCOS default, 9600 8N1
+  // The client sends STOP when two of its steps are further apart than this (drivers/pioneer/
+  // pioneer_client.hpp, "Host stall"): s, more than one control period, under the
+  // controller's own 2 s watchdog.
+  double host_stall_s = 0.3;
+  PioneerLimitsConfig limits;
 };
 
 // The control loop (control_loop.hpp explains the rate).
@@ -35,6 +55,9 @@ struct LogConfig {
 
 struct FirmwareConfig {
   std::string source;  // the file it came from ("" for built-in defaults)
+  // Where each key's value came from, for messages after parsing (config_limits.hpp):
+  // "file:line:column" for a key of the file, "--speed" and the like for the command line.
+  std::map<std::string, std::string> key_sources;
   PioneerPortConfig pioneer;
   drivers::cyton::CytonConfig cyton;
   drivers::SensorInputConfig sensor;
@@ -43,6 +66,7 @@ struct FirmwareConfig {
   // SETO) is mapped into W by this pose. The mission's start_position is the same point.
   double start_heading = 0.0;  // rad, W
   ControlConfig control;
+  RealtimeConfig realtime;
   LogConfig log;
 };
 

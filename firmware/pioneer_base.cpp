@@ -13,6 +13,13 @@ drivers::PioneerConfig pioneer_client_config(const PioneerPortConfig& port) {
   drivers::PioneerConfig config;
   config.set_device(port.port.c_str());
   config.baud = port.baud;
+  config.host_stall_s = port.host_stall_s;
+  config.max_speed_m_s = port.limits.max_speed_m_s;
+  config.max_turn_rate_rad_s = port.limits.max_turn_rate_rad_s;
+  config.accel_m_s2 = port.limits.accel_m_s2;
+  config.decel_m_s2 = port.limits.decel_m_s2;
+  config.rot_accel_rad_s2 = port.limits.rot_accel_rad_s2;
+  config.rot_decel_rad_s2 = port.limits.rot_decel_rad_s2;
   return config;
 }
 
@@ -24,7 +31,27 @@ bool PioneerBase::connect(double timeout_s) {
   return wait_for_odometry(timeout_s, false);
 }
 
-bool PioneerBase::prepare_run(double timeout_s) { return wait_for_odometry(timeout_s, true); }
+bool PioneerBase::prepare_run(double timeout_s) {
+  if (latched_off_) {
+    format_message(message_.data(), message_.size(),
+                   "%s: the e-stop is latched: reset it (x, then y) before a run",
+                   client_.config().device.data());
+    return false;
+  }
+  return wait_for_odometry(timeout_s, true);
+}
+
+void PioneerBase::latch_motors_off() {
+  latched_off_ = true;
+  client_.set_enable_on_connect(false);
+  static_cast<void>(client_.enable_motors(false));  // not connected: OPEN leaves them off
+}
+
+bool PioneerBase::reset_emergency_stop() {
+  latched_off_ = false;
+  client_.set_enable_on_connect(true);
+  return client_.enable_motors(true) == drivers::CommandStatus::kSent;
+}
 
 bool PioneerBase::wait_for_odometry(double timeout_s, bool enable_first) {
   MonotonicClock clock;

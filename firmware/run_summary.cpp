@@ -61,6 +61,57 @@ class JsonBuffer {
   bool ok_ = true;
 };
 
+// "devices": the identity taken at bring-up (device_identity.hpp).
+void devices_json(JsonBuffer& j, const DeviceIdentity& d) {
+  const BaseIdentity& b = d.base;
+  j.raw(", \"devices\": {\"base\": {\"name\": ");
+  j.string(b.name.data());
+  j.raw(", \"class\": ");
+  j.string(b.robot_class.data());
+  j.raw(", \"subclass\": ");
+  j.string(b.subclass.data());
+  j.raw(", \"config_received\": %s", b.has_config ? "true" : "false");
+  if (b.has_config) {
+    j.raw(", \"serial_number\": ");
+    j.string(b.serial_number.data());
+    j.raw(", \"firmware\": ");
+    j.string(b.firmware.data());
+    j.raw(", \"limits\": {\"max_speed_m_s\": ");
+    j.number(b.limits.max_v_m_s);
+    j.raw(", \"max_turn_rate_rad_s\": ");
+    j.number(b.limits.max_w_rad_s);
+    j.raw(", \"accel_m_s2\": ");
+    j.number(b.limits.accel_m_s2);
+    j.raw(", \"decel_m_s2\": ");
+    j.number(b.limits.decel_m_s2);
+    j.raw(", \"rot_accel_rad_s2\": ");
+    j.number(b.limits.rot_accel_rad_s2);
+    j.raw(", \"rot_decel_rad_s2\": ");
+    j.number(b.limits.rot_decel_rad_s2);
+    j.raw("}, \"limits_as_configured\": %s", b.limits_as_configured ? "true" : "false");
+  }
+  j.raw(", \"dist_conv_factor\": ");
+  j.number(b.distance_mm_per_unit);
+  j.raw(", \"angle_conv_factor\": ");
+  j.number(b.angle_rad_per_unit);
+  j.raw(", \"vel_conv_factor\": ");
+  j.number(b.velocity_mm_s_per_unit);
+  j.raw("}, \"servos\": [");
+  bool first = true;
+  for (const ServoIdentity& s : d.servos) {
+    char model[24];
+    servo_model_name(s.model, model, sizeof model);
+    j.raw("%s{\"id\": %u, \"model\": %u, \"model_name\": ", first ? "" : ", ",
+          static_cast<unsigned>(s.id), static_cast<unsigned>(s.model));
+    j.string(model);
+    j.raw(", \"firmware\": %u}", static_cast<unsigned>(s.firmware));
+    first = false;
+  }
+  j.raw("], \"sensor\": ");
+  j.string(d.sensor.data());
+  j.raw("}");
+}
+
 }  // namespace
 
 std::size_t format_summary_json(const RunSummary& s, char* buffer, std::size_t size) {
@@ -86,7 +137,8 @@ std::size_t format_summary_json(const RunSummary& s, char* buffer, std::size_t s
     const auto& records = s.mission->records();
     for (std::size_t i = 0; i < records.size(); ++i) {
       const mission::FiducialRecord& r = records[i];
-      j.raw("%s{\"index\": %zu, \"state\": ", i == 0 ? "" : ", ", i);
+      // 1-based, as on the console, in events.log and in fidseek-sim's JSON (paper table 1).
+      j.raw("%s{\"index\": %zu, \"state\": ", i == 0 ? "" : ", ", i + 1);
       j.string(mission::to_string(r.state));
       j.raw(", \"search_time_s\": ");
       j.number(r.search_time);
@@ -108,6 +160,10 @@ std::size_t format_summary_json(const RunSummary& s, char* buffer, std::size_t s
     j.number(c.period().max());
     j.raw(", \"jitter_rms_s\": ");
     j.number(c.jitter_rms());
+    j.raw(", \"jitter_p50_s\": ");
+    j.number(c.jitter_quantile(0.5));
+    j.raw(", \"jitter_p99_s\": ");
+    j.number(c.jitter_quantile(0.99));
     j.raw(", \"jitter_max_s\": ");
     j.number(c.jitter_max());
     j.raw(", \"latency_max_s\": ");
@@ -116,11 +172,20 @@ std::size_t format_summary_json(const RunSummary& s, char* buffer, std::size_t s
     j.number(c.work().mean());
     j.raw(", \"work_max_s\": ");
     j.number(c.work().max());
-    j.raw(", \"overruns\": %llu}", static_cast<unsigned long long>(c.overruns()));
+    j.raw(", \"overruns\": %llu", static_cast<unsigned long long>(c.overruns()));
+    if (s.scheduling != nullptr) {
+      j.raw(", \"scheduling\": ");
+      j.string(s.scheduling);
+    }
+    j.raw("}");
   }
-  j.raw(", \"lost_records\": %llu, \"lost_sensor_edges\": %llu}",
+  j.raw(", \"lost_records\": %llu, \"lost_sensor_edges\": %llu",
         static_cast<unsigned long long>(s.lost_records),
         static_cast<unsigned long long>(s.lost_sensor_edges));
+  if (s.devices != nullptr) {
+    devices_json(j, *s.devices);
+  }
+  j.raw("}");
   return j.finish();
 }
 

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "simulation/cli/commands.hpp"
+#include "simulation/cli/output_check.hpp"
 #include "simulation/cli/progress_bar.hpp"
 #include "simulation/cli/scenario_option.hpp"
 #include "simulation/experiment/method_comparison.hpp"
@@ -72,6 +73,7 @@ void add_paper_command(CLI::App& app, const CommonOptions& common) {
   paper->callback([options, &common] {
     // The paper's world (the --scenario file or the built-in paper.toml) and the hard world,
     // each with every method on the same seeds; then the methods compared across both.
+    check_output_folder(options->output, "--output");  // before the first mission
     std::vector<WorldRuns> worlds;
     worlds.push_back(run_world("paper", load_scenario_option(common.scenario), options->repetitions,
                                options->threads, options->output, options->plots));

@@ -1,11 +1,13 @@
 // fidseek-sim: the host simulator. Runs the unchanged mission code against the simulated world
-// (run, sweep, paper, samples) and stands in for the robot's devices (serve).
+// (run, sweep, paper, samples), stands in for the robot's devices (serve) and reports the
+// firmware's run logs (report).
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
 
 #include "algorithms/common/version.hpp"
 #include "simulation/cli/commands.hpp"
+#include "simulation/cli/output_check.hpp"
 
 int main(int argc, char** argv) {
   using namespace fidseek::sim::cli;
@@ -21,10 +23,16 @@ int main(int argc, char** argv) {
   add_paper_command(app, common);
   add_samples_command(app, common);
   add_serve_command(app, common);
+  add_report_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; every other parse error is a usage error, exit 2 as in
+    // fidseek (firmware/README.md), not CLI11's own codes (105, 106, ...).
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const OutputError& e) {
+    std::cerr << "fidseek-sim: " << e.what() << '\n';
+    return 5;  // as fidseek's run-log folder error
   } catch (const std::exception& e) {
     std::cerr << "fidseek-sim: " << e.what() << '\n';
     return 1;

@@ -7,7 +7,16 @@
 #                      and leaves a valid run log (mission_e2e.sh)
 #   e2e_console        the operator console in tmux: a run started with keys, the fiducial
 #                      table filling in, the e-stop confirmed by the emulator (console_e2e.sh)
+#   e2e_console_latch  the console at 80x24, no key during a run: its clock and table keep up;
+#                      SPACE latches the e-stop (motors off at the emulator for 30 s, r
+#                      refused), x + y resets it with no motion (console_latch_e2e.sh, ~60 s)
 #   e2e_faults         the simulator killed mid-run, then restarted (fault_e2e.sh)
+#   e2e_fault_injection garbage, byte loss, delays and pauses on the Pioneer and Dynamixel links
+#                      through a pty man-in-the-middle, each fault's outcome and stop time
+#                      asserted, the fault table printed (fault_injection_e2e.py, short form;
+#                      --full and --repeat N for the long one)
+#   e2e_sigkill        fidseek SIGKILLed at 5 random moments, every run folder consistent
+#                      (sigkill_e2e.py; --runs N for more)
 #
 # The scripts take the binaries through $<TARGET_FILE:...>; each keeps its files in its own
 # mktemp folder and kills what it started on exit.
@@ -22,10 +31,7 @@ set(FIDSEEK_E2E_ENV
   "SCENARIO=${PROJECT_SOURCE_DIR}/simulation/scenarios/short.toml"
   "CONFIG=${CMAKE_CURRENT_SOURCE_DIR}/short.fidseek.toml"
   "LANG=C.UTF-8")
-if(FIDSEEK_SANITIZE)
-  list(APPEND FIDSEEK_E2E_ENV "E2E_SANITIZED=1")  # see skip_if_sanitized_startup_stall
-endif()
-foreach(script mission console faults)
+foreach(script mission console console_latch faults)
   add_test(NAME e2e_${script}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}_e2e.sh)
   set_tests_properties(e2e_${script} PROPERTIES
@@ -34,5 +40,18 @@ foreach(script mission console faults)
     LABELS e2e
     SKIP_RETURN_CODE 77
     # Real-time runs: they measure nothing useful while sharing two cores with each other.
+    RUN_SERIAL TRUE)
+endforeach()
+
+# e2e_report: fidseek-sim report of a SIL run, same environment (tests/simulation/report).
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/simulation/report ${CMAKE_CURRENT_BINARY_DIR}/report)
+
+foreach(script fault_injection sigkill)
+  add_test(NAME e2e_${script}
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/${script}_e2e.py)
+  set_tests_properties(e2e_${script} PROPERTIES
+    ENVIRONMENT "${FIDSEEK_E2E_ENV}"
+    TIMEOUT 240
+    LABELS e2e
     RUN_SERIAL TRUE)
 endforeach()

@@ -120,8 +120,10 @@ SCENARIO("each kind of bad input names file:line:column, the key and the expecta
     CHECK(message.find("not valid TOML") != std::string::npos);
   }
   GIVEN("a file that does not exist") {
-    CHECK_THROWS_WITH(load_config_file("/nonexistent/fidseek.toml"),
-                      "/nonexistent/fidseek.toml: cannot open the configuration file");
+    CHECK_THROWS_WITH(
+        load_config_file("/nonexistent/fidseek.toml"),
+        "/nonexistent/fidseek.toml: cannot read the configuration file: No such file or "
+        "directory");
   }
 }
 
@@ -146,4 +148,104 @@ SCENARIO("the command line's device paths and run choices override the file") {
   CHECK_THROWS_WITH(apply_overrides(bad, c),
                     "--method: expected \"stochastic\", \"spiral\", \"bayesian\" or "
                     "\"spiral-filter\", found \"random\"");
+}
+
+// [realtime] and pioneer.host_stall_s
+SCENARIO("the example file turns real-time operation on with its documented values") {
+  const FirmwareConfig c = load_config_file(FIDSEEK_SOURCE_DIR "/firmware/fidseek.example.toml");
+  CHECK(c.realtime.enabled);
+  CHECK(c.realtime.priority == 80);
+  CHECK(c.realtime.lock_memory);
+  CHECK(c.realtime.cpu == -1);
+  CHECK(c.pioneer.host_stall_s == 0.3);
+}
+
+SCENARIO("real-time keys and the host-stall bound are read from the file") {
+  GIVEN("a file that sets them all") {
+    const FirmwareConfig c = load_config_text(
+        kLayout +
+            "[pioneer]\nhost_stall_s = 0.75\n"
+            "[realtime]\nenabled = false\npriority = 42\nlock_memory = false\ncpu = 1\n",
+        "bad.toml");
+    THEN("each value arrives") {
+      CHECK_FALSE(c.realtime.enabled);
+      CHECK(c.realtime.priority == 42);
+      CHECK_FALSE(c.realtime.lock_memory);
+      CHECK(c.realtime.cpu == 1);
+      CHECK(c.pioneer.host_stall_s == 0.75);
+    }
+  }
+  GIVEN("a file without them") {
+    const FirmwareConfig c = load_config_text(kLayout, "bad.toml");
+    THEN("real time is on (the robot's default) and the client's 0.3 s bound is kept") {
+      CHECK(c.realtime.enabled);
+      CHECK(c.realtime.priority == 80);
+      CHECK(c.pioneer.host_stall_s == 0.3);
+    }
+  }
+}
+
+SCENARIO("bad real-time values name the file, line, key and the range") {
+  CHECK(error_for(kLayout + "[realtime]\npriority = 0\n") ==
+        "bad.toml:5:12: key 'realtime.priority': expected an integer from 1 to 99, found 0");
+  CHECK(error_for(kLayout + "[realtime]\npriority = 100\n") ==
+        "bad.toml:5:12: key 'realtime.priority': expected an integer from 1 to 99, found 100");
+  CHECK(error_for(kLayout + "[realtime]\ncpu = -2\n") ==
+        "bad.toml:5:7: key 'realtime.cpu': expected an integer from -1 to 1023, found -2");
+  CHECK(error_for(kLayout + "[realtime]\nenabled = \"yes\"\n") ==
+        "bad.toml:5:11: key 'realtime.enabled': expected true or false, found \"yes\"");
+  CHECK(error_for(kLayout + "[realtime]\nprio = 80\n") ==
+        "bad.toml:5:1: key 'realtime.prio': no such key here (misspelt?)");
+  CHECK(error_for(kLayout + "[pioneer]\nhost_stall_s = 2.5\n") ==
+        "bad.toml:5:16: key 'pioneer.host_stall_s': expected a number from 0.02 to 1.9, found 2.5");
+  // 0.02 s is allowed by the range but is not more than one period at 50 Hz.
+  CHECK(error_for(kLayout + "[pioneer]\nhost_stall_s = 0.02\n[control]\nrate_hz = 50\n") ==
+        "bad.toml:1:1: key 'pioneer.host_stall_s': expected more than one control period (1 / "
+        "control.rate_hz)");
+}
+
+SCENARIO("[pioneer.limits] sets the limits the firmware gives the controller") {
+  GIVEN("the example file") {
+    const FirmwareConfig c = load_config_file(FIDSEEK_SOURCE_DIR "/firmware/fidseek.example.toml");
+    CHECK(c.pioneer.limits.max_speed_m_s == 1.0);
+    CHECK(c.pioneer.limits.max_turn_rate_rad_s == 1.74);
+    CHECK(c.pioneer.limits.decel_m_s2 == 0.3);
+  }
+  GIVEN("a slower base") {
+    const FirmwareConfig c = load_config_text(
+        "[pioneer.limits]\nmax_speed_m_s = 0.25\nrot_decel_rad_s2 = 0.5\n" + kLayout, "t.toml");
+    CHECK(c.pioneer.limits.max_speed_m_s == 0.25);
+    CHECK(c.pioneer.limits.rot_decel_rad_s2 == 0.5);
+    CHECK(c.pioneer.limits.accel_m_s2 == 0.3);  // default kept
+  }
+  GIVEN("a speed above ARIA's P3-DX MaxVelocity") {
+    // 'max_speed_m_s = ' is 16 characters: the value starts in column 17.
+    CHECK(error_for("[pioneer.limits]\nmax_speed_m_s = 2.5\n" + kLayout) ==
+          "bad.toml:2:17: key 'pioneer.limits.max_speed_m_s': expected a number from 0 to 2.2, "
+          "found 2.5");
+  }
+  GIVEN("a misspelt limit") {
+    CHECK(error_for("[pioneer.limits]\nmax_sped_m_s = 1.0\n" + kLayout) ==
+          "bad.toml:2:1: key 'pioneer.limits.max_sped_m_s': no such key here (misspelt?)");
+  }
+}
+
+SCENARIO("[cyton] models names the Model Number each servo must report") {
+  GIVEN("MX-106 shoulders, MX-64 elbows and wrists, an MX-28 gripper") {
+    const FirmwareConfig c = load_config_text(
+        "[cyton]\nmodels = [320, 320, 320, 310, 310, 310, 310, 29]\n" + kLayout, "t.toml");
+    CHECK(c.cyton.expected_models[0] == 320);
+    CHECK(c.cyton.expected_models[3] == 310);
+    CHECK(c.cyton.expected_models[7] == 29);
+  }
+  GIVEN("the example file: any MX on every id") {
+    const FirmwareConfig c = load_config_file(FIDSEEK_SOURCE_DIR "/firmware/fidseek.example.toml");
+    for (const std::uint16_t m : c.cyton.expected_models) {
+      CHECK(m == fidseek::drivers::cyton::kAnyMxModel);
+    }
+  }
+  GIVEN("seven entries for eight servos") {
+    CHECK(error_for("[cyton]\nmodels = [29, 29, 29, 29, 29, 29, 29]\n" + kLayout) ==
+          "bad.toml:2:10: key 'cyton.models': expected an array of 8 integers, found 7 entries");
+  }
 }

@@ -4,6 +4,9 @@
 // odometry. Heading setpoints are tracked by a proportional turn rate that is also limited so the
 // base can stop turning at the target (w <= sqrt(2 a_rot |error|)).
 
+#include <utility>
+#include <vector>
+
 #include "simulation/emulators/pioneer/base_model.hpp"
 
 namespace fidseek::sim {
@@ -21,23 +24,36 @@ struct UnicycleLimits {
 
 class UnicycleBase final : public BaseModel {
  public:
-  explicit UnicycleBase(const UnicycleLimits& limits = UnicycleLimits{}) : limits_(limits) {}
+  explicit UnicycleBase(const UnicycleLimits& limits = UnicycleLimits{})
+      : physical_(limits), limits_(limits) {}
 
   void set_motors_enabled(bool on) override;
   void set_setpoint(const BaseSetpoint& setpoint) override { setpoint_ = setpoint; }
   void emergency_stop() override;
   void reset_odometry() override;
+  // Speed limits above the physical ones in UnicycleLimits are clamped to them.
+  void set_motion_limits(const BaseMotionLimits& limits) override;
   void advance(double dt_s) override;
   [[nodiscard]] BaseModelState state() const override { return state_; }
 
   [[nodiscard]] const UnicycleLimits& limits() const { return limits_; }
 
+  // Obstacles for the sonars, in the frame the base starts in (SETO does not move them).
+  void set_obstacles(std::vector<ObstacleSegment> obstacles) { obstacles_ = std::move(obstacles); }
+  void sonar_ranges_mm(std::array<std::uint16_t, kSonarCount>& out) const override;
+
  private:
   void integrate(double dt);
 
-  UnicycleLimits limits_;
+  UnicycleLimits physical_;  // as constructed
+  UnicycleLimits limits_;    // the physical ones narrowed by the controller's working limits
   BaseSetpoint setpoint_{};
   BaseModelState state_{};
+  // The pose in the start frame, which SETO does not reset (the sonars see the world).
+  double true_x_ = 0.0;
+  double true_y_ = 0.0;
+  double true_theta_ = 0.0;
+  std::vector<ObstacleSegment> obstacles_;
 };
 
 }  // namespace fidseek::sim

@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <thread>
@@ -181,6 +182,63 @@ SCENARIO("the client connects: SYNC0-2, OPEN, ENABLE, SIPs, PULSE") {
     CHECK(emulator.status().stops >= 1);
     CHECK(emulator.status().sessions_closed == 1);
   }
+}
+
+SCENARIO("the client sets the controller's limits from its configuration and reads CONFIG") {
+  UnicycleBase base;
+  ArcosEmulatorConfig emulator_config;
+  emulator_config.serial_number = "P3DX-0815";
+  ArcosEmulator emulator(base, emulator_config);
+  emulator.start();
+  PioneerConfig config = config_for(emulator.port_path());
+  config.max_speed_m_s = 0.5;        // SETV 500 (the emulator stores 750)
+  config.max_turn_rate_rad_s = 1.0;  // SETRV 57 (1.0 rad/s = 57.3 deg/s)
+  config.accel_m_s2 = 0.2;           // SETA 200
+  config.decel_m_s2 = 0.25;          // SETA -250
+  config.rot_accel_rad_s2 = 1.0;     // SETRA 57
+  config.rot_decel_rad_s2 = 1.2;     // SETRA -69 (68.75 deg/s^2)
+  PioneerClient client(config);
+  REQUIRE(connects(client));
+  REQUIRE(step_until(
+      client, [&] { return client.has_controller_config(); }, 5.0));
+  {  // then the controller holds our limits, and CONFIG says so
+    const arcos::ControllerConfig held = emulator.status().controller;
+    CHECK(held.trans_vel_max == 500);
+    CHECK(held.rot_vel_max == 57);
+    CHECK(held.trans_accel == 200);
+    CHECK(held.trans_decel == 250);
+    CHECK(held.rot_accel == 57);
+    CHECK(held.rot_decel == 69);
+    CHECK(client.limits_as_configured());
+    CHECK(std::string(client.controller_config().serial_number.data()) == "P3DX-0815");
+    CHECK(std::string(client.controller_config().subtype.data()) == "p3dx-sh");
+    CHECK(client.controller_limits().max_v_m_s == Approx(0.5));
+    CHECK(client.controller_limits().max_w_rad_s == Approx(57.0 * 3.14159265358979 / 180.0));
+    CHECK(client.controller_limits().decel_m_s2 == Approx(0.25));
+    CHECK(client.factors().distance_mm_per_unit == 1.0);
+  }
+  client.shutdown();
+}
+
+SCENARIO("a limit above the controller's top is capped there, and the client can tell") {
+  UnicycleBase base;
+  ArcosEmulator emulator(base);
+  emulator.start();
+  PioneerConfig config = config_for(emulator.port_path());
+  config.max_speed_m_s = 1.5;  // SETV 1500 against TransVelTop 1000
+  PioneerClient client(config);
+  REQUIRE(connects(client));
+  REQUIRE(step_until(
+      client, [&] { return client.has_controller_config(); }, 5.0));
+  CHECK_FALSE(client.limits_as_configured());
+  CHECK(client.controller_limits().max_v_m_s == Approx(1.0));
+  // A VEL of 1.2 m/s passes the client's own check (1.5) and is capped by the controller.
+  REQUIRE(client.drive(1.2, 0.0) == CommandStatus::kSent);
+  REQUIRE(step_until(
+      client, [&] { return emulator.status().motion_commands >= 2; }, 5.0));
+  CHECK(emulator.status().setpoint.v_m_s == Approx(1.0));
+  CHECK(emulator.status().capped_setpoints == 1);
+  client.shutdown();
 }
 
 SCENARIO("odometry advances at the commanded speed") {
@@ -543,4 +601,38 @@ SCENARIO("a stream handed to the client carries its bytes instead of its own ser
       }
     }
   }
+}
+
+SCENARIO("an e-stop latch keeps the motors off across a lost link and its reconnect") {
+  UnicycleBase base;
+  ArcosEmulator emulator(base);
+  emulator.start();
+  PioneerConfig config = config_for(emulator.port_path());
+  config.backoff_initial_s = 0.1;
+  PioneerClient client(config);
+  REQUIRE(connects(client));
+  REQUIRE(client.odometry().base.motors_on);  // ENABLE 1 after OPEN, by default
+  // The latch: E_STOP, and no ENABLE on any later connect.
+  REQUIRE(client.emergency_stop() == CommandStatus::kSent);
+  client.set_enable_on_connect(false);
+  REQUIRE(step_until(
+      client, [&] { return client.odometry().base.e_stop; }, 10.0));
+  // The controller goes silent, comes back, and the client opens a new session by itself.
+  emulator.stop();
+  REQUIRE(step_until(
+      client, [&] { return client.fault() == PioneerFault::kLinkLost; }, 10.0));
+  emulator.start();
+  REQUIRE(step_until(
+      client, [&] { return client.connected() && client.counters().connections == 2; }, 10.0));
+  // SIPs of the new session keep saying motors off: the reconnect sent no ENABLE.
+  const std::uint64_t after = client.odometry().sequence + 5;
+  REQUIRE(step_until(
+      client, [&] { return client.odometry().sequence > after; }, 10.0));
+  CHECK_FALSE(client.odometry().base.motors_on);
+  // The operator's reset: ENABLE 1, and the motors are on; no motion was commanded.
+  client.set_enable_on_connect(true);
+  REQUIRE(client.enable_motors(true) == CommandStatus::kSent);
+  REQUIRE(step_until(
+      client, [&] { return client.odometry().base.motors_on; }, 10.0));
+  CHECK(client.odometry().base.v_m_s == 0.0);
 }

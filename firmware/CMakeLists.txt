@@ -16,7 +16,7 @@ target_include_directories(fidseek_firmware_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fidseek_firmware_core PUBLIC fidseek::algorithms fidseek::drivers PRIVATE fidseek::warnings)
 
 add_library(fidseek_firmware_config STATIC config_file.cpp)
-target_link_libraries(fidseek_firmware_config PUBLIC fidseek_firmware_core PRIVATE fidseek::toml fidseek::warnings)
+target_link_libraries(fidseek_firmware_config PUBLIC fidseek_firmware_core PRIVATE fidseek::toml fidseek::toml_input fidseek::warnings)
 
 # The console hookup: the firmware's OperatorConsole over console/'s model and screen.
 add_library(fidseek_firmware_console STATIC console_operator.cpp)

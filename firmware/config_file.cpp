@@ -15,6 +15,7 @@
 
 #include "algorithms/mission/fiducial_search_mission.hpp"
 #include "drivers/cyton/joint_calibration.hpp"
+#include "toml_input/toml_input_check.hpp"
 
 namespace fidseek::firmware {
 
@@ -436,6 +437,10 @@ void read_control(Section& s, ControlConfig& out) {
 }  // namespace
 
 FirmwareConfig load_config_text(std::string_view text, const std::string& source) {
+  if (const std::optional<toml_input::TomlInputDefect> d = toml_input::check_toml_input(text)) {
+    throw ConfigError(source + ':' + std::to_string(d->line) + ':' + std::to_string(d->column) +
+                      ": not valid TOML: " + d->message);
+  }
   toml::table root;
   try {
     root = toml::parse(text, source);

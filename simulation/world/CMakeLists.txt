@@ -12,4 +12,4 @@ add_library(fidseek_world STATIC
   world.cpp)
 add_library(fidseek::world ALIAS fidseek_world)
 target_include_directories(fidseek_world PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fidseek_world PUBLIC fidseek::algorithms PRIVATE fidseek::toml fidseek::warnings)
+target_link_libraries(fidseek_world PUBLIC fidseek::algorithms PRIVATE fidseek::toml fidseek::toml_input fidseek::warnings)

@@ -4,8 +4,11 @@
 #include <toml++/toml.h>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <utility>
+
+#include "toml_input/toml_input_check.hpp"
 
 namespace fidseek::sim {
 
@@ -319,6 +322,14 @@ void read_scenario(std::string_view source, const toml::table& root, Scenario& s
     if (maximum < minimum) {
       r.fail(r.location("speed_max_m_s"), "speed_max_m_s", "must not be below speed_min_m_s");
     }
+    // The count in floating point first: a huge range must not overflow an int or allocate.
+    const double intervals = std::round((maximum - minimum) / step);
+    if (!(intervals < static_cast<double>(kMaxSweepSpeeds))) {
+      std::ostringstream message;
+      message << "speed_min_m_s " << minimum << " to speed_max_m_s " << maximum << " in steps of "
+              << step << " gives " << intervals + 1 << " speeds; at most " << kMaxSweepSpeeds;
+      r.fail(r.location("speed_step_m_s"), "speed_step_m_s", message.str());
+    }
     s.experiment.speeds = speed_range(minimum, maximum, step);
     r.number("heading_rad", s.experiment.heading, Range::kAny);
     r.integer("repetitions", s.experiment.repetitions, 1);
@@ -351,6 +362,11 @@ Scenario paper_scenario() {
 Scenario parse_scenario(std::string_view text, std::string_view source_name) {
   Scenario s = paper_scenario();
   s.source = std::string(source_name);
+  if (const std::optional<toml_input::TomlInputDefect> d = toml_input::check_toml_input(text)) {
+    std::ostringstream out;
+    out << source_name << ':' << d->line << ':' << d->column << ": " << d->message;
+    throw ScenarioError(out.str());
+  }
   toml::table root;
   try {
     root = toml::parse(text, source_name);

@@ -17,6 +17,10 @@
 namespace fidseek::sim {
 
 // Paper sec. 3: speeds 1..3 cm/s in 0.25 cm/s steps, heading 0, 10 repetitions.
+// A sweep's speeds are listed one by one (and each runs `repetitions` missions): a range that
+// gives more than this is a typo in the file, refused by name rather than allocated.
+inline constexpr int kMaxSweepSpeeds = 1000;
+
 struct ExperimentPlan {
   std::vector<double> speeds;  // m/s, in order
   double heading = 0.0;        // rad

@@ -154,3 +154,35 @@ SCENARIO("a bad scenario is refused with the file, the line and the key") {
     }
   }
 }
+
+SCENARIO("the scenario reader refuses the inputs that reach toml++'s defects") {
+  CHECK(error_of("x\xc3\xa9 = 1\n") ==
+        "bad.toml:1:2: character U+00E9 outside a string or comment (TOML allows only ASCII "
+        "there)");
+  CHECK(error_of("[=") == "bad.toml:1:2: table header: expected a table name after '['");
+}
+
+SCENARIO("a speed range that gives too many speeds is refused, not allocated or wrapped") {
+  // (1e7 - 0.01) / 0.01 + 1 = 1e9 speeds (8 GB of doubles); 3e7 / 0.01 = 3e9 overflows an int.
+  THEN("max 1e7 m/s in steps of 0.01 names the step key and the count") {
+    CHECK(error_of("[experiment]\nspeed_min_m_s = 0.01\nspeed_max_m_s = 1e7\n"
+                   "speed_step_m_s = 0.01\n") ==
+          "bad.toml:4:18: key 'experiment.speed_step_m_s': speed_min_m_s 0.01 to speed_max_m_s "
+          "1e+07 in steps of 0.01 gives 1e+09 speeds; at most 1000");
+  }
+  THEN("max 3e7 m/s is refused too, never an empty list") {
+    CHECK(error_of("[experiment]\nspeed_min_m_s = 0.01\nspeed_max_m_s = 3e7\n"
+                   "speed_step_m_s = 0.01\n")
+              .find("gives 3e+09 speeds; at most 1000") != std::string::npos);
+  }
+  THEN("max inf is refused") {
+    CHECK(error_of("[experiment]\nspeed_max_m_s = inf\n").find("speeds; at most 1000") !=
+          std::string::npos);
+  }
+  THEN("1000 speeds exactly are accepted") {
+    const Scenario s = parse_scenario(
+        "[experiment]\nspeed_min_m_s = 0.001\nspeed_max_m_s = 1.0\nspeed_step_m_s = 0.001\n",
+        "ok.toml");
+    CHECK(s.experiment.speeds.size() == 1000);
+  }
+}

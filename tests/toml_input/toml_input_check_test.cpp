@@ -1,0 +1,115 @@
+// The boundary in front of toml++ (toml_input/): what it rejects, where it says, and that it lets
+// ordinary TOML through. The regression inputs come from issue 10; the code-point boundaries were
+// measured by running toml++ 3.3.0 under UBSan on "a = 1 <c>\n" for each boundary character.
+#include "toml_input/toml_input_check.hpp"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <string>
+
+using fidseek::toml_input::check_toml_input;
+using fidseek::toml_input::is_unhandled_by_toml_whitespace_table;
+using fidseek::toml_input::TomlInputDefect;
+
+namespace {
+
+// "line:column: message" of the first defect, or "" when the text may be parsed.
+std::string defect_of(const std::string& text) {
+  const std::optional<TomlInputDefect> d = check_toml_input(text);
+  if (!d) {
+    return "";
+  }
+  return std::to_string(d->line) + ":" + std::to_string(d->column) + ": " + d->message;
+}
+
+}  // namespace
+
+SCENARIO("the issue's inputs are stopped before toml++ sees them") {
+  THEN("'xé = 1' (78 c3 a9 20 3d 20 31 0a) names the character at line 1, column 2") {
+    CHECK(defect_of("\x78\xc3\xa9\x20\x3d\x20\x31\x0a") ==
+          "1:2: character U+00E9 outside a string or comment (TOML allows only ASCII there)");
+  }
+  THEN("'[=' (5b 3d) is a table header without a name at column 2") {
+    CHECK(defect_of("\x5b\x3d") == "1:2: table header: expected a table name after '['");
+  }
+  THEN("the same after other lines counts lines and characters") {
+    CHECK(defect_of("a = \"é\"\n\n[[ =]]\n") ==
+          "3:4: table header: expected a table name after '['");
+    CHECK(defect_of("# é\nb = 1 \xe3\x80\x81\n").rfind("2:7: character U+3001", 0) == 0);
+    CHECK(defect_of("[\n").rfind("1:2: table header", 0) == 0);
+    CHECK(defect_of("[#x]\n").rfind("1:2: table header", 0) == 0);
+    CHECK(defect_of("[").rfind("1:2: table header", 0) == 0);
+  }
+}
+
+SCENARIO("text that is not UTF-8 is refused with the offending byte") {
+  CHECK(defect_of("a = \"\xff\"\n") ==
+        "1:6: not UTF-8 (byte 0xFF does not start a valid sequence)");
+  CHECK(defect_of("a = \"\xc0\x80\"\n").rfind("1:6: not UTF-8 (byte 0xC0", 0) == 0);  // overlong
+  CHECK(defect_of("a = \"\xed\xa0\x80\"\n").rfind("1:6: not UTF-8", 0) == 0);         // surrogate
+  CHECK(defect_of("a = \"\xf4\x90\x80\x80\"\n").rfind("1:6: not UTF-8", 0) == 0);     // > 10FFFF
+  CHECK(defect_of("a = \"\xe2\x82").rfind("1:6: not UTF-8", 0) == 0);                 // cut short
+  CHECK(defect_of("# \x80\n").rfind("1:3: not UTF-8 (byte 0x80", 0) == 0);  // in a comment
+}
+
+SCENARIO("a multi-line basic string's backslash is followed by no character toml++ mishandles") {
+  CHECK(defect_of("a = \"\"\"\\\xc3\xa9\"\"\"\n")
+            .rfind("1:9: character U+00E9 after a backslash", 0) == 0);
+  CHECK(defect_of("a = \"\"\"x\\\n   \xc3\xa9\"\"\"\n")
+            .rfind("2:4: character U+00E9 after a backslash", 0) == 0);
+  THEN("characters the library handles pass, and so does é elsewhere in the string") {
+    CHECK(defect_of("a = \"\"\"x\\\n   \xe4\xb8\xad\"\"\"\n").empty());       // U+4E2D
+    CHECK(defect_of("a = \"\"\"caf\xc3\xa9 \\\\ \xc3\xa9\"\"\"\n").empty());  // "\\" then é
+  }
+}
+
+SCENARIO("ordinary TOML passes, non-ASCII included where TOML allows it") {
+  CHECK(defect_of("").empty());
+  CHECK(defect_of("\xEF\xBB\xBF"
+                  "a = 1\n")
+            .empty());  // byte order mark
+  CHECK(defect_of("name = \"caf\xc3\xa9\" # d\xc3\xa9j\xc3\xa0 vu\n").empty());
+  CHECK(defect_of("name = 'caf\xc3\xa9'\nq = \"\\\"[=\"\nr = '''\n[=\n'''\n").empty());
+  CHECK(defect_of("s = \"\"\"\n[=\"\"\"\"\"\n[t]\n").empty());  // a quote run closes it
+  CHECK(
+      defect_of("a = [\n  [1, 2],\n  {x = 1},\n  [+1],\n]\n[t]\n[[u]]\n[\"q\"]\n['r']\n").empty());
+  CHECK(defect_of("[ t ]\n[[ u ]]\n[]\n").empty());  // '[]': toml++ reports blank keys itself
+}
+
+SCENARIO("the code points toml++ 3.3.0 cannot classify as whitespace, at each boundary") {
+  CHECK_FALSE(is_unhandled_by_toml_whitespace_table(0x00A0));
+  CHECK(is_unhandled_by_toml_whitespace_table(0x00A1));
+  CHECK(is_unhandled_by_toml_whitespace_table(0x00E9));
+  CHECK(is_unhandled_by_toml_whitespace_table(0x0499));
+  CHECK_FALSE(is_unhandled_by_toml_whitespace_table(0x049A));
+  CHECK_FALSE(is_unhandled_by_toml_whitespace_table(0x2C5D));
+  CHECK(is_unhandled_by_toml_whitespace_table(0x2C5E));
+  CHECK(is_unhandled_by_toml_whitespace_table(0x2F3E));
+  CHECK_FALSE(is_unhandled_by_toml_whitespace_table(0x3000));
+  CHECK(is_unhandled_by_toml_whitespace_table(0x3001));
+  CHECK(is_unhandled_by_toml_whitespace_table(0x3057));
+  CHECK_FALSE(is_unhandled_by_toml_whitespace_table(0x3058));
+  CHECK_FALSE(is_unhandled_by_toml_whitespace_table(0xFB25));
+  CHECK(is_unhandled_by_toml_whitespace_table(0xFB26));
+  CHECK(is_unhandled_by_toml_whitespace_table(0xFCF6));
+  CHECK(is_unhandled_by_toml_whitespace_table(0xFEFE));
+  CHECK_FALSE(is_unhandled_by_toml_whitespace_table(0xFEFF));
+}
+
+SCENARIO("every committed TOML regression input is refused by the boundary") {
+  // tests/fuzz/regressions/toml: the issue's inputs and the smallest crashes a libFuzzer run
+  // found against the unguarded toml++ (replayed through both readers by fuzz_replay_*).
+  int inputs = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(FIDSEEK_SOURCE_DIR "/tests/fuzz/regressions/toml")) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    INFO(entry.path().filename().string());
+    CHECK(check_toml_input(text).has_value());
+    ++inputs;
+  }
+  CHECK(inputs >= 15);
+}

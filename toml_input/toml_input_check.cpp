@@ -1,0 +1,317 @@
+#include "toml_input/toml_input_check.hpp"
+
+#include <cstddef>
+#include <cstdio>
+
+namespace fidseek::toml_input {
+
+namespace {
+
+// One decoded character: its code point and how many bytes it took (0 = not UTF-8).
+struct Decoded {
+  char32_t code_point = 0;
+  std::size_t length = 0;
+};
+
+// RFC 3629, section 4 (UTF8-octets): the shortest form only, no surrogates, at most U+10FFFF.
+Decoded decode_utf8(std::string_view text, std::size_t at) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  const unsigned char lead = byte(at);
+  if (lead < 0x80) {
+    return {lead, 1};
+  }
+  std::size_t length = 0;
+  char32_t value = 0;
+  char32_t smallest = 0;
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+    value = lead & 0x1Fu;
+    smallest = 0x80;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    value = lead & 0x0Fu;
+    smallest = 0x800;
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    value = lead & 0x07u;
+    smallest = 0x10000;
+  } else {
+    return {};  // a continuation byte, C0/C1 (overlong) or F5..FF
+  }
+  if (at + length > text.size()) {
+    return {};
+  }
+  for (std::size_t i = 1; i < length; ++i) {
+    if ((byte(at + i) & 0xC0u) != 0x80u) {
+      return {};
+    }
+    value = (value << 6) | (byte(at + i) & 0x3Fu);
+  }
+  if (value < smallest || value > 0x10FFFF || (value >= 0xD800 && value <= 0xDFFF)) {
+    return {};
+  }
+  return {value, length};
+}
+
+bool is_bare_key_character(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '-';
+}
+
+std::string code_point_text(char32_t c) {
+  char buffer[16];
+  std::snprintf(buffer, sizeof buffer, "U+%04X", static_cast<unsigned>(c));
+  return buffer;
+}
+
+// Walks the text once, keeping only as much of TOML's structure as the checks need: whether we
+// are in a comment or which kind of string, how deep in array/inline-table brackets a value is,
+// and whether the next character starts a line's statement (where '[' opens a table header).
+class Scanner {
+ public:
+  explicit Scanner(std::string_view text) : text_(text) {}
+
+  std::optional<TomlInputDefect> run() {
+    if (text_.substr(0, 3) == "\xEF\xBB\xBF") {
+      advance(3);  // a UTF-8 byte order mark, which toml++ skips
+    }
+    while (at_ < text_.size() && !defect_) {
+      const Decoded d = decode_utf8(text_, at_);
+      if (d.length == 0) {
+        fail("not UTF-8 (byte 0x" + hex(static_cast<unsigned char>(text_[at_])) +
+             " does not start a valid sequence)");
+        break;
+      }
+      switch (state_) {
+        case State::kValue:
+          value_character(d);
+          break;
+        case State::kComment:
+          if (d.code_point == '\n') {
+            state_ = State::kValue;
+            continue;  // the newline is the value state's
+          }
+          advance(d.length);
+          break;
+        case State::kBasic:
+        case State::kLiteral:
+          single_line_string_character(d);
+          break;
+        case State::kMultiLineBasic:
+        case State::kMultiLineLiteral:
+          multi_line_string_character(d);
+          break;
+      }
+    }
+    return defect_;
+  }
+
+ private:
+  enum class State { kValue, kComment, kBasic, kLiteral, kMultiLineBasic, kMultiLineLiteral };
+
+  static std::string hex(unsigned value) {
+    char buffer[8];
+    std::snprintf(buffer, sizeof buffer, "%02X", value);
+    return buffer;
+  }
+
+  void fail(std::string message) {
+    if (!defect_) {
+      defect_ = TomlInputDefect{line_, column_, std::move(message)};
+    }
+  }
+
+  void advance(std::size_t bytes) {
+    for (std::size_t end = at_ + bytes; at_ < end; ++at_) {
+      const auto byte = static_cast<unsigned char>(text_[at_]);
+      if (byte == '\n') {
+        ++line_;
+        column_ = 1;
+      } else if ((byte & 0xC0u) != 0x80u) {
+        ++column_;  // count code points, not continuation bytes
+      }
+    }
+  }
+
+  [[nodiscard]] char peek(std::size_t offset) const {
+    return at_ + offset < text_.size() ? text_[at_ + offset] : '\0';
+  }
+
+  [[nodiscard]] std::size_t quote_run(char quote) const {
+    std::size_t n = 0;
+    while (peek(n) == quote) {
+      ++n;
+    }
+    return n;
+  }
+
+  void value_character(const Decoded& d) {
+    const char32_t c = d.code_point;
+    if (c >= 0x80) {
+      fail("character " + code_point_text(c) +
+           " outside a string or comment (TOML allows only ASCII there)");
+      return;
+    }
+    switch (c) {
+      case '\n':
+        statement_start_ = depth_ == 0;
+        advance(1);
+        return;
+      case ' ':
+      case '\t':
+      case '\r':
+        advance(1);
+        return;
+      case '#':
+        state_ = State::kComment;
+        advance(1);
+        return;
+      case '"':
+      case '\'': {
+        const bool multi_line = quote_run(static_cast<char>(c)) >= 3;
+        state_ = c == '"' ? (multi_line ? State::kMultiLineBasic : State::kBasic)
+                          : (multi_line ? State::kMultiLineLiteral : State::kLiteral);
+        statement_start_ = false;
+        advance(multi_line ? 3 : 1);
+        return;
+      }
+      case '[':
+        if (statement_start_ && depth_ == 0) {
+          table_header();
+          return;
+        }
+        ++depth_;
+        break;
+      case '{':
+        ++depth_;
+        break;
+      case ']':
+      case '}':
+        if (depth_ > 0) {
+          --depth_;
+        }
+        break;
+      default:
+        break;
+    }
+    statement_start_ = false;
+    advance(1);
+  }
+
+  // '[' or '[[' then optional blanks, then what toml++'s parse_table_header() hands to
+  // parse_key() unchecked unless it is ']' (which it reports itself).
+  void table_header() {
+    statement_start_ = false;
+    advance(1);
+    skip_blanks();
+    if (peek(0) == '[') {
+      advance(1);
+      skip_blanks();
+    }
+    const char next = peek(0);
+    if (at_ >= text_.size() || !(is_bare_key_character(next) || next == '"' || next == '\'' ||
+                                 next == ']' || next == '[')) {
+      fail("table header: expected a table name after '['");
+    }
+  }
+
+  void skip_blanks() {
+    while (peek(0) == ' ' || peek(0) == '\t') {
+      advance(1);
+    }
+  }
+
+  void single_line_string_character(const Decoded& d) {
+    const char quote = state_ == State::kBasic ? '"' : '\'';
+    if (d.code_point == '\n') {
+      state_ = State::kValue;  // unterminated: toml++ reports it
+      return;
+    }
+    if (d.code_point == static_cast<char32_t>(quote)) {
+      state_ = State::kValue;
+    } else if (state_ == State::kBasic && d.code_point == '\\' && peek(1) != '\n' &&
+               at_ + 1 < text_.size()) {
+      advance(1);  // the escaped character is content (\" does not close)
+      const Decoded escaped = decode_utf8(text_, at_);
+      if (escaped.length == 0) {
+        return;  // reported by the next round
+      }
+      advance(escaped.length);
+      return;
+    }
+    advance(d.length);
+  }
+
+  void multi_line_string_character(const Decoded& d) {
+    const char quote = state_ == State::kMultiLineBasic ? '"' : '\'';
+    if (d.code_point == static_cast<char32_t>(quote)) {
+      const std::size_t run = quote_run(quote);
+      if (run >= 3) {
+        state_ = State::kValue;  // up to two more quotes belong to the string; toml++ checks
+      }
+      advance(run);
+      return;
+    }
+    if (state_ == State::kMultiLineBasic && d.code_point == '\\') {
+      advance(1);
+      multi_line_escape();
+      return;
+    }
+    advance(d.length);
+  }
+
+  // After '\' in a multi-line basic string toml++ asks is_whitespace() of the next character and,
+  // for a line-ending backslash, of every character up to the first that is not whitespace.
+  void multi_line_escape() {
+    bool line_ending = false;
+    while (at_ < text_.size()) {
+      const Decoded d = decode_utf8(text_, at_);
+      if (d.length == 0) {
+        return;  // reported by the caller's next round
+      }
+      if (is_unhandled_by_toml_whitespace_table(d.code_point)) {
+        fail("character " + code_point_text(d.code_point) +
+             " after a backslash in a multi-line string (toml++ 3.3.0 cannot classify it there)");
+        return;
+      }
+      const bool blank = d.code_point == ' ' || d.code_point == '\t' || d.code_point == '\r' ||
+                         d.code_point == '\n';
+      if (!blank) {
+        if (!line_ending) {
+          advance(d.length);  // an escape's character is content: \" does not close
+        }
+        return;  // after a line-ending backslash the first non-blank is read as usual
+      }
+      line_ending = true;
+      advance(d.length);
+    }
+  }
+
+  std::string_view text_;
+  std::size_t at_ = 0;
+  int line_ = 1;
+  int column_ = 1;
+  State state_ = State::kValue;
+  int depth_ = 0;
+  bool statement_start_ = true;
+  std::optional<TomlInputDefect> defect_;
+};
+
+}  // namespace
+
+bool is_unhandled_by_toml_whitespace_table(char32_t c) {
+  // toml++ 3.3.0 unicode_autogenerated.h, is_non_ascii_horizontal_whitespace(): c in
+  // [U+00A0, U+FEFF] is split into blocks of 0x3FA code points, block k = (c - 0xA0) / 0x3FA;
+  // the bit mask 0x7FFFFFFFFFFFF75E returns false for every block except 0, 5, 7, 11 and 63;
+  // U+00A0, U+3000 and U+FEFF return true; the switch handles blocks 5 and 7 and reaches
+  // TOML_UNREACHABLE for the rest of blocks 0 (U+00A0-U+0499), 11 (U+2C5E-U+3057) and 63
+  // (U+FB26-U+FEFF).
+  return (c >= 0x00A1 && c <= 0x0499) || (c >= 0x2C5E && c <= 0x3057 && c != 0x3000) ||
+         (c >= 0xFB26 && c <= 0xFEFE);
+}
+
+std::optional<TomlInputDefect> check_toml_input(std::string_view text) {
+  return Scanner(text).run();
+}
+
+}  // namespace fidseek::toml_input

@@ -45,15 +45,20 @@ Decoder::Event Decoder::poll() {
       return Event::kBadCrc;
     }
     packet_.id = id;
-    packet_.instruction = window_[kHeaderSize];
-    packet_.params.clear();
-    // The INST byte is never FF, so unstuffing the parameters alone matches the stuffed region.
-    const bool unstuffed =
-        unstuff(window_.data() + kHeaderSize + 1, length - kMinLength, packet_.params);
+    // Stuffing covers INST..last parameter (reference/cyton-dynamixel.md), so an INST of FF can
+    // begin an FF FF FD: unstuff the region as one, then split off INST.
+    FixedVector<std::uint8_t, kMaxParameters + 1> region;
+    const bool unstuffed = unstuff(window_.data() + kHeaderSize, length - 2, region);
     window_.drop_front(total);
+    packet_.instruction = unstuffed ? region[0] : 0;
+    packet_.params.clear();
+    for (std::size_t i = 1; unstuffed && i < region.size(); ++i) {
+      (void)packet_.params.push_back(region[i]);  // fits: region holds at most kMaxParameters + 1
+    }
     if (!unstuffed) {
       packet_.params.clear();
       ++statistics_.bad_stuffing;
+      statistics_.bad_stuffing_bytes += total;
       return Event::kBadStuffing;
     }
     ++statistics_.packets;

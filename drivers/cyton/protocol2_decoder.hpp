@@ -28,6 +28,7 @@ class Decoder {
     std::size_t bad_crcs = 0;
     std::size_t bad_lengths = 0;
     std::size_t bad_stuffing = 0;
+    std::size_t bad_stuffing_bytes = 0;  // the whole frames dropped for bad stuffing
     std::size_t discarded_bytes = 0;
   };
 
@@ -37,6 +38,7 @@ class Decoder {
 
   [[nodiscard]] const Packet& packet() const { return packet_; }
   [[nodiscard]] const Statistics& statistics() const { return statistics_; }
+  [[nodiscard]] std::size_t buffered() const { return window_.size(); }
 
  private:
   ReceiveWindow<kMaxPacketSize> window_;

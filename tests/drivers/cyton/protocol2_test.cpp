@@ -156,6 +156,31 @@ SCENARIO("the protocol 2.0 decoder reads, resynchronises and unstuffs") {
               std::vector<std::uint8_t>{0x74, 0x00, 0xFF, 0xFF, 0xFD, 0x00});
     }
   }
+  GIVEN("a frame whose INST is FF, so that INST and the first parameters form FF FF FD") {
+    // Region INST..params = FF | FF FD 01, stuffed FF FF FD FD 01; LEN = 5 + 2 CRC = 7.
+    std::vector<std::uint8_t> stream{0xFF, 0xFF, 0xFD, 0x00, 0x01, 0x07,
+                                     0x00, 0xFF, 0xFF, 0xFD, 0xFD, 0x01};
+    // CRC-16 by the bit: polynomial 0x8005, initial 0, MSB first (the e-manual's CRC, computed
+    // here without the codec's table). Issue 10 quotes the frame's CRC bytes as FF 7B.
+    std::uint16_t crc = 0;
+    for (const std::uint8_t byte : stream) {
+      crc ^= static_cast<std::uint16_t>(byte << 8U);
+      for (int bit = 0; bit < 8; ++bit) {
+        crc = (crc & 0x8000U) != 0 ? static_cast<std::uint16_t>((crc << 1U) ^ 0x8005U)
+                                   : static_cast<std::uint16_t>(crc << 1U);
+      }
+    }
+    REQUIRE(crc == 0x7BFF);
+    stream.push_back(static_cast<std::uint8_t>(crc & 0xFFU));
+    stream.push_back(static_cast<std::uint8_t>(crc >> 8U));
+    const Decoded d = decode(decoder, stream);
+    THEN("INST is FF and the parameters are FF FD 01, the stuffed FD dropped once") {
+      REQUIRE(d.packets.size() == 1);
+      CHECK(d.packets[0].instruction == 0xFF);
+      CHECK(std::vector<std::uint8_t>(d.packets[0].params.begin(), d.packets[0].params.end()) ==
+            std::vector<std::uint8_t>{0xFF, 0xFD, 0x01});
+    }
+  }
 }
 
 SCENARIO("protocol 2.0 round trips survive random parameters and noise") {

@@ -190,7 +190,9 @@ void ControlCycle::safe_stop(double now_s, RunOutcome why, const char* device,
   }
   char text[kMaxMessageLength];
   format_message(text, sizeof text, "stop (%s): base %s, arm %s", to_string(why),
-                 base_stopped ? "STOP sent" : "STOP failed",
+                 base_stopped                           ? "STOP sent"
+                 : devices_.base.stopped_at_link_loss() ? "STOP + CLOSE sent when its link was lost"
+                                                        : "STOP failed",
                  arm_held ? "held at its present position"
                           : "not commanded (it keeps its current goal, torque on)");
   write_record(format_note(cycle_, t, text, line_.data(), line_.size()), true);

@@ -36,6 +36,9 @@ class BaseDevice {
   [[nodiscard]] virtual DeviceStatus emergency_stop() = 0;  // ARCOS E_STOP
   // Why the last call failed, naming the port ("" if none).
   [[nodiscard]] virtual const char* message() const = 0;
+  // True when the link was lost and the base was sent STOP + CLOSE before its port closed, so a
+  // later stop() cannot reach it but the base was told to stop.
+  [[nodiscard]] virtual bool stopped_at_link_loss() const { return false; }
 
  protected:
   BaseDevice() = default;

@@ -33,6 +33,9 @@ class PioneerBase final : public BaseDevice {
   [[nodiscard]] DeviceStatus stop() override;
   [[nodiscard]] DeviceStatus emergency_stop() override;
   [[nodiscard]] const char* message() const override { return message_.data(); }
+  [[nodiscard]] bool stopped_at_link_loss() const override {
+    return !client_.connected() && client_.stop_sent_at_fault();
+  }
 
   [[nodiscard]] const drivers::PioneerClient& client() const { return client_; }
 

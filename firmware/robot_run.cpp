@@ -211,6 +211,8 @@ int run_on_robot(const FirmwareConfig& config, OperatorConsole* console, std::FI
     summary.outcome = RunOutcome::kDeviceFault;
     summary.reason = reason.data();
     summary.run_folder = log->folder().c_str();
+    summary.method = mission::to_string(config.mission.method);
+    summary.speed_m_s = config.mission.base_speed;
     emit_summary(summary, log.get(), summary_out);
     return kExitStartup;
   }

@@ -73,6 +73,11 @@ std::size_t format_summary_json(const RunSummary& s, char* buffer, std::size_t s
     j.string(mission::to_string(s.mission->config().method));
     j.raw(", \"speed_m_s\": ");
     j.number(s.mission->config().base_speed);
+  } else if (s.method != nullptr) {
+    j.raw(", \"method\": ");
+    j.string(s.method);
+    j.raw(", \"speed_m_s\": ");
+    j.number(s.speed_m_s);
   }
   j.raw(", \"reason\": ");
   j.string(s.reason);
@@ -95,6 +100,8 @@ std::size_t format_summary_json(const RunSummary& s, char* buffer, std::size_t s
       j.raw(", \"points_tried\": %d, \"plans\": %d}", r.points_tried, r.plans);
     }
     j.raw("]");
+  } else {
+    j.raw(", \"intercepted\": 0, \"fiducials\": []");  // nothing ran
   }
   if (s.statistics != nullptr) {
     const CycleStatistics& c = *s.statistics;

@@ -28,6 +28,10 @@ struct RunSummary {
   std::uint64_t lost_records = 0;
   std::uint64_t lost_sensor_edges = 0;
   const mission::FiducialSearchMission* mission = nullptr;
+  // Method and speed when there is no mission (start-up failed before one ran); a mission's
+  // own configuration wins when it is set.
+  const char* method = nullptr;
+  double speed_m_s = 0.0;
   const CycleStatistics* statistics = nullptr;
 };
 

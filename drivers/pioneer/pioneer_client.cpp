@@ -340,11 +340,12 @@ void PioneerClient::fail(PioneerFault fault, double now, const char* format, ...
   }
   std::snprintf(error_.data(), error_.size(), "pioneer on %s: %s: %s", config_.device.data(),
                 to_string(fault), detail);
+  stop_sent_at_fault_ = false;
   if (port_->is_open() && fault != PioneerFault::kPortIoError &&
       (state_ == PioneerState::kConnected || state_ == PioneerState::kOpening)) {
     // Leave the controller stopped and its session closed if it can still hear us.
-    static_cast<void>(send_command(Command::kStop));
-    static_cast<void>(send_command(arcos::kClose));
+    const bool stop_sent = send_command(Command::kStop);
+    stop_sent_at_fault_ = send_command(arcos::kClose) && stop_sent;
   }
   port_->close();
   fault_ = fault;

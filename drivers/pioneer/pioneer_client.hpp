@@ -145,6 +145,9 @@ class PioneerClient {
   [[nodiscard]] const PioneerOdometry& odometry() const { return odometry_; }
   [[nodiscard]] const arcos::RobotIdentity& identity() const { return identity_; }
   [[nodiscard]] PioneerFault fault() const { return fault_; }
+  // True when the last fault's STOP and CLOSE were written to the port before it was closed (the
+  // controller stops anyway when its watchdog sees no commands; this says it was told).
+  [[nodiscard]] bool stop_sent_at_fault() const { return stop_sent_at_fault_; }
   // Last fault in words, naming the port; empty when none has happened.
   [[nodiscard]] const char* last_error() const { return error_.data(); }
   [[nodiscard]] const PioneerCounters& counters() const { return counters_; }
@@ -186,6 +189,7 @@ class PioneerClient {
   PioneerCounters counters_{};
   PioneerState state_ = PioneerState::kDisconnected;
   PioneerFault fault_ = PioneerFault::kNone;
+  bool stop_sent_at_fault_ = false;
   std::array<char, kMaxErrorLength> error_{};
 
   bool has_stepped_ = false;

@@ -147,6 +147,25 @@ SCENARIO("a device fault stops the base, holds the arm and is logged") {
       CHECK(rig.calls.text().empty());
     }
   }
+  GIVEN("the base link is lost after the client sent STOP + CLOSE and closed the port") {
+    rig.base.fail_update = true;
+    rig.base.fail_stop = true;
+    rig.base.stop_sent_at_link_loss = true;
+    CHECK(rig.cycle.step(kEpoch + 3.0, OperatorIntent::kNone) == RunOutcome::kDeviceFault);
+    THEN("the stop note says the STOP went out at the link loss, not that it failed") {
+      CHECK(rig.log.text().find("base STOP + CLOSE sent when its link was lost, arm held") !=
+            std::string::npos);
+      CHECK(rig.log.text().find("STOP failed") == std::string::npos);
+    }
+  }
+  GIVEN("the base link is lost and nothing reached the base") {
+    rig.base.fail_update = true;
+    rig.base.fail_stop = true;
+    CHECK(rig.cycle.step(kEpoch + 3.0, OperatorIntent::kNone) == RunOutcome::kDeviceFault);
+    THEN("the stop note says the STOP failed") {
+      CHECK(rig.log.text().find("base STOP failed, arm held") != std::string::npos);
+    }
+  }
   GIVEN("a servo reports a fault") {
     rig.arm.fail_read = true;
     CHECK(rig.cycle.step(kEpoch + 3.0, OperatorIntent::kNone) == RunOutcome::kDeviceFault);

@@ -66,6 +66,9 @@ class FakeBase final : public firmware::BaseDevice {
   DeviceStatus stop() override {
     calls_.add('S');
     ++stops;
+    if (fail_stop) {
+      return DeviceStatus::kFault;
+    }
     speed_ = 0.0;
     return DeviceStatus::kOk;
   }
@@ -76,6 +79,7 @@ class FakeBase final : public firmware::BaseDevice {
     return DeviceStatus::kOk;
   }
   const char* message() const override { return fail_update ? "fake base: link lost" : ""; }
+  bool stopped_at_link_loss() const override { return stop_sent_at_link_loss; }
 
   // Puts the base at a pose of its odometric frame.
   void place(double x, double y) {
@@ -85,6 +89,8 @@ class FakeBase final : public firmware::BaseDevice {
   [[nodiscard]] double speed() const { return speed_; }
 
   bool fail_update = false;
+  bool fail_stop = false;               // stop() cannot reach the base (its port is closed)
+  bool stop_sent_at_link_loss = false;  // the client sent STOP + CLOSE before closing the port
   int drives = 0;
   int stops = 0;
   int emergency_stops = 0;

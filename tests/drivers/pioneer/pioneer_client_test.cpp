@@ -377,6 +377,8 @@ SCENARIO("SIPs that stop for more than the 0.5 s bound are a lost link") {
   const std::string error = client.last_error();
   CHECK(error.find(emulator.port_path()) != std::string::npos);
   CHECK(error.find("link lost") != std::string::npos);
+  // The port was still open, so the client told the controller STOP + CLOSE before closing it.
+  CHECK(client.stop_sent_at_fault());
   // It comes back: the client reconnects and opens a new session.
   emulator.start();
   REQUIRE(step_until(

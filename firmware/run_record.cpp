@@ -1,6 +1,8 @@
 #include "firmware/run_record.hpp"
 
+#include <cmath>
 #include <cstdarg>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -47,29 +49,103 @@ bool append_text(char* buffer, std::size_t size, std::size_t& used, const char* 
   return true;
 }
 
+// The reader follows the grammar of firmware/README.md, "Record grammar", to the letter (the
+// run-log checker tests/e2e/check_run_log.py follows the same one): a field is preceded by
+// exactly one space and runs to the next space or the line's end.
+bool next_field(const char*& p, const char*& begin, const char*& end) {
+  if (*p != ' ') {
+    return false;
+  }
+  begin = p + 1;
+  end = begin;
+  while (*end != ' ' && *end != '\n' && *end != '\0') {
+    ++end;
+  }
+  p = end;
+  return end != begin;
+}
+
+bool skip_digits(const char*& q, const char* end) {
+  const char* first = q;
+  while (q < end && *q >= '0' && *q <= '9') {
+    ++q;
+  }
+  return q != first;
+}
+
+// count = "0" | [1-9][0-9]*
+bool is_count(const char* begin, const char* end) {
+  if (*begin == '0') {
+    return end == begin + 1;
+  }
+  const char* q = begin;
+  return skip_digits(q, end) && q == end;
+}
+
+// real = "-"? ("0" | [1-9][0-9]*) ("." [0-9]+)? ([eE] [+-]? [0-9]+)?   (what %.17g prints for a
+// finite double; no nan, inf, hex, leading '+' or '.')
+bool is_real(const char* begin, const char* end) {
+  const char* q = begin;
+  if (*q == '-') {
+    ++q;
+  }
+  if (q < end && *q == '0') {
+    ++q;
+  } else if (q < end && *q >= '1' && *q <= '9') {
+    skip_digits(q, end);
+  } else {
+    return false;
+  }
+  if (q < end && *q == '.') {
+    ++q;
+    if (!skip_digits(q, end)) {
+      return false;
+    }
+  }
+  if (q < end && (*q == 'e' || *q == 'E')) {
+    ++q;
+    if (q < end && (*q == '+' || *q == '-')) {
+      ++q;
+    }
+    if (!skip_digits(q, end)) {
+      return false;
+    }
+  }
+  return q == end;
+}
+
 bool next_double(const char*& p, double& out) {
-  char* end = nullptr;
-  out = std::strtod(p, &end);
-  if (end == p) {
+  const char* begin = nullptr;
+  const char* end = nullptr;
+  if (!next_field(p, begin, end) || !is_real(begin, end)) {
     return false;
   }
-  p = end;
+  char* parsed = nullptr;
+  out = std::strtod(begin, &parsed);
+  return parsed == end && std::isfinite(out);  // 1e999 is real-shaped but not a double
+}
+
+bool next_count(const char*& p, std::uint64_t& out) {
+  const char* begin = nullptr;
+  const char* end = nullptr;
+  if (!next_field(p, begin, end) || !is_count(begin, end)) {
+    return false;
+  }
+  out = 0;
+  for (const char* q = begin; q < end; ++q) {
+    const auto digit = static_cast<std::uint64_t>(*q - '0');
+    if (out > (UINT64_MAX - digit) / 10) {
+      return false;
+    }
+    out = out * 10 + digit;
+  }
   return true;
 }
 
-bool next_integer(const char*& p, long long& out) {
-  char* end = nullptr;
-  out = std::strtoll(p, &end, 10);
-  if (end == p) {
-    return false;
-  }
-  p = end;
-  return true;
-}
-
+// flag = "0" | "1"
 bool next_flag(const char*& p, bool& out) {
-  long long v = 0;
-  if (!next_integer(p, v) || (v != 0 && v != 1)) {
+  std::uint64_t v = 0;
+  if (!next_count(p, v) || v > 1) {
     return false;
   }
   out = v == 1;
@@ -148,17 +224,15 @@ std::size_t format_note(std::uint64_t cycle, double time, const char* text, char
 }
 
 bool parse_inputs(const char* line, std::uint64_t& cycle, mission::MissionInputs& in) {
-  if (line[0] != 'I' || line[1] != ' ') {
+  if (line[0] != 'I') {
     return false;
   }
   const char* p = line + 1;
-  long long number = 0;
   double x = 0.0;
   double y = 0.0;
-  if (!next_integer(p, number) || number < 0) {
+  if (!next_count(p, cycle)) {
     return false;
   }
-  cycle = static_cast<std::uint64_t>(number);
   bool ok = next_double(p, in.time) && next_flag(p, in.base.valid) && next_double(p, x) &&
             next_double(p, y) && next_double(p, in.base.heading) && next_double(p, in.base.speed) &&
             next_flag(p, in.arm.valid);
@@ -166,26 +240,23 @@ bool parse_inputs(const char* line, std::uint64_t& cycle, mission::MissionInputs
   for (int j = 0; ok && j < kinematics::kJointCount; ++j) {
     ok = next_double(p, in.arm.joints(j));
   }
-  long long request = 0;
-  long long count = 0;
-  ok = ok && next_flag(p, in.sensor_level) && next_integer(p, request) && next_integer(p, count) &&
-       request >= 0 && request <= static_cast<long long>(mission::OperatorRequest::kAbort) &&
-       count >= 0 && count <= static_cast<long long>(mission::kMaxEdgesPerStep);
+  std::uint64_t request = 0;
+  std::uint64_t count = 0;
+  ok = ok && next_flag(p, in.sensor_level) && next_count(p, request) && next_count(p, count) &&
+       request <= static_cast<std::uint64_t>(mission::OperatorRequest::kAbort) &&
+       count <= mission::kMaxEdgesPerStep;
   if (!ok) {
     return false;
   }
   in.request = static_cast<mission::OperatorRequest>(request);
   in.edges.clear();
-  for (long long k = 0; k < count; ++k) {
+  for (std::uint64_t k = 0; k < count; ++k) {
     mission::SensorEdge edge;
     if (!next_double(p, edge.time) || !next_flag(p, edge.rising) || !in.edges.push_back(edge)) {
       return false;
     }
   }
-  while (*p == ' ') {
-    ++p;
-  }
-  return *p == '\n' || *p == '\0';
+  return *p == '\0' || (*p == '\n' && p[1] == '\0');
 }
 
 }  // namespace fidseek::firmware

@@ -36,3 +36,8 @@ foreach(script mission console faults)
     # Real-time runs: they measure nothing useful while sharing two cores with each other.
     RUN_SERIAL TRUE)
 endforeach()
+
+# The run-log checker and the firmware's reader agree on tests/data/run_log_grammar.txt.
+add_test(NAME check_run_log_grammar
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_run_log_grammar.py
+          ${PROJECT_SOURCE_DIR}/tests/data/run_log_grammar.txt)

@@ -13,8 +13,8 @@ any mismatch.
 """
 import argparse
 import json
-import math
 import os
+import re
 import sys
 
 EVENT_KINDS = {"run_started", "approach", "search_started", "point_reached", "replanned",
@@ -28,14 +28,27 @@ def fail(message):
     sys.exit(1)
 
 
+# The field grammar of firmware/README.md, "Record grammar" (firmware/run_record.cpp reads I
+# lines by the same rules; tests/data/run_log_grammar.txt holds lines both must agree on).
+COUNT = re.compile(r"0|[1-9][0-9]*")
+REAL = re.compile(r"-?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?")
+
+
 def number(token, where):
-    try:
-        value = float(token)
-    except ValueError:
-        fail(f"{where}: '{token}' is not a number")
-    if not math.isfinite(value):
-        fail(f"{where}: '{token}' is not finite")
-    return value
+    if not REAL.fullmatch(token) or abs(float(token)) == float("inf"):
+        fail(f"{where}: '{token}' is not a finite decimal number")
+    return float(token)
+
+
+def flag(token, where):
+    if token not in ("0", "1"):
+        fail(f"{where}: '{token}' is not a 0/1 flag")
+
+
+def count(token, where):
+    if not COUNT.fullmatch(token):
+        fail(f"{where}: '{token}' is not a count")
+    return int(token)
 
 
 def check_line(n, line):
@@ -44,19 +57,30 @@ def check_line(n, line):
     kind = fields[0]
     if kind not in "NIEBAFP" or len(kind) != 1 or len(fields) < 3:
         fail(f"{where}: not a record: {line!r}")
-    if not fields[1].isdigit():
-        fail(f"{where}: cycle '{fields[1]}' is not a count")
+    count(fields[1], where)
     number(fields[2], where)
     rest = fields[3:]
     if kind == "I":
         # base_valid x y heading speed arm_valid q0..q6 level request n [edge_time rising] x n
         if len(rest) < 16:
             fail(f"{where}: input record with {len(rest)} fields")
-        for token in rest:
-            number(token, where)
+        # rest: 0 base_valid, 1-4 x y heading speed, 5 arm_valid, 6-12 q, 13 level, 14 request,
+        # 15 n, then n pairs (edge_time, rising)
+        for i, token in enumerate(rest[:16]):
+            if i in (0, 5, 13):
+                flag(token, where)
+            elif i in (14, 15):
+                count(token, where)
+            else:
+                number(token, where)
+        if int(rest[14]) > 1:
+            fail(f"{where}: request {rest[14]} is not an OperatorRequest")
         edges = int(rest[15])
-        if len(rest) != 16 + 2 * edges:
+        if edges > 16 or len(rest) != 16 + 2 * edges:
             fail(f"{where}: input record says {edges} edges but has {len(rest) - 16} fields")
+        for i in range(edges):
+            number(rest[16 + 2 * i], where)
+            flag(rest[17 + 2 * i], where)
     elif kind == "E":
         if len(rest) != 6 or rest[0] not in EVENT_KINDS:
             fail(f"{where}: event record {rest!r}")

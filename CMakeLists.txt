@@ -8,6 +8,7 @@ option(FIDSEEK_BUILD_SIMULATOR "Build fidseek-sim, emulators and host-only tests
 option(FIDSEEK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(FIDSEEK_STATIC "Link the fidseek firmware fully static" ON)
 option(FIDSEEK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FIDSEEK_FUZZ "Build tests/fuzz as libFuzzer programs (clang; the fuzz preset)" OFF)
 if(CMAKE_CROSSCOMPILING)
   set(FIDSEEK_BUILD_SIMULATOR OFF CACHE BOOL "" FORCE)
   set(FIDSEEK_BUILD_BENCHMARKS OFF CACHE BOOL "" FORCE)

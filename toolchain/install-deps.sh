@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages fidseek needs to build, cross-build and test.
 # Idempotent: packages already present are skipped, so it costs ~1 s on a ready machine.
-# Usage: toolchain/install-deps.sh [host|cross|all]   (default: all)
+# Usage: toolchain/install-deps.sh [host|cross|fuzz|all]   (default: all)
 set -euo pipefail
 
 what=${1:-all}
@@ -12,6 +12,8 @@ host_pkgs=(
   libbenchmark-dev libcli11-dev libtomlplusplus-dev
   gnuplot-nox tmux socat python3
 )
+# toolchain/fuzz.sh: clang with libFuzzer and the sanitizer runtimes (the suite itself needs none).
+fuzz_pkgs=(clang libclang-rt-14-dev)
 cross_pkgs=(
   crossbuild-essential-arm64 crossbuild-essential-armhf qemu-user
   libserialport-dev:arm64 libncurses-dev:arm64
@@ -21,14 +23,15 @@ cross_pkgs=(
 case "$what" in
   host) wanted=("${host_pkgs[@]}") ;;
   cross) wanted=("${cross_pkgs[@]}") ;;
+  fuzz) wanted=("${fuzz_pkgs[@]}") ;;
   all) wanted=("${host_pkgs[@]}" "${cross_pkgs[@]}") ;;
-  *) echo "install-deps.sh: unknown set '$what' (expected host, cross or all)" >&2; exit 2 ;;
+  *) echo "install-deps.sh: unknown set '$what' (expected host, cross, fuzz or all)" >&2; exit 2 ;;
 esac
 
 sudo=()
 if [ "$(id -u)" -ne 0 ]; then sudo=(sudo); fi
 
-if [[ "$what" != host ]]; then
+if [[ "$what" == cross || "$what" == all ]]; then
   for arch in arm64 armhf; do
     dpkg --print-foreign-architectures | grep -qx "$arch" || "${sudo[@]}" dpkg --add-architecture "$arch"
   done

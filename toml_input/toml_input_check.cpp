@@ -209,8 +209,8 @@ class Scanner {
       skip_blanks();
     }
     const char next = peek(0);
-    if (at_ >= text_.size() || !(is_bare_key_character(next) || next == '"' || next == '\'' ||
-                                 next == ']' || next == '[')) {
+    if (at_ >= text_.size() ||
+        !(is_bare_key_character(next) || next == '"' || next == '\'' || next == ']')) {
       fail("table header: expected a table name after '['");
     }
   }

@@ -2,7 +2,7 @@
 # Runs one libFuzzer target of tests/fuzz for longer than the suite's replay does.
 # Usage: toolchain/fuzz.sh TARGET SECONDS [libFuzzer options...]
 #   TARGET: arcos_decoder standard_sip protocol1_decoder protocol2_decoder firmware_config
-#           scenario run_log_reader
+#           scenario run_log_reader toml_boundary
 # Builds the `fuzz` preset (clang, -fsanitize=fuzzer,address,undefined, assertions on) for that
 # target only, starts from a copy of the committed corpus and regression inputs in
 # build/fuzz/work/TARGET (new inputs stay there, the committed corpus is untouched), and prints
@@ -28,7 +28,7 @@ mkdir -p "$work/corpus"
 cp -n "$fuzz_dir/corpus/$target"/* "$work/corpus/" 2>/dev/null || true
 seeds=("$work/corpus")
 case "$target" in
-  firmware_config | scenario) seeds+=("$fuzz_dir/regressions/toml") ;;
+  firmware_config | scenario | toml_boundary) seeds+=("$fuzz_dir/regressions/toml") ;;
   *) [ -d "$fuzz_dir/regressions/$target" ] && seeds+=("$fuzz_dir/regressions/$target") ;;
 esac
 log=$work/fuzz.log

@@ -35,6 +35,8 @@ fidseek_add_fuzz_target(NAME protocol2_decoder LIBS fidseek_cyton_codec
   INPUTS ${here}/corpus/protocol2_decoder ${here}/regressions/protocol2_decoder)
 fidseek_add_fuzz_target(NAME firmware_config LIBS fidseek_firmware_config fidseek::toml_input
   INPUTS ${here}/corpus/firmware_config ${here}/regressions/toml)
+fidseek_add_fuzz_target(NAME toml_boundary LIBS fidseek::toml_input fidseek::toml
+  INPUTS ${here}/corpus/toml_boundary ${here}/regressions/toml)
 fidseek_add_fuzz_target(NAME run_log_reader LIBS fidseek_firmware_core
   INPUTS ${here}/corpus/run_log_reader ${here}/regressions/run_log_reader)
 if(FIDSEEK_BUILD_SIMULATOR)

@@ -42,6 +42,9 @@ SCENARIO("the issue's inputs are stopped before toml++ sees them") {
     CHECK(defect_of("[\n").rfind("1:2: table header", 0) == 0);
     CHECK(defect_of("[#x]\n").rfind("1:2: table header", 0) == 0);
     CHECK(defect_of("[").rfind("1:2: table header", 0) == 0);
+    // Found by fuzz_toml_boundary: a third '[' reached parse_key() as well.
+    CHECK(defect_of("[[[x]]]\n").rfind("1:3: table header", 0) == 0);
+    CHECK(defect_of("[ [[x]]\n").rfind("1:4: table header", 0) == 0);
   }
 }
 

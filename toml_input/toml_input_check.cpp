@@ -65,7 +65,7 @@ std::string code_point_text(char32_t c) {
 }
 
 // Walks the text once, keeping only as much of TOML's structure as the checks need: whether we
-// are in a comment or which kind of string, how deep in array/inline-table brackets a value is,
+// are in a comment or which kind of string, which array/inline-table brackets are open,
 // and whether the next character starts a line's statement (where '[' opens a table header).
 class Scanner {
  public:
@@ -154,7 +154,7 @@ class Scanner {
     }
     switch (c) {
       case '\n':
-        statement_start_ = depth_ == 0;
+        statement_start_ = open_.empty();
         advance(1);
         return;
       case ' ':
@@ -176,19 +176,29 @@ class Scanner {
         return;
       }
       case '[':
-        if (statement_start_ && depth_ == 0) {
+        if (statement_start_ && open_.empty()) {
           table_header();
           return;
         }
-        ++depth_;
+        open_.push_back('[');
         break;
       case '{':
-        ++depth_;
+        open_.push_back('{');
+        break;
+      case '}':
+        // toml++'s parse_array() hands a '}' after '[' or ',' to parse_value(), which asserts
+        // it is not a value terminator; a '}' inside an array is never valid TOML.
+        if (!open_.empty() && open_.back() == '[') {
+          fail("'}' inside an array (expected a value or ']')");
+          return;
+        }
+        if (!open_.empty()) {
+          open_.pop_back();
+        }
         break;
       case ']':
-      case '}':
-        if (depth_ > 0) {
-          --depth_;
+        if (!open_.empty()) {
+          open_.pop_back();
         }
         break;
       default:
@@ -292,7 +302,7 @@ class Scanner {
   int line_ = 1;
   int column_ = 1;
   State state_ = State::kValue;
-  int depth_ = 0;
+  std::string open_;  // the value brackets open at this point, innermost last
   bool statement_start_ = true;
   std::optional<TomlInputDefect> defect_;
 };

@@ -41,4 +41,4 @@ if [ $status -ne 0 ]; then
   echo "fuzz.sh: $target: finding (exit $status); see $log and $work/crash-*" >&2
   exit $status
 fi
-echo "fuzz.sh: $target: no finding in ${seconds} s"
+echo "fuzz.sh: $target: no finding (run bound ${seconds} s)"

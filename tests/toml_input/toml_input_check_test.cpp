@@ -45,6 +45,9 @@ SCENARIO("the issue's inputs are stopped before toml++ sees them") {
     // Found by fuzz_toml_boundary: a third '[' reached parse_key() as well.
     CHECK(defect_of("[[[x]]]\n").rfind("1:3: table header", 0) == 0);
     CHECK(defect_of("[ [[x]]\n").rfind("1:4: table header", 0) == 0);
+    // Also found by it: '}' where an array value is due reaches parse_value()'s assertion.
+    CHECK(defect_of("a = [}\n") == "1:6: '}' inside an array (expected a value or ']')");
+    CHECK(defect_of("a = [{}, \n # c\n }").rfind("3:2: '}' inside an array", 0) == 0);
   }
 }
 

@@ -18,6 +18,11 @@ target_link_libraries(fidseek_firmware_core PUBLIC fidseek::algorithms fidseek::
 add_library(fidseek_firmware_config STATIC config_file.cpp)
 target_link_libraries(fidseek_firmware_config PUBLIC fidseek_firmware_core PRIVATE fidseek::toml fidseek::toml_input fidseek::warnings)
 
+# Replay of a run folder through the unchanged mission (config reader + log reader + mission;
+# no device code is called). fidseek-sim replay and tests/replay link it.
+add_library(fidseek_run_replay STATIC run_replay.cpp)
+target_link_libraries(fidseek_run_replay PUBLIC fidseek_firmware_config fidseek_firmware_core PRIVATE fidseek::warnings)
+
 # The console hookup: the firmware's OperatorConsole over console/'s model and screen.
 add_library(fidseek_firmware_console STATIC console_operator.cpp)
 target_link_libraries(fidseek_firmware_console PUBLIC fidseek_firmware_core fidseek::console PRIVATE fidseek::warnings)

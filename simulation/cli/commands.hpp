@@ -16,5 +16,6 @@ void add_sweep_command(CLI::App& app, const CommonOptions& common);
 void add_paper_command(CLI::App& app, const CommonOptions& common);
 void add_samples_command(CLI::App& app, const CommonOptions& common);
 void add_serve_command(CLI::App& app, const CommonOptions& common);
+void add_replay_command(CLI::App& app);  // command_replay.cpp
 
 }  // namespace fidseek::sim::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   add_paper_command(app, common);
   add_samples_command(app, common);
   add_serve_command(app, common);
+  add_replay_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

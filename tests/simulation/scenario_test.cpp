@@ -175,9 +175,9 @@ SCENARIO("a speed range that gives too many speeds is refused, not allocated or 
                    "speed_step_m_s = 0.01\n")
               .find("gives 3e+09 speeds; at most 1000") != std::string::npos);
   }
-  THEN("max inf is refused") {
-    CHECK(error_of("[experiment]\nspeed_max_m_s = inf\n").find("speeds; at most 1000") !=
-          std::string::npos);
+  THEN("max inf is refused as a number before any count is made") {
+    CHECK(error_of("[experiment]\nspeed_max_m_s = inf\n") ==
+          "bad.toml:2:17: key 'experiment.speed_max_m_s': expected a finite number");
   }
   THEN("1000 speeds exactly are accepted") {
     const Scenario s = parse_scenario(

@@ -145,8 +145,20 @@ class Scanner {
     return n;
   }
 
+  // A quote opens a string only where a key or a value begins; anywhere else toml++ is inside a
+  // bare token (a number, date, boolean) and reads on to a terminator, asking is_whitespace()
+  // of every character, so what follows must be checked as outside a string.
+  [[nodiscard]] bool string_may_start(char before) const {
+    return before == ' ' || before == '\t' || before == '\n' || before == '\r' || before == '=' ||
+           before == '[' || before == '{' || before == ',' || (before == '.' && key_context_);
+  }
+
   void value_character(const Decoded& d) {
     const char32_t c = d.code_point;
+    const char before = prev_;
+    if (c < 0x80) {
+      note_structure(static_cast<char>(c));
+    }
     if (c >= 0x80) {
       fail("character " + code_point_text(c) +
            " outside a string or comment (TOML allows only ASCII there)");
@@ -168,6 +180,9 @@ class Scanner {
         return;
       case '"':
       case '\'': {
+        if (!string_may_start(before)) {
+          break;  // glued to a bare token ('1"', '+"'): toml++ reads it as part of that token
+        }
         const bool multi_line = quote_run(static_cast<char>(c)) >= 3;
         state_ = c == '"' ? (multi_line ? State::kMultiLineBasic : State::kBasic)
                           : (multi_line ? State::kMultiLineLiteral : State::kLiteral);
@@ -208,10 +223,23 @@ class Scanner {
     advance(1);
   }
 
+  // Remembers the previous character of the value state and whether keys are being read
+  // (statement start, after '{' or an inline table's ',', in a table header) or a value.
+  void note_structure(char c) {
+    if (c == '=') {
+      key_context_ = false;
+    } else if (c == '{' || (c == ',' && !open_.empty() && open_.back() == '{') ||
+               (c == '\n' && open_.empty())) {
+      key_context_ = true;
+    }
+    prev_ = c;
+  }
+
   // '[' or '[[' then optional blanks, then what toml++'s parse_table_header() hands to
   // parse_key() unchecked unless it is ']' (which it reports itself).
   void table_header() {
     statement_start_ = false;
+    key_context_ = true;
     advance(1);
     skip_blanks();
     if (peek(0) == '[') {
@@ -239,6 +267,7 @@ class Scanner {
     }
     if (d.code_point == static_cast<char32_t>(quote)) {
       state_ = State::kValue;
+      prev_ = quote;
     } else if (state_ == State::kBasic && d.code_point == '\\' && peek(1) != '\n' &&
                at_ + 1 < text_.size()) {
       advance(1);  // the escaped character is content (\" does not close)
@@ -258,6 +287,7 @@ class Scanner {
       const std::size_t run = quote_run(quote);
       if (run >= 3) {
         state_ = State::kValue;  // up to two more quotes belong to the string; toml++ checks
+        prev_ = quote;
       }
       advance(run);
       return;
@@ -302,7 +332,9 @@ class Scanner {
   int line_ = 1;
   int column_ = 1;
   State state_ = State::kValue;
-  std::string open_;  // the value brackets open at this point, innermost last
+  char prev_ = '\n';         // the value state's previous character
+  bool key_context_ = true;  // reading keys (not a value)
+  std::string open_;         // the value brackets open at this point, innermost last
   bool statement_start_ = true;
   std::optional<TomlInputDefect> defect_;
 };

@@ -48,6 +48,11 @@ SCENARIO("the issue's inputs are stopped before toml++ sees them") {
     // Also found by it: '}' where an array value is due reaches parse_value()'s assertion.
     CHECK(defect_of("a = [}\n") == "1:6: '}' inside an array (expected a value or ']')");
     CHECK(defect_of("a = [{}, \n # c\n }").rfind("3:2: '}' inside an array", 0) == 0);
+    // And a quote glued to a bare value opens no string for toml++: what follows is outside one.
+    CHECK(defect_of("aa = 1=2\"\xe3\x80\x81\n").rfind("1:10: character U+3001 outside", 0) == 0);
+    CHECK(defect_of("a = 1.\"\xc3\xa9\"\n").rfind("1:8: character U+00E9 outside", 0) == 0);
+    CHECK(defect_of("a = +'\xc3\xa9'\n").rfind("1:7: character U+00E9 outside", 0) == 0);
+    CHECK(defect_of("a.\"[x\" = 1\n[=\n").rfind("2:2: table header", 0) == 0);
   }
 }
 
@@ -82,7 +87,9 @@ SCENARIO("ordinary TOML passes, non-ASCII included where TOML allows it") {
   CHECK(defect_of("s = \"\"\"\n[=\"\"\"\"\"\n[t]\n").empty());  // a quote run closes it
   CHECK(
       defect_of("a = [\n  [1, 2],\n  {x = 1},\n  [+1],\n]\n[t]\n[[u]]\n[\"q\"]\n['r']\n").empty());
-  CHECK(defect_of("[ t ]\n[[ u ]]\n[]\n").empty());  // '[]': toml++ reports blank keys itself
+  CHECK(defect_of("[ t ]\n[[ u ]]\n[]\n").empty());
+  CHECK(defect_of("a.\"caf\xc3\xa9\".b = 1\nc = {x=\"\xc3\xa9\", 'y'.\"\xc3\xa9\" = 2}\n")
+            .empty());  // '[]': toml++ reports blank keys itself
 }
 
 SCENARIO("the code points toml++ 3.3.0 cannot classify as whitespace, at each boundary") {

@@ -156,6 +156,12 @@ class Scanner {
   void value_character(const Decoded& d) {
     const char32_t c = d.code_point;
     const char before = prev_;
+    if (in_token_ && c < 0x80 && !is_value_terminator(static_cast<char>(c))) {
+      prev_ = static_cast<char>(c);  // toml++ reads a bare value up to a terminator: '[', '{'
+      advance(1);                    // and quotes inside it are the token's, not structure
+      return;
+    }
+    in_token_ = false;
     if (c < 0x80) {
       note_structure(static_cast<char>(c));
     }
@@ -216,11 +222,19 @@ class Scanner {
           open_.pop_back();
         }
         break;
+      case '=':
+        break;
       default:
+        in_token_ = !key_context_;  // a number, date, boolean... begins
         break;
     }
     statement_start_ = false;
     advance(1);
+  }
+
+  static bool is_value_terminator(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == ']' || c == '}' || c == ',' ||
+           c == '#';
   }
 
   // Remembers the previous character of the value state and whether keys are being read
@@ -334,6 +348,7 @@ class Scanner {
   State state_ = State::kValue;
   char prev_ = '\n';         // the value state's previous character
   bool key_context_ = true;  // reading keys (not a value)
+  bool in_token_ = false;    // inside a bare value (number, date, boolean)
   std::string open_;         // the value brackets open at this point, innermost last
   bool statement_start_ = true;
   std::optional<TomlInputDefect> defect_;

@@ -156,6 +156,12 @@ class Scanner {
   void value_character(const Decoded& d) {
     const char32_t c = d.code_point;
     const char before = prev_;
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) {
+      // Never valid outside a string; toml++ counts \v and \f as whitespace in some places and
+      // not in others (an assertion in parse_value(), found by fuzz_toml_boundary).
+      fail("control character " + code_point_text(c) + " outside a string");
+      return;
+    }
     if (in_token_ && c < 0x80 && !is_value_terminator(static_cast<char>(c))) {
       prev_ = static_cast<char>(c);  // toml++ reads a bare value up to a terminator: '[', '{'
       advance(1);                    // and quotes inside it are the token's, not structure

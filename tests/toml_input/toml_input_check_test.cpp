@@ -53,6 +53,8 @@ SCENARIO("the issue's inputs are stopped before toml++ sees them") {
     CHECK(defect_of("a = 1.\"\xc3\xa9\"\n").rfind("1:8: character U+00E9 outside", 0) == 0);
     CHECK(defect_of("a = +'\xc3\xa9'\n").rfind("1:7: character U+00E9 outside", 0) == 0);
     CHECK(defect_of("a.\"[x\" = 1\n[=\n").rfind("2:2: table header", 0) == 0);
+    CHECK(defect_of("aa= 1--------- 1\x0b\x00]") ==
+          "1:17: control character U+000B outside a string");
     // A bare value runs to a terminator: '[' and quotes inside it are the token's.
     CHECK(defect_of("a = [2[\"\"\"\xc3\xa9\"\"\"]\n").rfind("1:11: character U+00E9 outside", 0) ==
           0);

@@ -16,6 +16,7 @@
 #include "drivers/cyton/joint_calibration.hpp"
 #include "firmware/config_limits.hpp"
 #include "firmware/config_source.hpp"
+#include "toml_input/toml_input_check.hpp"
 
 namespace fidseek::firmware {
 
@@ -508,6 +509,10 @@ void record_key_sources(const toml::table& table, const std::string& prefix,
 }  // namespace
 
 FirmwareConfig load_config_text(std::string_view text, const std::string& source) {
+  if (const std::optional<toml_input::TomlInputDefect> d = toml_input::check_toml_input(text)) {
+    throw ConfigError(source + ':' + std::to_string(d->line) + ':' + std::to_string(d->column) +
+                      ": not valid TOML: " + d->message);
+  }
   toml::table root;
   try {
     root = toml::parse(text, source);

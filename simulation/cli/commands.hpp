@@ -18,5 +18,6 @@ void add_samples_command(CLI::App& app, const CommonOptions& common);
 void add_serve_command(CLI::App& app, const CommonOptions& common);
 // fidseek-sim report RUN_DIR... : calibration reports of firmware run logs (no scenario).
 void add_report_command(CLI::App& app);
+void add_replay_command(CLI::App& app);  // command_replay.cpp
 
 }  // namespace fidseek::sim::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   add_samples_command(app, common);
   add_serve_command(app, common);
   add_report_command(app);
+  add_replay_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

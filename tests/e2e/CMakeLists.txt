@@ -55,3 +55,8 @@ foreach(script fault_injection sigkill)
     LABELS e2e
     RUN_SERIAL TRUE)
 endforeach()
+
+# The run-log checker and the firmware's reader agree on tests/data/run_log_grammar.txt.
+add_test(NAME check_run_log_grammar
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_run_log_grammar.py
+          ${PROJECT_SOURCE_DIR}/tests/data/run_log_grammar.txt)

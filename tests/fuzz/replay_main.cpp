@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -38,8 +39,12 @@ int main(int argc, char** argv) {
   }
   for (const std::filesystem::path& file : files) {
     std::ifstream in(file, std::ios::binary);
-    const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
-                                  std::istreambuf_iterator<char>());
+    // Through a stringstream: GCC 12 at -O3 flags istreambuf_iterator's inlined streambuf
+    // pointers as a potential null dereference (a false positive, -Werror here).
+    std::ostringstream text;
+    text << in.rdbuf();
+    const std::string contents = text.str();
+    const std::vector<char> bytes(contents.begin(), contents.end());
     if (!in.good() && !in.eof()) {
       std::fprintf(stderr, "replay: cannot read %s\n", file.c_str());
       return 1;

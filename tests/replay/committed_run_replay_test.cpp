@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 
 #include "firmware/run_replay.hpp"
@@ -22,8 +23,12 @@ namespace {
 const std::string kRun = FIDSEEK_SOURCE_DIR "/tests/data/sil_short_stochastic";
 
 std::string read_text(const std::string& path) {
+  // Through a stringstream: GCC 12 at -O3 flags istreambuf_iterator's inlined streambuf
+  // pointers as a potential null dereference (a false positive, -Werror here).
   std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 // Lines of `text` starting with `prefix`, counted without the replay code.
@@ -67,8 +72,8 @@ SCENARIO("the committed SIL run replays through the unchanged mission to the sam
 
 SCENARIO("a log whose events do not follow from its inputs is reported, with the line") {
   std::string log = read_text(kRun + "/events.log");
-  // The first interception's logged x position, one digit changed.
-  const std::size_t at = log.find(" intercepted 0 1 0 0.29901646876458121 ");
+  // The first interception's logged x position (fiducial 1, point 1), one digit changed.
+  const std::size_t at = log.find(" intercepted 1 1 0 0.29901646876458121 ");
   REQUIRE(at != std::string::npos);
   log.replace(at + 19, 4, "0.39");
   const ReplayReport r = replay_run_folder(copy_with_log("fidseek-replay-tampered", log));

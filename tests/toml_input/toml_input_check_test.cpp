@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 #include <optional>
+#include <sstream>
 #include <string>
 
 using fidseek::toml_input::check_toml_input;
@@ -123,8 +124,12 @@ SCENARIO("every committed TOML regression input is refused by the boundary") {
   int inputs = 0;
   for (const auto& entry :
        std::filesystem::directory_iterator(FIDSEEK_SOURCE_DIR "/tests/fuzz/regressions/toml")) {
+    // Read through a stringstream: GCC 12 at -O3 flags istreambuf_iterator's inlined streambuf
+    // pointers as a potential null dereference (a false positive, -Werror here).
     std::ifstream in(entry.path(), std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    const std::string text = buffer.str();
     INFO(entry.path().filename().string());
     CHECK(check_toml_input(text).has_value());
     ++inputs;

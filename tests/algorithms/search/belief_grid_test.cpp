@@ -1,0 +1,257 @@
+// The `bayesian` search's belief grid against hand-computed cases: the prior's shape and cell
+// sizes, the scale-mixture tail, Bayes' rule for a miss, the ellipse mapping of disc_mass and
+// the error-growth map G(tau). Every expected value is derived in the comment beside it.
+
+#include "algorithms/search/belief_grid.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstddef>
+
+using fidseek::Mat2;
+using fidseek::Vec2;
+using fidseek::search::BeliefGrid;
+using fidseek::search::BeliefGridParams;
+using fidseek::search::ErrorGrowth;
+using fidseek::search::SearchStatus;
+
+namespace {
+
+BeliefGridParams plain_gaussian() {
+  BeliefGridParams p;
+  p.extent_sigmas = 3.0;
+  p.min_cell = 0.001;
+  p.tail_weight = 0.0;
+  return p;
+}
+
+}  // namespace
+
+SCENARIO("a plain Gaussian prior is normalised, symmetric, peaked at the centre") {
+  GIVEN("sigma = 10 mm per axis, heading 0, 20 x 20 cells over +- 3 sigma") {
+    BeliefGrid<20> belief;
+    REQUIRE(belief.reset(1e-4 * Mat2::Identity(), 0.0, plain_gaussian()) == SearchStatus::kOk);
+    THEN("the cells are 2 * 3 * 0.01 / 20 = 3 mm and the total is 1") {
+      CHECK(belief.cell_u() == Approx(0.003));
+      CHECK(belief.cell_w() == Approx(0.003));
+      CHECK(belief.total() == Approx(1.0));
+      CHECK(belief.half_extent_u() == Approx(0.03));
+    }
+    THEN("w(i, j) = w(N-1-i, j) = w(i, N-1-j) = w(j, i), the four centre cells the largest") {
+      const double peak = belief.weight(9, 9);
+      for (std::size_t i = 0; i < 20; ++i) {
+        for (std::size_t j = 0; j < 20; ++j) {
+          CHECK(belief.weight(i, j) == Approx(belief.weight(19 - i, j)));
+          CHECK(belief.weight(i, j) == Approx(belief.weight(i, 19 - j)));
+          CHECK(belief.weight(i, j) == Approx(belief.weight(j, i)));
+          CHECK(belief.weight(i, j) <= peak);
+        }
+      }
+      CHECK(belief.weight(10, 10) == Approx(peak));
+      // Centre cells at (+-1.5 mm, +-1.5 mm); the next cell out at u = 4.5 mm: the density
+      // ratio is exp(-(4.5^2 - 1.5^2) / (2 * 10^2)) = exp(-0.09).
+      CHECK(belief.weight(11, 10) / peak == Approx(std::exp(-0.09)));
+      CHECK(belief.mean().norm() < 1e-12);
+      // Cell (9, 9) is at e = (-1.5 mm, -1.5 mm).
+      CHECK(belief.cell_error(9, 9).x() == Approx(-0.0015));
+      CHECK(belief.cell_error(9, 9).y() == Approx(-0.0015));
+    }
+  }
+  GIVEN("sigma = 1 mm: 2 * 3 * 0.001 / 20 = 0.3 mm is below min_cell = 1 mm") {
+    BeliefGrid<20> belief;
+    REQUIRE(belief.reset(1e-6 * Mat2::Identity(), 0.0, plain_gaussian()) == SearchStatus::kOk);
+    THEN("the cells are min_cell") {
+      CHECK(belief.cell_u() == Approx(0.001));
+      CHECK(belief.cell_w() == Approx(0.001));
+      CHECK(belief.total() == Approx(1.0));
+    }
+  }
+  GIVEN("sigma 20 mm along a track at heading 90 deg and 5 mm across it") {
+    // Along the track is W's y: Sigma = diag(across^2, along^2) in W.
+    BeliefGrid<20> belief;
+    Mat2 cov;
+    cov << 2.5e-5, 0.0, 0.0, 4e-4;
+    REQUIRE(belief.reset(cov, 0.5 * 3.14159265358979323846, plain_gaussian()) == SearchStatus::kOk);
+    THEN("cell_u = 6 * 0.02 / 20 = 6 mm, cell_w = max(1 mm, 6 * 0.005 / 20 = 1.5 mm)") {
+      CHECK(belief.cell_u() == Approx(0.006));
+      CHECK(belief.cell_w() == Approx(0.0015));
+      // Cell (10, 10) is at track (3 mm, 0.75 mm): in W, R(90 deg) (u, w) = (-w, u).
+      CHECK(belief.cell_error(10, 10).x() == Approx(-0.00075));
+      CHECK(belief.cell_error(10, 10).y() == Approx(0.003));
+    }
+  }
+}
+
+SCENARIO("the scale-mixture tail weights a cell by the two Gaussians' densities") {
+  // 21 cells: cell 10 is centred on e = 0 exactly, cell 10 + k at u = k * cell.
+  // eps = 0.2, kappa = 2.5, sigma = 10 mm: the grid spans +- 3 kappa sigma = +- 75 mm, so the
+  // cell is 0.15 / 21 = 7.142857 mm.
+  // ratio(r) = ((1-eps) e^{-r^2/2s^2} + eps/k^2 e^{-r^2/2k^2s^2}) / ((1-eps) + eps/k^2).
+  // k = 2: r = 14.2857 mm, r^2/s^2 = 100/49 = 2.040816,
+  //   (0.8 e^{-1.020408} + 0.032 e^{-0.163265}) / 0.832
+  //   = (0.8 * 0.360447 + 0.032 * 0.849366) / 0.832 = 0.379252.
+  // k = 5: r = 35.714 mm, r^2/s^2 = 12.7551,
+  //   (0.8 e^{-6.37755} + 0.032 e^{-1.020408}) / 0.832
+  //   = (0.8 * 0.0016993 + 0.032 * 0.360447) / 0.832 = 0.015497
+  //   (the tail carries 90 % of it: a plain Gaussian would give 0.0017).
+  BeliefGridParams params;
+  params.extent_sigmas = 3.0;
+  params.min_cell = 0.001;
+  params.tail_weight = 0.2;
+  params.tail_scale = 2.5;
+  BeliefGrid<21> belief;
+  REQUIRE(belief.reset(1e-4 * Mat2::Identity(), 0.0, params) == SearchStatus::kOk);
+  CHECK(belief.cell_u() == Approx(0.15 / 21.0));
+  CHECK(belief.total() == Approx(1.0));
+  const double centre = belief.weight(10, 10);
+  CHECK(belief.weight(12, 10) / centre == Approx(0.379252).epsilon(1e-5));
+  CHECK(belief.weight(10, 8) / centre == Approx(0.379252).epsilon(1e-5));
+  CHECK(belief.weight(15, 10) / centre == Approx(0.015497).epsilon(1e-4));
+  CHECK(belief.weight(10, 5) / centre == Approx(0.015497).epsilon(1e-4));
+}
+
+SCENARIO("a miss applies Bayes' rule to the disc it covered") {
+  // sigma = 10 mm, 21 cells of 0.06 / 21 = 2.857 mm; cell 10 is on e = 0. A disc of radius 4 mm
+  // about 0 holds the centre cell and its four edge neighbours (2.857 mm away); the diagonal
+  // ones are 4.04 mm away, outside. With x = cell / sigma = 2/7 the grid's normaliser is
+  // Z = (sum_{k=-10}^{10} e^{-k^2 x^2 / 2})^2 = 76.5677 and the disc's mass is
+  // m = (1 + 4 e^{-x^2/2}) / Z = (1 + 4 * 0.960005) / 76.5677 = 0.0632123.
+  BeliefGrid<21> prior;
+  REQUIRE(prior.reset(1e-4 * Mat2::Identity(), 0.0, plain_gaussian()) == SearchStatus::kOk);
+  const double m = 0.0632123;
+  const auto in_disc = [](std::size_t i, std::size_t j) {
+    return (i == 10 && j == 10) || (i == 10 && (j == 9 || j == 11)) ||
+           (j == 10 && (i == 9 || i == 11));
+  };
+  REQUIRE(prior.disc_mass(Vec2::Zero(), 0.004) == Approx(m).epsilon(1e-5));
+  WHEN("p_d = 1") {
+    BeliefGrid<21> belief = prior;
+    const double before = belief.observe_miss(Vec2::Zero(), 0.004, 1.0);
+    THEN("the disc is emptied and every other cell scaled by 1 / (1 - m)") {
+      CHECK(before == Approx(m).epsilon(1e-5));
+      CHECK(belief.total() == Approx(1.0));
+      CHECK(belief.disc_mass(Vec2::Zero(), 0.004) == 0.0);
+      for (std::size_t i = 0; i < 21; ++i) {
+        for (std::size_t j = 0; j < 21; ++j) {
+          const double expected = in_disc(i, j) ? 0.0 : prior.weight(i, j) / (1.0 - m);
+          CHECK(belief.weight(i, j) == Approx(expected).epsilon(1e-5));
+        }
+      }
+    }
+  }
+  WHEN("p_d = 0.9") {
+    BeliefGrid<21> belief = prior;
+    const double before = belief.observe_miss(Vec2::Zero(), 0.004, 0.9);
+    THEN("the disc keeps 0.1 of its share, all renormalised by 1 - 0.9 m") {
+      // P(e | miss) = P(miss | e) P(e) / P(miss), P(miss | e in disc) = 0.1, P(miss | e out) =
+      // 1, P(miss) = 1 - 0.9 m = 0.943109: the disc now holds 0.1 m / 0.943109 = 0.0067025.
+      CHECK(before == Approx(m).epsilon(1e-5));
+      CHECK(belief.total() == Approx(1.0));
+      CHECK(belief.disc_mass(Vec2::Zero(), 0.004) == Approx(0.0067025).epsilon(1e-4));
+      const double norm = 1.0 - 0.9 * m;
+      for (std::size_t i = 0; i < 21; ++i) {
+        for (std::size_t j = 0; j < 21; ++j) {
+          const double keep = in_disc(i, j) ? 0.1 : 1.0;
+          CHECK(belief.weight(i, j) == Approx(keep * prior.weight(i, j) / norm).epsilon(1e-5));
+        }
+      }
+    }
+  }
+  WHEN("the unnormalised update is used") {
+    BeliefGrid<21> belief = prior;
+    Mat2 identity = Mat2::Identity();
+    const double before = belief.observe_miss_unnormalised(identity, Vec2::Zero(), 0.004, 0.9);
+    THEN("the total drops by p_d m") {
+      CHECK(before == Approx(m).epsilon(1e-5));
+      CHECK(belief.total() == Approx(1.0 - 0.9 * m).epsilon(1e-5));
+    }
+  }
+}
+
+SCENARIO("disc_mass through a map G counts the cells G carries into the disc") {
+  // ||2 e - c|| <= r  <=>  ||e - c/2|| <= r/2: the same cells, so the same mass, on a grid at
+  // an angle too (the mapping is in W, the grid in the track frame).
+  BeliefGrid<40> belief;
+  Mat2 cov;
+  cov << 2.0e-4, 3.0e-5, 3.0e-5, 8.0e-5;
+  REQUIRE(belief.reset(cov, 0.4, BeliefGridParams()) == SearchStatus::kOk);
+  const Mat2 twice = 2.0 * Mat2::Identity();
+  const Vec2 centre(0.0061, -0.0033);
+  const double direct = belief.disc_mass(0.5 * centre, 0.5 * 0.0107);
+  CHECK(direct > 0.01);
+  CHECK(direct < 0.5);
+  CHECK(belief.disc_mass(twice, centre, 0.0107) == Approx(direct));
+  // And G = I is disc_mass itself.
+  const Mat2 identity = Mat2::Identity();
+  CHECK(belief.disc_mass(identity, centre, 0.0107) == Approx(belief.disc_mass(centre, 0.0107)));
+}
+
+SCENARIO("the error-growth map G(tau) = C(tau, tau_b) P(tau_b)^-1") {
+  GIVEN("a general covariance of position and velocity error") {
+    ErrorGrowth growth;
+    growth.pp << 4e-4, 1e-5, 1e-5, 1e-4;
+    growth.pv << 1e-5, 2e-6, 0.0, 3e-6;
+    growth.vv << 1e-6, 0.0, 0.0, 2e-6;
+    growth.belief_tau = 3.0;
+    THEN("G(tau_b) = I") {
+      const Mat2 g = growth.map(3.0);
+      CHECK(g(0, 0) == Approx(1.0));
+      CHECK(g(1, 1) == Approx(1.0));
+      CHECK(std::abs(g(0, 1)) < 1e-12);
+      CHECK(std::abs(g(1, 0)) < 1e-12);
+    }
+  }
+  GIVEN("pure velocity error: pp = 0, pv = 0, vv = s^2 I, tau_b = 2 s") {
+    // C(tau, 2) = 2 tau s^2 I, P(2) = 4 s^2 I: G(tau) = (tau / 2) I, the error e_v tau.
+    ErrorGrowth growth;
+    growth.vv = 1e-6 * Mat2::Identity();
+    growth.belief_tau = 2.0;
+    const Mat2 g = growth.map(5.0);
+    CHECK(g(0, 0) == Approx(2.5));
+    CHECK(g(1, 1) == Approx(2.5));
+    CHECK(std::abs(g(0, 1)) < 1e-12);
+    CHECK(growth.map(1.0)(0, 0) == Approx(0.5));
+  }
+  GIVEN("pure position error: vv = 0, pv = 0") {
+    // C(tau, tau_b) = P_pp for every tau: G = I (the error does not move).
+    ErrorGrowth growth;
+    growth.pp << 4e-4, 1e-5, 1e-5, 1e-4;
+    growth.belief_tau = 2.0;
+    const Mat2 g = growth.map(7.0);
+    CHECK(g(0, 0) == Approx(1.0));
+    CHECK(g(1, 1) == Approx(1.0));
+    CHECK(std::abs(g(0, 1)) < 1e-12);
+    CHECK(std::abs(g(1, 0)) < 1e-12);
+  }
+  GIVEN("isotropic blocks a I, b I, c I") {
+    // G(tau) = (a + (tau_b + tau) b + tau tau_b c) / (a + 2 tau_b b + tau_b^2 c) I; a = 1e-4,
+    // b = 1e-5, c = 1e-6, tau_b = 1, tau = 4: (1e-4 + 5e-5 + 4e-6) / (1e-4 + 2e-5 + 1e-6)
+    // = 1.54e-4 / 1.21e-4 = 1.272727.
+    ErrorGrowth growth;
+    growth.pp = 1e-4 * Mat2::Identity();
+    growth.pv = 1e-5 * Mat2::Identity();
+    growth.vv = 1e-6 * Mat2::Identity();
+    growth.belief_tau = 1.0;
+    CHECK(growth.map(4.0)(0, 0) == Approx(1.272727));
+    CHECK(growth.map(4.0)(1, 1) == Approx(1.272727));
+  }
+  GIVEN("no error at all (P singular)") {
+    THEN("G = I") { CHECK(ErrorGrowth().map(5.0) == Mat2::Identity()); }
+  }
+}
+
+SCENARIO("a covariance that is not positive definite is refused") {
+  BeliefGrid<20> belief;
+  Mat2 indefinite;
+  indefinite << 1e-4, 2e-4, 2e-4, 1e-4;  // det = 1e-8 - 4e-8 < 0
+  CHECK(belief.reset(indefinite, 0.0, plain_gaussian()) == SearchStatus::kCovarianceNotPositive);
+  CHECK(belief.reset(-1e-4 * Mat2::Identity(), 0.0, plain_gaussian()) ==
+        SearchStatus::kCovarianceNotPositive);
+  CHECK(belief.reset(Mat2::Zero(), 0.0, plain_gaussian()) == SearchStatus::kCovarianceNotPositive);
+  Mat2 nan = 1e-4 * Mat2::Identity();
+  nan(0, 0) = std::nan("");
+  CHECK(belief.reset(nan, 0.0, plain_gaussian()) == SearchStatus::kInvalidParameters);
+  BeliefGridParams bad_tail = plain_gaussian();
+  bad_tail.tail_weight = 1.0;
+  CHECK(belief.reset(1e-4 * Mat2::Identity(), 0.0, bad_tail) == SearchStatus::kInvalidParameters);
+}

@@ -1,2 +1,3 @@
 # The base's constant-velocity Kalman filter.
-fidseek_add_test(NAME estimation_tests SOURCES constant_velocity_filter_test.cpp LIBS fidseek_estimation)
+fidseek_add_test(NAME estimation_tests SOURCES constant_velocity_filter_test.cpp
+  distance_driven_noise_test.cpp LIBS fidseek_estimation)

@@ -2,11 +2,13 @@
 // Run: fidseek_benchmarks --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
 #include "algorithms/estimation/constant_velocity_filter.hpp"
+#include "algorithms/search/bayesian_search.hpp"
 #include "algorithms/search/search_plan.hpp"
 #include "tests/benchmarks/benchmark_scenario.hpp"
 #include "tests/benchmarks/naive_reference.hpp"
 
 #include <benchmark/benchmark.h>
+#include <memory>
 
 namespace {
 
@@ -180,5 +182,46 @@ void BM_Stage_Retime(benchmark::State& state) {
   state.counters["points_in"] = static_cast<double>(plan.search_points.size());
 }
 BENCHMARK(BM_Stage_Retime);
+
+}  // namespace
+
+namespace {
+
+namespace search_b = fidseek::search;
+
+// The bayesian plan (bayesian_search.hpp) on the default 80-cell grid, plan capacity 32, 24
+// points, over a prior like the hard world's first fiducial: sigma 20 mm along the track, 9 mm
+// across, the tool aimed at the fiducial's expected offset, the constant-speed tool model.
+void BM_BayesianPlan(benchmark::State& state) {
+  const bench::Scenario s = bench::make_scenario();
+  search_b::BeliefGrid<search_b::kBayesianGridSide> belief;
+  const fidseek::Mat2 prior = Vec2(0.020 * 0.020, 0.009 * 0.009).asDiagonal().toDenseMatrix();
+  if (belief.reset(prior, 0.0, search_b::BeliefGridParams()) != search_b::SearchStatus::kOk) {
+    state.SkipWithError("belief reset failed");
+    return;
+  }
+  search_b::BayesianSearchRequest request;
+  request.base_mean = s.base_mean;
+  request.fiducial = s.fiducial;
+  request.base_velocity = s.base_velocity;
+  request.tool_ground = s.fiducial - s.base_mean;
+  search_b::BayesianSearchParams params;  // 24 points
+  search_b::ConstantSpeedMotion model(bench::tool_model());
+  auto plan = std::make_unique<search_b::BayesianPlan<search_b::kBayesianGridSide, 32>>();
+  std::size_t points = 0;
+  for (auto _ : state) {
+    const search_b::SearchStatus status =
+        search_b::plan_bayesian_search(request, params, belief, model, *plan);
+    if (status != search_b::SearchStatus::kOk) {
+      state.SkipWithError(search_b::to_string(status));
+      break;
+    }
+    points += plan->retimed.points.size();
+    benchmark::DoNotOptimize(plan->retimed.arrival_times.data());
+  }
+  state.counters["points"] =
+      benchmark::Counter(static_cast<double>(points), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_BayesianPlan)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

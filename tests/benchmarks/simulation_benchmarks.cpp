@@ -3,8 +3,10 @@
 // whole simulated experiment (180 missions on both cores; target: under 10 s wall).
 
 #include <benchmark/benchmark.h>
+#include <memory>
 
 #include "algorithms/kinematics/kinematic_motion_planner.hpp"
+#include "algorithms/search/bayesian_search.hpp"
 #include "algorithms/search/search_plan.hpp"
 #include "simulation/experiment/sweep.hpp"
 #include "simulation/world/scenario.hpp"
@@ -91,5 +93,48 @@ void BM_PaperSweep(benchmark::State& state) {
   state.counters["missions"] = static_cast<double>(missions);
 }
 BENCHMARK(BM_PaperSweep)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+}  // namespace
+
+namespace {
+
+namespace kin_b = fidseek::kinematics;
+namespace search_b = fidseek::search;
+
+// The bayesian plan (24 points, 80-cell grid) timed by the kinematic planner, on the abeam
+// request of BM_StochasticPlan_KinematicPlanner with a prior like the hard world's first
+// fiducial (sigma 20 mm along the track, 9 mm across), the tool aimed at the fiducial.
+void BM_BayesianPlan_KinematicPlanner(benchmark::State& state) {
+  kin_b::KinematicMotionPlanner planner(kin_b::ArmConfig{}, mission_planner_config());
+  planner.set_start(start_joints(planner));
+  search_b::BeliefGrid<search_b::kBayesianGridSide> belief;
+  const fidseek::Mat2 prior =
+      fidseek::Vec2(0.020 * 0.020, 0.009 * 0.009).asDiagonal().toDenseMatrix();
+  if (belief.reset(prior, 0.0, search_b::BeliefGridParams()) != search_b::SearchStatus::kOk) {
+    state.SkipWithError("belief reset failed");
+    return;
+  }
+  search_b::BayesianSearchRequest request;
+  request.base_mean = fidseek::Vec2(0.89, 0.0);
+  request.fiducial = fidseek::Vec2(0.94, 0.34);
+  request.base_velocity = fidseek::Vec2(0.02, 0.0);
+  request.tool_ground = fidseek::Vec2(0.05, 0.34);
+  search_b::BayesianSearchParams params;
+  auto plan = std::make_unique<search_b::BayesianPlan<search_b::kBayesianGridSide, 32>>();
+  std::size_t points = 0;
+  for (auto _ : state) {
+    const search_b::SearchStatus status =
+        search_b::plan_bayesian_search(request, params, belief, planner, *plan);
+    if (status != search_b::SearchStatus::kOk) {
+      state.SkipWithError(search_b::to_string(status));
+      break;
+    }
+    points += plan->retimed.points.size();
+    benchmark::DoNotOptimize(plan->retimed.arrival_times.data());
+  }
+  state.counters["points_per_plan"] =
+      benchmark::Counter(static_cast<double>(points) / static_cast<double>(state.iterations()));
+}
+BENCHMARK(BM_BayesianPlan_KinematicPlanner)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

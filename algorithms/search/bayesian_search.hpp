@@ -165,10 +165,12 @@ template <std::size_t GridSide, std::size_t Capacity, typename Model>
   double elapsed = 0.0;
   double refreshed_at = -1.0;
   Mat2 g = Mat2::Identity();
+  typename BeliefGrid<GridSide>::DiscMap through_g;
   const auto refresh = [&] {
     g = request.growth.map(request.tau + elapsed);
+    through_g = plan.scratch.disc_map(g);
     for (std::size_t i = 0; i < n; ++i) {
-      plan.candidate_mass[i] = plan.scratch.disc_mass(g, g * plan.candidates[i], c);
+      plan.candidate_mass[i] = plan.scratch.disc_mass(through_g, g * plan.candidates[i], c);
     }
     refreshed_at = elapsed;
   };
@@ -212,10 +214,10 @@ template <std::size_t GridSide, std::size_t Capacity, typename Model>
         rotate(-request.base_heading, request.fiducial - request.base_mean - moved)));
     // Plan as if it missed (unnormalised: Z carries the normalisation).
     remaining -= pd * plan.candidate_mass[best];
-    plan.scratch.observe_miss_unnormalised(g, moved, c, pd);
+    plan.scratch.observe_miss_unnormalised(through_g, moved, c, pd);
     for (std::size_t i = 0; i < n; ++i) {
       if ((g * plan.candidates[i] - moved).squaredNorm() <= overlap2) {
-        plan.candidate_mass[i] = plan.scratch.disc_mass(g, g * plan.candidates[i], c);
+        plan.candidate_mass[i] = plan.scratch.disc_mass(through_g, g * plan.candidates[i], c);
       }
     }
     previous = e;

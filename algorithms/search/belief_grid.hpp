@@ -133,15 +133,54 @@ class BeliefGrid {
     return SearchStatus::kOk;
   }
 
+  // What for_disc needs of a map G, computed once for many discs (the planner's hot loop).
+  struct DiscMap {
+    bool valid = false;
+    Mat2 to_track_inverse = Mat2::Identity();  // H = R(-theta) G^-1
+    Mat2 track_map = Mat2::Identity();         // G R(theta): track cell -> mapped W error
+    double reach_u = 0.0;                      // ||row u of H||, per metre of radius
+    double reach_w = 0.0;
+  };
+  [[nodiscard]] DiscMap disc_map(const Mat2& map) const {
+    DiscMap d;
+    const double det = map.determinant();
+    if (!map.allFinite() || !(std::abs(det) > 0.0)) {
+      return d;
+    }
+    const double c = std::cos(heading_);
+    const double s = std::sin(heading_);
+    Mat2 to_track;  // R(-theta)
+    to_track << c, s, -s, c;
+    d.to_track_inverse = to_track * map.inverse();
+    d.track_map = map * to_track.transpose();
+    d.reach_u = d.to_track_inverse.row(0).norm();
+    d.reach_w = d.to_track_inverse.row(1).norm();
+    d.valid = true;
+    return d;
+  }
+  [[nodiscard]] double disc_mass(const DiscMap& map, const Vec2& centre, double radius) const {
+    double mass = 0.0;
+    for_disc(map, centre, radius, [&](std::size_t k) { mass += weights_[k]; });
+    return mass;
+  }
+  double observe_miss_unnormalised(const DiscMap& map, const Vec2& centre, double radius,
+                                   double detection_probability) {
+    double before = 0.0;
+    const double keep = 1.0 - detection_probability;
+    for_disc(map, centre, radius, [&](std::size_t k) {
+      before += weights_[k];
+      weights_[k] *= keep;
+    });
+    return before;
+  }
+
   // Mass of the hypotheses within `radius` of `centre` (an error e in W).
   [[nodiscard]] double disc_mass(const Vec2& centre, double radius) const {
     return disc_mass(Mat2::Identity(), centre, radius);
   }
   // The same for hypotheses e the map G carries into the disc: ||G e - centre|| <= radius.
   [[nodiscard]] double disc_mass(const Mat2& map, const Vec2& centre, double radius) const {
-    double mass = 0.0;
-    for_disc(map, centre, radius, [&](std::size_t k) { mass += weights_[k]; });
-    return mass;
+    return disc_mass(disc_map(map), centre, radius);
   }
 
   // Negative information: a beam aimed so that it fires for the errors within `radius` of
@@ -163,13 +202,7 @@ class BeliefGrid {
   // the normaliser itself). Returns m.
   double observe_miss_unnormalised(const Mat2& map, const Vec2& centre, double radius,
                                    double detection_probability) {
-    double before = 0.0;
-    const double keep = 1.0 - detection_probability;
-    for_disc(map, centre, radius, [&](std::size_t k) {
-      before += weights_[k];
-      weights_[k] *= keep;
-    });
-    return before;
+    return observe_miss_unnormalised(disc_map(map), centre, radius, detection_probability);
   }
 
   // The error e (W) at the centre of cell (i, j).
@@ -222,20 +255,14 @@ class BeliefGrid {
   // ||G e - centre|| <= radius. The cells searched are the bounding box, in track coordinates,
   // of that ellipse, {G^-1 (centre + radius n) : ||n|| <= 1}.
   template <typename F>
-  void for_disc(const Mat2& map, const Vec2& centre, double radius, F&& f) const {
-    const double det = map.determinant();
-    if (!centre.allFinite() || !(radius > 0.0) || !map.allFinite() || !(std::abs(det) > 0.0)) {
+  void for_disc(const DiscMap& map, const Vec2& centre, double radius, F&& f) const {
+    if (!map.valid || !centre.allFinite() || !(radius > 0.0)) {
       return;
     }
-    const double c = std::cos(heading_);
-    const double s = std::sin(heading_);
-    Mat2 to_track;  // R(-theta)
-    to_track << c, s, -s, c;
-    const Mat2 h = to_track * map.inverse();
-    const Mat2 track_map = map * to_track.transpose();  // G R(theta): track cell -> W error
-    const Vec2 t = h * centre;
-    const double reach_u = radius * h.row(0).norm();
-    const double reach_w = radius * h.row(1).norm();
+    const Mat2& track_map = map.track_map;
+    const Vec2 t = map.to_track_inverse * centre;
+    const double reach_u = radius * map.reach_u;
+    const double reach_w = radius * map.reach_w;
     const double half = 0.5 * static_cast<double>(N);
     const auto first = [half](double x, double cell) {
       return std::clamp(std::ceil(x / cell + half - 0.5), 0.0, static_cast<double>(N));

@@ -6,6 +6,7 @@ add_executable(fidseek-sim
   command_run.cpp
   command_sweep.cpp
   command_paper.cpp
+  command_ladder.cpp
   command_samples.cpp
   command_serve.cpp
   command_replay.cpp

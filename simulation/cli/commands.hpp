@@ -14,6 +14,7 @@ struct CommonOptions {
 void add_run_command(CLI::App& app, const CommonOptions& common);
 void add_sweep_command(CLI::App& app, const CommonOptions& common);
 void add_paper_command(CLI::App& app, const CommonOptions& common);
+void add_ladder_command(CLI::App& app, const CommonOptions& common);
 void add_samples_command(CLI::App& app, const CommonOptions& common);
 void add_serve_command(CLI::App& app, const CommonOptions& common);
 // fidseek-sim report RUN_DIR... : calibration reports of firmware run logs (no scenario).

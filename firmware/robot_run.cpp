@@ -171,7 +171,7 @@ std::unique_ptr<RunLog> open_run_log(const FirmwareConfig& config) {
   std::array<char, kMaxRecordLength> line{};
   std::array<char, 512> text{};
   std::snprintf(text.data(), text.size(),
-                "fidseek %s run log v1: method %s speed_m_s %.17g heading_rad %.17g seed %llu "
+                "fidseek %s run log v2: method %s speed_m_s %.17g heading_rad %.17g seed %llu "
                 "rate_hz %.17g start_heading_rad %.17g config config.toml",
                 version_string(), mission::to_string(config.mission.method),
                 config.mission.base_speed, config.mission.base_heading,

@@ -100,8 +100,8 @@ ReplayReport replay_run_folder(const std::string& folder) {
   const std::string log_path = folder + "/events.log";
   const std::vector<std::string> lines = complete_lines(read_file(log_path));
   if (lines.empty() || lines[0].rfind("N 0 0 fidseek ", 0) != 0 ||
-      lines[0].find(" run log v1: ") == std::string::npos) {
-    throw ReplayError(log_path + ":1: not a fidseek run log v1 header");
+      lines[0].find(" run log v2: ") == std::string::npos) {
+    throw ReplayError(log_path + ":1: not a fidseek run log v2 header (v1 logs, fiducials from 0, predate the 1-based E lines)");
   }
   const std::string where = log_path + ":1";
   const std::string& header = lines[0];

@@ -36,7 +36,7 @@ struct ReplayReport {
 };
 
 // Throws ReplayError naming the file (and line) when the folder cannot be replayed: no
-// events.log or config.toml, a header that is not run log v1, a configuration the firmware
+// events.log or config.toml, a header that is not run log v2, a configuration the firmware
 // would refuse, or an I line its grammar refuses.
 [[nodiscard]] ReplayReport replay_run_folder(const std::string& folder);
 

@@ -182,7 +182,7 @@ LogHeader parse_header(const std::string& text, const std::string& where) {
       f[4][0] != 'v' || f[4].back() != ':') {
     throw RunLogError(where + ": line 1 is not a fidseek run log header ('" + text.substr(0, 80) +
                       "'); " + supported_versions() +
-                      ", whose first line is 'N 0 0 fidseek <version> run log v1: ...'");
+                      ", whose first line is 'N 0 0 fidseek <version> run log v2: ...'");
   }
   LogHeader h;
   h.text = text;
@@ -232,7 +232,7 @@ LogHeader parse_header(const std::string& text, const std::string& where) {
                                       "seed",   "rate_hz",   "start_heading_rad"};
   for (int k = 0; k < 6; ++k) {
     if (!have[k]) {
-      throw RunLogError(where + ": the run log v1 header lacks '" + kKeys[k] + "'");
+      throw RunLogError(where + ": the run log v2 header lacks '" + kKeys[k] + "'");
     }
   }
   return h;
@@ -294,7 +294,7 @@ RunLogContents read_run_log(const std::string& folder) {
       continue;
     }
     if (!parse_record(line, number, log)) {
-      log.damage.push_back("events.log:" + std::to_string(number) + ": not a v1 record ('" +
+      log.damage.push_back("events.log:" + std::to_string(number) + ": not a v2 record ('" +
                            line.substr(0, 60) + "'), left out");
       continue;
     }

@@ -25,8 +25,10 @@
 
 namespace fidseek::sim {
 
-// The run-log format version this reader understands (the header's "run log v1").
-inline constexpr int kRunLogVersion = 1;
+// The run-log format version this reader understands (the header's "run log v2"). v1 numbered
+// the E lines' fiducials from 0; v2 from 1 (0: not about a fiducial). A v1 log is refused by
+// name rather than read one fiducial off.
+inline constexpr int kRunLogVersion = 2;
 
 class RunLogError : public std::runtime_error {
  public:
@@ -130,7 +132,7 @@ struct RunLogContents {
 // Reads `folder`. Throws RunLogError (see the top).
 [[nodiscard]] RunLogContents read_run_log(const std::string& folder);
 
-// Reads the header note's text ("fidseek 0.1.0 run log v1: method ..."). Throws RunLogError
+// Reads the header note's text ("fidseek 0.1.0 run log v2: method ..."). Throws RunLogError
 // naming `where` when it is not a header this reader knows.
 [[nodiscard]] LogHeader parse_header(const std::string& text, const std::string& where);
 

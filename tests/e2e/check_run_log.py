@@ -147,7 +147,7 @@ def main():
         fail("events.log ends inside a line (a torn record)")
     lines = data.decode("ascii").split("\n")[:-1]
     if not lines or not lines[0].startswith("N 0 0 fidseek ") or \
-            f"run log v1: method {args.method} " not in lines[0]:
+            f"run log v2: method {args.method} " not in lines[0]:
         fail(f"events.log header does not name method {args.method}: {lines[:1]!r}")
     intercepted = 0
     last = None

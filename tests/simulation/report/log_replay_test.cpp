@@ -27,7 +27,7 @@ const char* const kConfig =
     "[fiducials]\nx_m = [0.40]\ny_m = [0.34]\n\n[mission]\nmethod = \"spiral\"\n"
     "speed_m_s = 0.02\n";
 const char* const kHeader =
-    "fidseek 0.1.0 run log v1: method spiral speed_m_s 0.02 heading_rad 0 seed 1 rate_hz 100 "
+    "fidseek 0.1.0 run log v2: method spiral speed_m_s 0.02 heading_rad 0 seed 1 rate_hz 100 "
     "start_heading_rad 0 config config.toml";
 
 struct LoggedRun {

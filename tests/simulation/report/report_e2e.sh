@@ -90,17 +90,17 @@ echo "report_e2e: (c) batch of 2 runs: intercepted $full and $part"
 # (d) other versions
 future="$WORK/future/run"
 mkdir -p "$future" && cp "$folder/config.toml" "$future/"
-sed '1s/ run log v1: / run log v7: /' "$folder/events.log" >"$future/events.log"
+sed '1s/ run log v2: / run log v7: /' "$folder/events.log" >"$future/events.log"
 if "$FIDSEEK_SIM" report "$future" --output "$WORK/future-report" 2>"$WORK/future.err"; then
   die "a v7 log was reported"
 fi
-grep -q 'run log v7 (written by fidseek [0-9.]*); this fidseek-sim [0-9.]* reads run log v1' "$WORK/future.err" ||
+grep -q 'run log v7 (written by fidseek [0-9.]*); this fidseek-sim [0-9.]* reads run log v2' "$WORK/future.err" ||
   die "v7 message: $(cat "$WORK/future.err")"
 old="$WORK/old/run"
 mkdir -p "$old" && tail -n +2 "$folder/events.log" >"$old/events.log"
 if "$FIDSEEK_SIM" report "$old" --output "$WORK/old-report" 2>"$WORK/old.err"; then
   die "a log without a header was reported"
 fi
-grep -q 'is not a fidseek run log header.*reads run log v1' "$WORK/old.err" || die "headerless message: $(cat "$WORK/old.err")"
+grep -q 'is not a fidseek run log header.*reads run log v2' "$WORK/old.err" || die "headerless message: $(cat "$WORK/old.err")"
 echo "report_e2e: (d) $(head -c 160 "$WORK/future.err")"
 echo "report_e2e: passed"

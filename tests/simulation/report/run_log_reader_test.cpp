@@ -15,7 +15,7 @@ namespace {
 using Catch::Contains;
 
 const char* const kHeader =
-    "N 0 0 fidseek 0.1.0 run log v1: method spiral speed_m_s 0.025000000000000001 heading_rad 0 "
+    "N 0 0 fidseek 0.1.0 run log v2: method spiral speed_m_s 0.025000000000000001 heading_rad 0 "
     "seed 9 rate_hz 100 start_heading_rad 0 config config.toml\n";
 // One I line: base valid at (0.125, 0.5), heading 0, speed 0.03; arm valid, joints 0; sensor
 // off, no request, one edge at 0.015 s rising.
@@ -28,13 +28,13 @@ void write(const std::string& path, const std::string& text) {
   out << text;
 }
 
-SCENARIO("a run log v1 header gives the run's command-line values") {
+SCENARIO("a run log v2 header gives the run's command-line values") {
   GIVEN("the header the firmware writes") {
     const LogHeader h =
         parse_header(std::string(kHeader).substr(6, std::string(kHeader).size() - 7), "events.log");
     THEN("each value is read back") {
       CHECK(h.firmware_version == "0.1.0");
-      CHECK(h.log_version == 1);
+      CHECK(h.log_version == 2);
       CHECK(h.method == "spiral");
       CHECK(h.speed_m_s == 0.025);
       CHECK(h.seed == 9);
@@ -44,11 +44,11 @@ SCENARIO("a run log v1 header gives the run's command-line values") {
 }
 
 SCENARIO("a log of another format version is refused with the version it needs") {
-  WHEN("the header says run log v2, written by fidseek 0.9.0") {
+  WHEN("the header says run log v3, written by fidseek 0.9.0") {
     THEN("the message names both versions and what to use") {
-      CHECK_THROWS_WITH(parse_header("fidseek 0.9.0 run log v2: method spiral", "r/events.log"),
-                        Contains("r/events.log: run log v2 (written by fidseek 0.9.0)") &&
-                            Contains("reads run log v1") &&
+      CHECK_THROWS_WITH(parse_header("fidseek 0.9.0 run log v3: method spiral", "r/events.log"),
+                        Contains("r/events.log: run log v3 (written by fidseek 0.9.0)") &&
+                            Contains("reads run log v2") &&
                             Contains("report it with the fidseek-sim of fidseek 0.9.0 or later"));
     }
   }
@@ -59,7 +59,7 @@ SCENARIO("a log of another format version is refused with the version it needs")
       CHECK_THROWS_AS(read_run_log(folder.path()), RunLogError);
       CHECK_THROWS_WITH(
           read_run_log(folder.path()),
-          Contains("line 1 is not a fidseek run log header") && Contains("reads run log v1"));
+          Contains("line 1 is not a fidseek run log header") && Contains("reads run log v2"));
     }
   }
   WHEN("the folder has no events.log") {
@@ -131,7 +131,7 @@ SCENARIO("a killed run's folder gives what it holds, marked incomplete") {
     THEN("it is left out and named by its line") {
       CHECK(log.events.empty());
       CHECK(log.inputs.size() == 1);
-      CHECK_THAT(log.damage[0], Contains("events.log:2: not a v1 record"));
+      CHECK_THAT(log.damage[0], Contains("events.log:2: not a v2 record"));
     }
   }
 }

@@ -1,3 +1,15 @@
+# The time bounds of the whole-program tests below are the release build's; the sanitizer
+# build (ASan + UBSan at -O0) runs the same code ~20 times slower, so they scale with it.
+if(FIDSEEK_SANITIZE)
+  set(FIDSEEK_TIME_SCALE 20)
+else()
+  set(FIDSEEK_TIME_SCALE 1)
+endif()
+math(EXPR FIDSEEK_TEST_TIMEOUT_120 "120 * ${FIDSEEK_TIME_SCALE}")
+if(FIDSEEK_TEST_TIMEOUT_120 GREATER 900)
+  set(FIDSEEK_TEST_TIMEOUT_120 900)
+endif()
+
 # The firmware binary answers --version and --help (it runs under qemu in a cross build too).
 add_test(NAME "fidseek --version names the linked libraries" COMMAND fidseek --version)
 set_tests_properties("fidseek --version names the linked libraries" PROPERTIES
@@ -41,7 +53,7 @@ if(NOT CMAKE_CROSSCOMPILING)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_configs_test.sh $<TARGET_FILE:fidseek>
             ${CMAKE_CURRENT_SOURCE_DIR}/bad_configs)
   set_tests_properties("fidseek --check-config refuses every bad configuration" PROPERTIES
-    TIMEOUT 120)
+    TIMEOUT ${FIDSEEK_TEST_TIMEOUT_120} ENVIRONMENT "FIDSEEK_TIME_SCALE=${FIDSEEK_TIME_SCALE}")
 endif()
 
 # Permanent device and log-folder errors: at once, with their cause and exit code (4, 5).
@@ -49,5 +61,6 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_test(NAME "fidseek reports permanent device errors at once"
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/device_errors_test.sh $<TARGET_FILE:fidseek>
             ${PROJECT_SOURCE_DIR}/tests/e2e/short.fidseek.toml)
-  set_tests_properties("fidseek reports permanent device errors at once" PROPERTIES TIMEOUT 60)
+  set_tests_properties("fidseek reports permanent device errors at once" PROPERTIES
+    TIMEOUT ${FIDSEEK_TEST_TIMEOUT_120} ENVIRONMENT "FIDSEEK_TIME_SCALE=${FIDSEEK_TIME_SCALE}")
 endif()

@@ -21,10 +21,13 @@ fail() {
 # "Answered within 1 s" is checked on the CPU time the check took (user + system), which a
 # loaded host does not inflate; the wall time only has to stay under 3 s (a hang, a read of an
 # endless file or a wait on a FIFO would hit that), and is printed.
+# FIDSEEK_TIME_SCALE (CMake sets it for the sanitizer build, whose -O0 ASan code computes the
+# arm's reach ~20 times slower): the bounds below are the release build's, times it.
+scale="${FIDSEEK_TIME_SCALE:-1}"
 check() {
   local path="$1" fragment="$2" needs_line="$3" start end ms code out cpu
   start=$(date +%s%N)
-  out="$( { TIMEFORMAT='%U %S'; time timeout 3 "$fidseek" --check-config "$path" 2>&1; } 2>"$work/time")"
+  out="$( { TIMEFORMAT='%U %S'; time timeout $((3 * scale)) "$fidseek" --check-config "$path" 2>&1; } 2>"$work/time")"
   code=$?
   end=$(date +%s%N)
   ms=$(((end - start) / 1000000))
@@ -34,8 +37,8 @@ check() {
     fail "$path: exit $code (expected 3): $out"
     return
   fi
-  if ((cpu > 1000)); then
-    fail "$path: took $cpu ms of CPU (limit 1000 ms)"
+  if ((cpu > 1000 * scale)); then
+    fail "$path: took $cpu ms of CPU (limit $((1000 * scale)) ms)"
   fi
   if [[ "$out" != *"$fragment"* ]]; then
     fail "$path: message lacks \"$fragment\": $out"

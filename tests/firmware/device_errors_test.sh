@@ -16,17 +16,20 @@ failures=0
 
 # expect CODE FRAGMENT ARGS...: fidseek --headless --run with ARGS exits CODE within 3 s and
 # its last stderr line contains FRAGMENT.
+# FIDSEEK_TIME_SCALE (CMake sets it for the sanitizer build, whose -O0 ASan code builds the
+# mission's reach ~20 times slower): the bounds below are the release build's, times it.
+scale="${FIDSEEK_TIME_SCALE:-1}"
 expect() {
   local code="$1" fragment="$2" start end ms rc last
   shift 2
   start=$(date +%s%N)
-  timeout 10 "$fidseek" --headless --run --config "$config" "$@" >/dev/null 2>"$work/err"
+  timeout $((10 * scale)) "$fidseek" --headless --run --config "$config" "$@" >/dev/null 2>"$work/err"
   rc=$?
   end=$(date +%s%N)
   ms=$(((end - start) / 1000000))
   last="$(tail -n 1 "$work/err")"
-  if [[ "$rc" != "$code" || "$last" != *"$fragment"* ]] || ((ms > 3000)); then
-    echo "FAIL: $* -> exit $rc after $ms ms: $last (expected exit $code, \"$fragment\", < 3 s)"
+  if [[ "$rc" != "$code" || "$last" != *"$fragment"* ]] || ((ms > 3000 * scale)); then
+    echo "FAIL: $* -> exit $rc after $ms ms: $last (expected exit $code, \"$fragment\", < $((3 * scale)) s)"
     failures=$((failures + 1))
   else
     echo "ok exit $rc, $ms ms: $last"

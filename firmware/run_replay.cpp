@@ -1,5 +1,6 @@
 #include "firmware/run_replay.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -94,6 +95,43 @@ std::size_t replay_end(const std::vector<std::string>& lines, std::size_t& fault
   return fault_line;
 }
 
+// Two E records are the same event when every field is the same, but for the position (the
+// last two fields), which may differ by kPositionTolerance: it comes from the arm's forward
+// kinematics through libm's cos and sin, whose last bit differs between x86-64 and armhf
+// (measured: 0.46118070469092409 against ...398 m in the committed run).
+constexpr double kPositionTolerance = 1e-12;  // m
+
+bool same_event(const std::string& a, const std::string& b) {
+  if (a == b) {
+    return true;
+  }
+  std::istringstream sa(a);
+  std::istringstream sb(b);
+  std::vector<std::string> ta;
+  std::vector<std::string> tb;
+  for (std::string t; sa >> t;) {
+    ta.push_back(t);
+  }
+  for (std::string t; sb >> t;) {
+    tb.push_back(t);
+  }
+  if (ta.size() != tb.size() || ta.size() < 3) {
+    return false;
+  }
+  for (std::size_t i = 0; i + 2 < ta.size(); ++i) {
+    if (ta[i] != tb[i]) {
+      return false;
+    }
+  }
+  for (std::size_t i = ta.size() - 2; i < ta.size(); ++i) {
+    if (!(std::abs(std::strtod(ta[i].c_str(), nullptr) - std::strtod(tb[i].c_str(), nullptr)) <=
+          kPositionTolerance)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 ReplayReport replay_run_folder(const std::string& folder) {
@@ -101,7 +139,9 @@ ReplayReport replay_run_folder(const std::string& folder) {
   const std::vector<std::string> lines = complete_lines(read_file(log_path));
   if (lines.empty() || lines[0].rfind("N 0 0 fidseek ", 0) != 0 ||
       lines[0].find(" run log v2: ") == std::string::npos) {
-    throw ReplayError(log_path + ":1: not a fidseek run log v2 header (v1 logs, fiducials from 0, predate the 1-based E lines)");
+    throw ReplayError(log_path +
+                      ":1: not a fidseek run log v2 header (v1 logs, fiducials from 0, predate the "
+                      "1-based E lines)");
   }
   const std::string where = log_path + ":1";
   const std::string& header = lines[0];
@@ -164,12 +204,12 @@ ReplayReport replay_run_folder(const std::string& folder) {
   }
   report.recorded_events = recorded.size();
   report.replayed_events = replayed.size();
-  report.events_match = recorded == replayed;
+  std::size_t k = 0;
+  while (k < recorded.size() && k < replayed.size() && same_event(recorded[k], replayed[k])) {
+    ++k;
+  }
+  report.events_match = k == recorded.size() && k == replayed.size();
   if (!report.events_match) {
-    std::size_t k = 0;
-    while (k < recorded.size() && k < replayed.size() && recorded[k] == replayed[k]) {
-      ++k;
-    }
     std::ostringstream d;
     d << "event " << k + 1 << ": logged ";
     if (k < recorded.size()) {

@@ -65,6 +65,7 @@ SCENARIO("the committed SIL run replays through the unchanged mission to the sam
     CHECK(count_lines(log, "E ") == 7);  // run_started, 2 x (approach, search_started, intercepted)
     CHECK(r.stopped_at.rfind("events.log:", 0) == 0);
     CHECK(r.stopped_at.find("F 551 ") != std::string::npos);
+    INFO(r.first_difference);
     CHECK(r.events_match);
     CHECK(r.first_difference.empty());
   }

@@ -7,6 +7,7 @@ target_link_libraries(fidseek_console PUBLIC fidseek::algorithms fidseek::curses
 target_sources(fidseek_console PRIVATE
   terminal_info.cpp
   number_text.cpp
+  wrap_text.cpp
   fiducial_table.cpp
   event_text.cpp
   console_model.cpp

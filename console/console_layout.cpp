@@ -1,5 +1,6 @@
 #include "console/console_layout.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -7,6 +8,7 @@
 #include "console/display_units.hpp"
 #include "console/fiducial_table.hpp"
 #include "console/number_text.hpp"
+#include "console/wrap_text.hpp"
 
 namespace fidseek::console {
 namespace {
@@ -16,6 +18,7 @@ using mission::MissionPhase;
 constexpr std::size_t kHeaderRows = 7;
 constexpr std::size_t kDetailRow = 5;  // and the row below it
 constexpr std::size_t kMinMapBoxRows = 6;
+constexpr std::size_t kLogIndent = 7;  // "%6.1f ": a log line's time stamp
 constexpr std::size_t kSeparatorColumn = kTableColumn + kFiducialRowWidth + 1;
 constexpr double kPi = 3.14159265358979323846;
 
@@ -86,6 +89,16 @@ Style link_style(LinkState state) {
 
 double radians_to_degrees(double a) { return a * 180.0 / kPi; }
 
+// `value` in at most `width` characters (format_fixed_width), without its leading padding.
+const char* fixed_field(double value, int width, int max_decimals, char (&out)[16]) {
+  format_fixed_width(value, width, max_decimals, out, sizeof out);
+  const char* shown = out;
+  while (*shown == ' ') {
+    ++shown;
+  }
+  return shown;
+}
+
 std::size_t found_count(const ConsoleSnapshot& s) {
   std::size_t found = 0;
   for (const mission::FiducialRecord& r : s.records) {
@@ -131,11 +144,15 @@ void draw_detail(const ConsoleModel& model, TextGrid& grid) {
   } else {
     std::snprintf(text, sizeof text, "ready: r starts a run");
   }
+  // Wrapped at spaces over both rows, so a cause reads in whole words.
   const std::size_t width = grid.columns();
-  const std::size_t length = std::strlen(text);
-  grid.text(0, kDetailRow, text, style, width);
-  if (length > width) {
-    grid.text(0, kDetailRow + 1, text + width, style, width);
+  std::array<TextPiece, 2> pieces{};
+  const std::size_t rows = wrap_text(text, width, width, pieces.data(), pieces.size());
+  for (std::size_t r = 0; r < rows && r < pieces.size(); ++r) {
+    char piece[sizeof text];
+    std::memcpy(piece, text + pieces[r].offset, pieces[r].length);
+    piece[pieces[r].length] = '\0';
+    grid.text(0, kDetailRow + r, piece, style, width);
   }
 }
 
@@ -152,6 +169,7 @@ const char* state_label(const ConsoleSnapshot& s) {
 void draw_header(const ConsoleModel& model, TextGrid& grid) {
   const ConsoleSnapshot& s = model.snapshot();
   char text[128];
+  char speed[16];
   // Row 0: the state, found / total, the run's clock and time left, the session clock.
   RowWriter top(grid, 0);
   top.add("fidseek", Style::kTitle);
@@ -163,7 +181,8 @@ void draw_header(const ConsoleModel& model, TextGrid& grid) {
     std::snprintf(text, sizeof text, "run t %.1f s", s.run_time);
     top.add(text);
   }
-  if (s.phase == MissionPhase::kRunning && s.run_time_left >= 0.0) {
+  // Time left only while a run goes on and nothing stops it (the alarm takes the room).
+  if (!alarm && s.phase == MissionPhase::kRunning && s.run_time_left >= 0.0) {
     std::snprintf(text, sizeof text, "left ~%.0f s", s.run_time_left);
     top.add(text);
   }
@@ -179,6 +198,10 @@ void draw_header(const ConsoleModel& model, TextGrid& grid) {
   }
   std::snprintf(text, sizeof text, "next %s %.2f cm/s", mission::to_string(model.selected_method()),
                 metres_per_second_to_cm_per_second(model.selected_speed()));
+  runs.add(text);
+  // The measured speed beside the commanded ones (a stopped base reads 0.00 here).
+  std::snprintf(text, sizeof text, "base %s cm/s",
+                fixed_field(metres_per_second_to_cm_per_second(s.base_speed), 5, 2, speed));
   runs.add(text);
   const std::size_t half = grid.columns() / 2;
   path_text(grid, 0, 4, "config ", s.config_file, half - 1);
@@ -200,7 +223,8 @@ void draw_header(const ConsoleModel& model, TextGrid& grid) {
     }
   }
 
-  // Row 2: loop timing (ms) and the believed base.
+  // Row 2: loop timing (ms) and the believed pose; every field has a fixed maximum width
+  // (fixed_field), so the row fits 80 columns whatever the values: at most 44 + 2 + 32.
   char period[16];
   char jitter[16];
   char p99[16];
@@ -210,13 +234,17 @@ void draw_header(const ConsoleModel& model, TextGrid& grid) {
   format_fixed_width(seconds_to_milliseconds(s.loop.jitter_p99), 4, 2, p99, sizeof p99);
   format_fixed_width(seconds_to_milliseconds(s.loop.worst_case), 5, 2, worst, sizeof worst);
   RowWriter timing(grid, 2);
-  std::snprintf(text, sizeof text, "loop %s ms  jitter %s  p99 %s  worst %s", period, jitter, p99,
+  std::snprintf(text, sizeof text, "loop %s ms jitter %s p99 %s max %s", period, jitter, p99,
                 worst);
   timing.add(text);
   if (s.base_valid) {
-    std::snprintf(text, sizeof text, "base (%.3f, %.3f) m %.0f deg %.2f cm/s", s.base_position.x(),
-                  s.base_position.y(), radians_to_degrees(s.base_heading),
-                  metres_per_second_to_cm_per_second(s.base_speed));
+    char x[16];
+    char y[16];
+    char heading[16];
+    std::snprintf(text, sizeof text, "base (%s, %s) m %s deg",
+                  fixed_field(s.base_position.x(), 6, 3, x),
+                  fixed_field(s.base_position.y(), 6, 3, y),
+                  fixed_field(radians_to_degrees(s.base_heading), 4, 0, heading));
     timing.add(text);
   } else {
     timing.add("base pose unknown", Style::kWarning);
@@ -291,11 +319,35 @@ void draw_log(const ConsoleModel& model, const ConsoleLayout& layout, TextGrid& 
     std::snprintf(heading, sizeof heading, "log");
   }
   grid.text(kLogColumn, top, heading, Style::kTitle, width);
+  // The newest lines that fit, each wrapped over as many rows as it needs (continuation rows
+  // indented under its "%6.1f " time stamp), so a refusal or a fault reads in full at 80x24.
   const std::size_t visible = layout.lower.height - 1;
-  const std::size_t shown = log.size() < visible ? log.size() : visible;
-  const std::size_t first = log.size() - shown;
-  for (std::size_t k = 0; k < shown; ++k) {
-    grid.text(kLogColumn, top + 1 + k, log.line(first + k), Style::kNormal, width);
+  if (width <= kLogIndent + 1 || log.empty()) {
+    return;
+  }
+  std::size_t rows = 0;
+  std::size_t first = log.size();
+  while (first > 0) {
+    const std::size_t need = wrap_text(log.line(first - 1), width, width - kLogIndent, nullptr, 0);
+    if (rows + need > visible && first < log.size()) {
+      break;
+    }
+    rows += need;
+    --first;
+  }
+  std::size_t row = top + 1;
+  for (std::size_t k = first; k < log.size() && row < top + 1 + visible; ++k) {
+    const char* line = log.line(k);
+    std::array<TextPiece, kLogLineLength> pieces{};
+    const std::size_t count =
+        wrap_text(line, width, width - kLogIndent, pieces.data(), pieces.size());
+    for (std::size_t p = 0; p < count && row < top + 1 + visible; ++p, ++row) {
+      const std::size_t column = p == 0 ? kLogColumn : kLogColumn + kLogIndent;
+      char piece[kLogLineLength];
+      std::memcpy(piece, line + pieces[p].offset, pieces[p].length);
+      piece[pieces[p].length] = '\0';
+      grid.text(column, row, piece, Style::kNormal, p == 0 ? width : width - kLogIndent);
+    }
   }
 }
 

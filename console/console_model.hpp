@@ -40,7 +40,7 @@
 namespace fidseek::console {
 
 inline constexpr std::size_t kLogCapacity = 128;
-inline constexpr std::size_t kLogLineLength = 96;
+inline constexpr std::size_t kLogLineLength = 192;  // a fault or refusal with its cause, whole
 inline constexpr std::size_t kNoticeLength = 96;
 
 using ConsoleLog = LogRing<kLogCapacity, kLogLineLength>;

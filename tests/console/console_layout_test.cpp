@@ -74,8 +74,14 @@ SCENARIO("The smallest screen, 64 x 20, puts each part where the layout rules sa
   THEN("the log pane starts at column 43 behind a separator at column 41") {
     CHECK(grid->ascii_at(41, 13) == '|');
     CHECK(row_text(*grid, 13).substr(43, 3) == "log");
-    // 64 - 43 = 21 columns: the first log line, "   0.0 base connecting", loses its last g.
-    CHECK(row_text(*grid, 14).substr(43) == "   0.0 base connectin");
+    // 64 - 43 = 21 columns, 4 rows below the heading. The log: "   0.0 base connecting"
+    // (22 characters: 2 rows), "   0.0 arm connecting" (21: 1 row), "   0.0 sensor
+    // connecting" (24: 2 rows, the second under the time stamp, 7 columns in). The newest lines
+    // that fit whole: sensor and arm (3 rows); base's 2 more would make 5.
+    CHECK(row_text(*grid, 14).substr(43) == "   0.0 arm connecting");
+    CHECK(row_text(*grid, 15).substr(43) == "   0.0 sensor        ");
+    CHECK(row_text(*grid, 16).substr(43) == "       connecting    ");
+    CHECK(row_text(*grid, 17).substr(43) == std::string(21, ' '));
   }
   THEN("the last row starts with the e-stop key") {
     CHECK(row_text(*grid, 19).substr(0, 14) == "SPACE/e E-STOP");
@@ -119,7 +125,7 @@ SCENARIO("An 80 x 24 terminal (a default tmux pane) shows every key on one line"
     CHECK(row_text(*grid, 1).substr(0, 14) == "base connected");
     // The arm's slot starts at 80 / 3 = 26.
     CHECK(row_text(*grid, 1).substr(26, 21) == "arm fault overload j3");
-    CHECK(row_text(*grid, 2).substr(0, 49) == "loop 10.00 ms  jitter 0.12  p99 0.31  worst 11.35");
+    CHECK(row_text(*grid, 2).substr(0, 46) == "loop 10.00 ms jitter 0.12 p99 0.31 max 11.35  ");
   }
   WHEN("q is pressed during the run") {
     model.handle_key('q');
@@ -231,8 +237,103 @@ SCENARIO("A latched e-stop and a long fault are readable in full at 80 x 24") {
     THEN("FAULT is the state and the cause wraps onto the second detail row, nothing cut") {
       CHECK(row_text(*grid, 0).substr(0, 16) == "fidseek  FAULT  ");
       const std::string detail = "FAULT " + cause;
+      // "FAULT " + 105 = 111 characters; the 81st is a space: the break, which row 6 drops.
+      REQUIRE(detail[80] == ' ');
       CHECK(row_text(*grid, 5) == detail.substr(0, 80));
-      CHECK(row_text(*grid, 6).substr(0, detail.size() - 80) == detail.substr(80));
+      CHECK(row_text(*grid, 6).substr(0, detail.size() - 81) == detail.substr(81));
+      CHECK(row_text(*grid, 6).substr(0, 11) == "no SIP for ");
     }
+  }
+  WHEN("a cause would be cut inside a word at column 80") {
+    const std::string cause =
+        "sensor: sensor socket /tmp/fidseek-e2e-recovery.Ab3dEf/robot/sensor.sock: active for "
+        "more than 1.000 s without a break: sensor stuck on?";
+    s.emergency_stopped = false;
+    fidseek::console::copy_text(s.fault, sizeof s.fault, cause.c_str());
+    model.update(s);
+    render_console(model, *grid);
+    THEN("the row breaks after the last space that fits; every word is whole on one row") {
+      // "FAULT sensor: ... sensor.sock:" is 79 characters, the space after it column 79, and
+      // column 80 falls inside "active": the row ends at that space.
+      CHECK(row_text(*grid, 5) ==
+            "FAULT sensor: sensor socket /tmp/fidseek-e2e-recovery.Ab3dEf/robot/sensor.sock: ");
+      CHECK(row_text(*grid, 6).substr(0, 63) ==
+            "active for more than 1.000 s without a break: sensor stuck on? ");
+    }
+  }
+}
+
+SCENARIO("Every header row fits 80 columns with the widest values a run can show") {
+  // The widest values: 16 fiducials (kMaxFiducials), a run of 999.9 s with ~999 s left, a day
+  // of session, negative coordinates, a heading of -180 deg, loop figures at their field
+  // widths, the longest method name on both the run and the next run.
+  ConsoleModel model{ConsoleConfig{}};
+  ConsoleSnapshot s;
+  for (int k = 0; k < 16; ++k) {
+    static_cast<void>(s.fiducials.push_back(Vec2(0.5 + 0.1 * k, 0.3)));
+  }
+  s.phase = MissionPhase::kRunning;
+  s.time = 86399.9;
+  s.run_started = true;
+  s.run_time = 999.9;
+  s.run_time_left = 999.0;
+  s.method = fidseek::mission::SearchMethod::kSpiralFilter;
+  s.commanded_speed = 0.03;
+  s.loop.period = 0.09999;
+  s.loop.jitter = 0.00999;
+  s.loop.jitter_p99 = 0.00999;
+  s.loop.worst_case = 0.12345;
+  s.base_valid = true;
+  s.base_position = Vec2(-1.234, -0.345);
+  s.base_heading = -3.14159265358979323846;
+  s.base_speed = -0.03;
+  model.update(s);
+  for (int k = 0; k < 3; ++k) {
+    model.handle_key('m');  // stochastic -> spiral -> bayesian -> spiral-filter
+  }
+  auto narrow = std::make_unique<TextGrid>(80, 24);
+  auto wide = std::make_unique<TextGrid>(200, 24);
+  render_console(model, *narrow);
+  render_console(model, *wide);
+  THEN("rows 0, 2 and 3 end before column 80 on a 200-column screen, so 80 cuts nothing") {
+    for (std::size_t row : {0U, 2U, 3U}) {
+      const std::string line = row_text(*wide, row);
+      INFO("row " << row << ": " << line);
+      CHECK(line.find_last_not_of(' ') < 80);
+      CHECK(row_text(*narrow, row) == line.substr(0, 80));
+    }
+  }
+  THEN("each row reads as written by hand from its fields") {
+    // 7 + 2 + 7 + 2 + 10 + 2 + 13 + 2 + 11 + 2 + 17 = 75 columns.
+    CHECK(row_text(*narrow, 0).substr(0, 78) ==
+          "fidseek  RUNNING  found 0/16  run t 999.9 s  left ~999 s  session 86399.9 s   ");
+    // 44 + 2 + 32 = 78: 99.99 ms fills its 5 columns, 123.45 ms drops a decimal to fit them.
+    CHECK(row_text(*narrow, 2) ==
+          "loop 99.99 ms jitter 9.99 p99 9.99 max 123.5  base (-1.234, -0.345) m -180 deg  ");
+    CHECK(row_text(*narrow, 3).substr(0, 75) ==
+          "run spiral-filter 3.00 cm/s  next spiral-filter 2.00 cm/s  base -3.00 cm/s ");
+  }
+}
+
+SCENARIO("A long log line, a start refused with its reason, wraps in the log pane at 80 x 24") {
+  ConsoleModel model{ConsoleConfig{}};
+  ConsoleSnapshot s = two_fiducials();
+  s.time = 12.3;
+  model.update(s);
+  const std::string note =
+      "start refused: base 0.35 m from the start (> 0.02 m); move it back, or r again within "
+      "10 s if it is back";
+  REQUIRE(model.note(note.c_str()));
+  auto grid = std::make_unique<TextGrid>(80, 24);
+  render_console(model, *grid);
+  // The pane is 80 - 43 = 37 columns; continuation rows start 7 columns in (under the stamp),
+  // so they hold 30. Breaks fall after the last space that fits. The layout: R = 24 - 9 = 15,
+  // L = max(3, 7) = 7 from row 7 + 8 = 15: the pane's heading on row 15, its lines on rows
+  // 16..21; the note's 4 rows are the last of them.
+  THEN("the note's rows are the newest in the pane, every word of it on screen") {
+    CHECK(row_text(*grid, 18).substr(43) == "  12.3 start refused: base 0.35 m    ");
+    CHECK(row_text(*grid, 19).substr(43) == "       from the start (> 0.02 m);    ");
+    CHECK(row_text(*grid, 20).substr(43) == "       move it back, or r again      ");
+    CHECK(row_text(*grid, 21).substr(43) == "       within 10 s if it is back     ");
   }
 }

@@ -203,6 +203,8 @@ void FiducialSearchMission::start(const MissionInputs& in, MissionOutputs& out) 
   current_ = 0;
   stage_ = Stage::kWaitForReach;
   waypoints_.clear();
+  retry_after_ = 0.0;
+  approach_failure_told_ = false;
   phase_ = MissionPhase::kRunning;
   emit(out, EventKind::kRunStarted, in.time);
 }
@@ -367,6 +369,7 @@ void FiducialSearchMission::next_fiducial(double t, MissionOutputs& out) {
   next_waypoint_ = 0;
   reached_waypoints_ = 0;
   retry_after_ = 0.0;
+  approach_failure_told_ = false;
   if (current_ >= records_.size()) {
     stop(MissionPhase::kFinished, EventKind::kRunFinished, t, out);
   }
@@ -378,7 +381,8 @@ void FiducialSearchMission::wait_for_reach(const MissionInputs& in, MissionOutpu
     return;
   }
   if (in_reach(current_, t, in)) {
-    if (plan_approach(in)) {
+    const search::SearchStatus status = plan_approach(in);
+    if (status == search::SearchStatus::kOk) {
       FiducialRecord& record = records_[current_];
       record.state = FiducialState::kApproaching;
       record.approach_time = t;
@@ -386,6 +390,10 @@ void FiducialSearchMission::wait_for_reach(const MissionInputs& in, MissionOutpu
       emit(out, EventKind::kApproach, t);
       follow_plan(in, out);
     } else {
+      if (!approach_failure_told_) {  // why this fiducial gets no search, said once
+        emit(out, EventKind::kPlanFailed, t, -1, static_cast<int>(status));
+        approach_failure_told_ = true;
+      }
       retry_after_ = t + kReplanBackoff;
     }
   } else if (passed(current_, t, in)) {
@@ -393,7 +401,7 @@ void FiducialSearchMission::wait_for_reach(const MissionInputs& in, MissionOutpu
   }
 }
 
-bool FiducialSearchMission::plan_approach(const MissionInputs& in) {
+search::SearchStatus FiducialSearchMission::plan_approach(const MissionInputs& in) {
   const double t = in.time;
   approach_point_.clear();
   static_cast<void>(approach_point_.push_back(fiducial_in_base(current_, t, in)));
@@ -401,13 +409,14 @@ bool FiducialSearchMission::plan_approach(const MissionInputs& in) {
   const search::SearchStatus status = search::retime(approach_point_, base_velocity_in_base(in),
                                                      planner_, config_.retiming, approach_plan_);
   if (status != search::SearchStatus::kOk) {
-    return false;
+    return status;
   }
   load_waypoints(approach_plan_, approach_point_, t, believed_base_position(t, in), in);
   if (config_.method == SearchMethod::kBayesian && !belief_active_ && !start_belief(in)) {
     waypoints_.clear();
+    return search::SearchStatus::kNotFinite;  // start_belief: no finite prior to search with
   }
-  return !waypoints_.empty();
+  return waypoints_.empty() ? search::SearchStatus::kNoReachablePoint : search::SearchStatus::kOk;
 }
 
 search::SearchStatus FiducialSearchMission::plan_search(const MissionInputs& in) {

@@ -138,7 +138,7 @@ class FiducialSearchMission {
   [[nodiscard]] bool in_reach(std::size_t i, double t, const MissionInputs& in) const;
   [[nodiscard]] bool passed(std::size_t i, double t, const MissionInputs& in) const;
   [[nodiscard]] Vec2 base_velocity_in_base(const MissionInputs& in) const;
-  [[nodiscard]] bool plan_approach(const MissionInputs& in);
+  [[nodiscard]] search::SearchStatus plan_approach(const MissionInputs& in);
   [[nodiscard]] search::SearchStatus plan_search(const MissionInputs& in);
   [[nodiscard]] search::SearchStatus plan_bayesian(const MissionInputs& in);
   [[nodiscard]] bool start_belief(const MissionInputs& in);
@@ -178,6 +178,9 @@ class FiducialSearchMission {
   std::size_t reached_waypoints_ = 0;
   FixedVector<double, search::kMaxRetimingIterations> last_plan_convergence_;
   double retry_after_ = 0.0;
+  // The approach to the current fiducial could not be planned and a kPlanFailed said why (once
+  // per fiducial: it is retried every kReplanBackoff until the fiducial leaves reach).
+  bool approach_failure_told_ = false;
 
   // An interception's filter observation, waiting for the falling edge (stochastic method).
   struct PendingObservation {

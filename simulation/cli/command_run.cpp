@@ -5,7 +5,9 @@
 #include <vector>
 
 #include "simulation/cli/commands.hpp"
+#include "simulation/cli/readable_range.hpp"
 #include "simulation/cli/scenario_option.hpp"
+#include "simulation/experiment/miss_reason.hpp"
 #include "simulation/experiment/mission_run.hpp"
 #include "simulation/experiment/results.hpp"
 
@@ -28,7 +30,7 @@ void add_run_command(CLI::App& app, const CommonOptions& common) {
       ->check(CLI::IsMember(method_names()))
       ->capture_default_str();
   run->add_option("--speed", options->speed_cm_s, "commanded base speed, cm/s")
-      ->check(CLI::Range(0.1, 20.0))
+      ->check(readable_range(0.1, 20.0, "cm/s"))
       ->capture_default_str();
   run->add_option("--seed", options->seed, "world seed (same seed, same run)")
       // "-1" would otherwise wrap to 2^64 - 1.
@@ -52,6 +54,15 @@ void add_run_command(CLI::App& app, const CommonOptions& common) {
         run_mission(scenario, spec, scenario_reach(scenario), RunOptions{}, keep_events);
     JsonWriter json(std::cout);
     write_run_json(json, result, events);
+    // A mission that searched nothing says why on stderr too (the JSON's "why" per fiducial).
+    if (result.plans == 0 && result.intercepted == 0) {
+      for (std::size_t i = 0; i < result.fiducials.size(); ++i) {
+        const std::string why = miss_reason(i, result.fiducials[i].record, events);
+        if (!why.empty()) {
+          std::cerr << "fidseek-sim run: fiducial " << i + 1 << " missed: " << why << '\n';
+        }
+      }
+    }
   });
 }
 

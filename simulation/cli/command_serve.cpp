@@ -12,7 +12,8 @@
 // world's base, the servos as the world's arm, and the sensor line fires from the world's optics.
 // This thread is then the world thread: it steps the world every millisecond against
 // CLOCK_MONOTONIC while the emulators answer their lines on their own threads, and reports base
-// changes and sensor edges on stderr (simulation/sil/serve_status.hpp).
+// changes, the arm's starts and stops and sensor edges on stderr (simulation/sil/serve_status.hpp);
+// SIGUSR1 holds the sensor line on (a stuck sensor) and SIGUSR2 releases it.
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
@@ -26,6 +27,7 @@
 #include <vector>
 
 #include "simulation/cli/commands.hpp"
+#include "simulation/cli/readable_range.hpp"
 #include "simulation/cli/scenario_option.hpp"
 #include "simulation/emulators/dynamixel/dynamixel_emulator.hpp"
 #include "simulation/emulators/pioneer/arcos_emulator.hpp"
@@ -42,8 +44,13 @@ namespace fidseek::sim::cli {
 namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
+// --world: SIGUSR1 holds the sensor line on (a stuck sensor, for the operator's recovery),
+// SIGUSR2 gives it back to the world's optics.
+volatile std::sig_atomic_t g_sensor_held = 0;
 
 void request_stop(int) { g_stop = 1; }
+void hold_sensor(int) { g_sensor_held = 1; }
+void release_sensor(int) { g_sensor_held = 0; }
 
 struct ServeOptionsCli {
   std::string link_dir;  // stable symlinks pioneer, cyton (and the socket) live here if set
@@ -75,6 +82,10 @@ void install_stop_handlers() {
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+  action.sa_handler = hold_sensor;
+  sigaction(SIGUSR1, &action, nullptr);
+  action.sa_handler = release_sensor;
+  sigaction(SIGUSR2, &action, nullptr);
 }
 
 std::uint64_t monotonic_ns() { return SensorLineServer::monotonic_now_ns(); }
@@ -166,6 +177,8 @@ void serve_world(const ServeOptionsCli& options, const std::string& scenario_pat
   std::uint64_t next = start;
   bool first = true;
   sil::BaseStatusKey last_key;
+  bool sensor_held = false;
+  bool arm_was_moving = false;
   char line[320];
   while (g_stop == 0) {
     next += step_ns;
@@ -177,8 +190,13 @@ void serve_world(const ServeOptionsCli& options, const std::string& scenario_pat
     if (now > next + 100U * step_ns) {
       next = now;  // far behind (the host was busy): no burst of catch-up ticks
     }
-    const sil::TickReport report = robot.tick(now);
     const double mono_s = 1e-9 * static_cast<double>(now);
+    if ((g_sensor_held != 0) != sensor_held) {
+      sensor_held = g_sensor_held != 0;
+      robot.hold_sensor_on(sensor_held, now);
+      write_line(line, sil::format_sensor_hold(mono_s, sensor_held, line, sizeof line));
+    }
+    const sil::TickReport report = robot.tick(now);
     for (const SensorEdge& edge : report.edges) {
       write_line(line, sil::format_sensor_edge(mono_s, edge, line, sizeof line));
       if (truth) {  // the edge's own instant: the world stands at report.world_time at `now`
@@ -197,6 +215,11 @@ void serve_world(const ServeOptionsCli& options, const std::string& scenario_pat
                   world.true_pose.heading);
     }
     const sil::BaseStatusKey key = sil::base_status_key(robot.pioneer_status(), world);
+    const sil::ArmState arm = robot.arm_state();
+    if (first || sil::arm_moving(arm) != arm_was_moving) {
+      write_line(line, sil::format_arm_status(mono_s, world.time, arm, line, sizeof line));
+      arm_was_moving = sil::arm_moving(arm);
+    }
     if (first || key != last_key) {
       write_line(line, sil::format_base_status(mono_s, key, world, line, sizeof line));
       last_key = key;
@@ -232,7 +255,7 @@ void add_serve_command(CLI::App& app, const CommonOptions& common) {
                    "Unix-domain socket path of the sensor line")
       ->capture_default_str();
   serve->add_option("--duration", options->duration_s, "stop after this many seconds (0: never)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(readable_at_least(0.0, "s"));
   serve->add_flag("--world", options->world,
                   "run the scenario's simulated world behind the devices, in real time");
   serve
@@ -255,7 +278,7 @@ void add_serve_command(CLI::App& app, const CommonOptions& common) {
           ->expected(0, 1)
           ->check(CLI::Range(1, 65535));
   serve->add_option("--step-ms", options->step_ms, "world thread period, ms (with --world)")
-      ->check(CLI::Range(0.1, 100.0))
+      ->check(readable_range(0.1, 100.0, "ms"))
       ->capture_default_str();
   serve->add_option("--truth-dir", options->truth_dir,
                     "with --world: write the world's truth (true base path, true fiducial "

@@ -4,6 +4,8 @@
 #include <map>
 #include <utility>
 
+#include "simulation/experiment/miss_reason.hpp"
+
 namespace fidseek::sim {
 
 namespace {
@@ -171,6 +173,9 @@ void write_run_json(JsonWriter& json, const RunResult& result,
     json.key("plans").value(f.record.plans);
     json.key("approach_time_s").value(f.record.approach_time);
     json.key("intercept_time_s").value(f.record.intercept_time);
+    if (f.record.state == mission::FiducialState::kMissed && !events.empty()) {
+      json.key("why").value(miss_reason(i, f.record, events));
+    }
     json.end_object();
   }
   json.end_array();

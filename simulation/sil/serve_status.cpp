@@ -50,4 +50,23 @@ std::size_t format_sensor_edge(double mono_s, const SensorEdge& edge, char* out,
   return clipped(n, size);
 }
 
+std::size_t format_sensor_hold(double mono_s, bool held, char* out, std::size_t size) {
+  const int n = std::snprintf(out, size, "fidseek-sim serve: sensor mono_s=%.6f held=%s\n", mono_s,
+                              held ? "on" : "off");
+  return clipped(n, size);
+}
+
+bool arm_moving(const ArmState& arm) { return (arm.velocity.array().abs() > kArmRestSpeed).any(); }
+
+std::size_t format_arm_status(double mono_s, double world_s, const ArmState& arm, char* out,
+                              std::size_t size) {
+  const JointVector& q = arm.position;
+  const int n = std::snprintf(out, size,
+                              "fidseek-sim serve: arm mono_s=%.6f world_s=%.3f moving=%s "
+                              "joints_rad=%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n",
+                              mono_s, world_s, arm_moving(arm) ? "yes" : "no", q[0], q[1], q[2],
+                              q[3], q[4], q[5], q[6]);
+  return clipped(n, size);
+}
+
 }  // namespace fidseek::sim::sil

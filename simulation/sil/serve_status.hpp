@@ -9,6 +9,11 @@
 //   fidseek-sim serve: sensor mono_s=.. world_s=.. edge=rising fiducial=1
 //     every edge the world's optics produce (fiducial: ground truth, which reflector, numbered
 //     from 1 as everywhere a person reads it; 0 = none)
+//   fidseek-sim serve: arm mono_s=.. world_s=.. moving=no joints_rad=q1,q2,...,q7
+//     when the arm starts or stops moving (every joint slower than 1 mrad/s is at rest), with
+//     the joint positions the servos report, so a test can see the park pose (every joint 0)
+//   fidseek-sim serve: sensor mono_s=.. held=on|off
+//     the line forced on (SIGUSR1: a stuck sensor) or released to the world's optics (SIGUSR2)
 //
 // rest is the wheel speed as the SIP reports it: under 0.5 mm/s rounds to 0 mm/s.
 
@@ -40,5 +45,12 @@ struct BaseStatusKey {
 std::size_t format_base_status(double mono_s, const BaseStatusKey& key,
                                const WorldBaseStatus& world, char* out, std::size_t size);
 std::size_t format_sensor_edge(double mono_s, const SensorEdge& edge, char* out, std::size_t size);
+std::size_t format_sensor_hold(double mono_s, bool held, char* out, std::size_t size);
+
+// The arm is moving when any joint is faster than kArmRestSpeed.
+inline constexpr double kArmRestSpeed = 1e-3;  // rad/s
+[[nodiscard]] bool arm_moving(const ArmState& arm);
+std::size_t format_arm_status(double mono_s, double world_s, const ArmState& arm, char* out,
+                              std::size_t size);
 
 }  // namespace fidseek::sim::sil

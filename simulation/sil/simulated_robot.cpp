@@ -75,15 +75,26 @@ TickReport SimulatedRobot::tick(std::uint64_t now_ns) {
     const StepResult step = link_.advance(dt);
     report.edge_overflow = step.status == StepStatus::kEdgeOverflow;
     for (const SensorEdge& edge : step.edges) {
-      const SensorLineServer::Sent sent =
-          sensor_.set_fired(edge.rising, clock_->monotonic_ns(edge.time));
-      report.client_lost = report.client_lost || sent == SensorLineServer::Sent::kClientLost;
+      world_fired_ = edge.rising;
+      if (!sensor_held_) {  // a held line ignores the optics until it is released
+        const SensorLineServer::Sent sent =
+            sensor_.set_fired(edge.rising, clock_->monotonic_ns(edge.time));
+        report.client_lost = report.client_lost || sent == SensorLineServer::Sent::kClientLost;
+      }
       static_cast<void>(report.edges.push_back(edge));  // same capacity as step.edges
     }
   }
   report.client_connected = sensor_.service(now_ns, 0);
   report.world_time = link_.status().time;
   return report;
+}
+
+void SimulatedRobot::hold_sensor_on(bool held, std::uint64_t now_ns) {
+  sensor_held_ = held;
+  const bool level = held || world_fired_;
+  if (level != sensor_.fired()) {
+    static_cast<void>(sensor_.set_fired(level, now_ns));
+  }
 }
 
 }  // namespace fidseek::sim::sil

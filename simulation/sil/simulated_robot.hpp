@@ -67,7 +67,12 @@ class SimulatedRobot {
   // World thread: steps the world to `now_ns` (CLOCK_MONOTONIC) and sends its sensor edges.
   [[nodiscard]] TickReport tick(std::uint64_t now_ns);
 
+  // World thread: forces the sensor line on (a stuck sensor, held = true) or gives it back to
+  // the world's optics (false: the line takes the world's level at once).
+  void hold_sensor_on(bool held, std::uint64_t now_ns);
+
   [[nodiscard]] WorldBaseStatus world_status() const { return link_.status(); }
+  [[nodiscard]] ArmState arm_state() const { return link_.arm_state(); }
   [[nodiscard]] ArcosEmulatorStatus pioneer_status() const { return pioneer_.status(); }
   [[nodiscard]] dynamixel::DynamixelBus::Statistics bus_statistics() const {
     return arm_.statistics();
@@ -86,6 +91,8 @@ class SimulatedRobot {
   SensorLineServer sensor_;
   std::string cyton_link_;
   std::unique_ptr<WorldClock> clock_;  // set at the first tick
+  bool world_fired_ = false;           // the world's optics: the level of its last edge
+  bool sensor_held_ = false;           // hold_sensor_on(true): the line stays on
 };
 
 }  // namespace fidseek::sim::sil

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <utility>
 
+#include "algorithms/search/iterative_retiming.hpp"
 #include "toml_input/toml_input_check.hpp"
 
 namespace fidseek::sim {
@@ -65,7 +66,8 @@ class TableReader {
     out = checked_number(*node, key, range);
   }
 
-  void integer(std::string_view key, int& out, std::int64_t minimum) {
+  void integer(std::string_view key, int& out, std::int64_t minimum,
+               std::int64_t maximum = 1000000000, const char* why = nullptr) {
     const toml::node* node = find(key);
     if (node == nullptr) {
       return;
@@ -75,10 +77,11 @@ class TableReader {
       fail(node->source(), key,
            std::string("expected an integer, found ") + type_name(node->type()));
     }
-    if (*value < minimum || *value > 1000000000) {
+    if (*value < minimum || *value > maximum) {
       fail(node->source(), key,
-           "expected an integer from " + std::to_string(minimum) + " to 1000000000, found " +
-               std::to_string(*value));
+           "expected an integer from " + std::to_string(minimum) + " to " +
+               std::to_string(maximum) + ", found " + std::to_string(*value) +
+               (why != nullptr ? std::string(" (") + why + ")" : std::string()));
     }
     out = static_cast<int>(*value);
   }
@@ -351,7 +354,9 @@ void read_scenario(std::string_view source, const toml::table& root, Scenario& s
   });
 
   section(source, top, "search", [&](TableReader& r) {
-    r.integer("planning_iterations", s.search.planning_iterations, 1);
+    r.integer("planning_iterations", s.search.planning_iterations, 1,
+              static_cast<std::int64_t>(search::kMaxRetimingIterations),
+              "the retiming passes of alg. 2 a plan holds");
     r.number("grid_pitch_m", s.search.grid_pitch, Range::kPositive);
     const std::vector<double> ww = r.numbers("process_noise_diag", 4, Range::kPositive);
     if (!ww.empty()) {

@@ -25,3 +25,8 @@ add_test(NAME "fidseek-sim serve --link-dir creates the folder"
   COMMAND bash -c "d=$(mktemp -d)/a/b; \"$0\" serve --link-dir \"$d\" >/dev/null 2>&1 & p=$!; ok=1; for i in $(seq 50); do [ -L \"$d/pioneer\" ] && [ -L \"$d/cyton\" ] && { ok=0; break; }; sleep 0.1; done; kill $p; wait $p; exit $ok"
           $<TARGET_FILE:fidseek-sim>)
 set_tests_properties("fidseek-sim serve --link-dir creates the folder" PROPERTIES TIMEOUT 20)
+add_test(NAME "fidseek-sim messages: readable ranges, refused iterations, why nothing was planned"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_messages_test.sh $<TARGET_FILE:fidseek-sim>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties("fidseek-sim messages: readable ranges, refused iterations, why nothing was planned"
+  PROPERTIES TIMEOUT 30)

@@ -169,6 +169,46 @@ SCENARIO(
   }
 }
 
+SCENARIO("an approach that cannot be planned says why, once, and the fiducial is missed") {
+  // More retiming passes than a plan holds (kMaxRetimingIterations): retime() refuses every
+  // plan with kInvalidParameters, the approach's included, so no search ever starts.
+  const Vec2 fiducial(0.40, 0.34);
+  MissionConfig config = one_fiducial(SearchMethod::kSpiral, fiducial, 0.03);
+  config.retiming.iterations = fidseek::search::kMaxRetimingIterations + 1;
+  FiducialSearchMission mission(config);
+  ScriptedWorld world = world_for(config, fiducial);
+  MissionInputs in;
+  MissionOutputs out;
+  int failures = 0;
+  int status = -1;
+  int approaches = 0;
+  int misses = 0;
+  world.advance(0.0, in);
+  while (!mission.done() && world.time < 120.0) {
+    mission.step(in, out);
+    world.apply(out);
+    for (const auto& e : out.events) {
+      if (e.kind == EventKind::kPlanFailed) {
+        ++failures;
+        status = e.code;
+        REQUIRE(e.fiducial == 0);
+      }
+      approaches += e.kind == EventKind::kApproach;
+      misses += e.kind == EventKind::kMissed;
+    }
+    world.advance(kStep, in);
+  }
+  THEN("one plan_failed with the planner's status, no approach, the fiducial missed") {
+    REQUIRE(mission.phase() == MissionPhase::kFinished);
+    CHECK(failures == 1);  // retried every 0.1 s while in reach, told once
+    CHECK(status == static_cast<int>(fidseek::search::SearchStatus::kInvalidParameters));
+    CHECK(approaches == 0);
+    CHECK(misses == 1);
+    CHECK(mission.records()[0].state == FiducialState::kMissed);
+    CHECK(mission.records()[0].plans == 0);
+  }
+}
+
 SCENARIO("an interception updates the filter with the base position it implies") {
   // The base truly starts 8 mm behind where the robot believes; the first fiducial is found by
   // search, and the filter then knows the base is about 8 mm behind its dead reckoning.

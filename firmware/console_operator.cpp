@@ -44,8 +44,10 @@ OperatorIntent ConsoleOperator::poll(const LoopView& view) {
     snapshot_.loop.jitter_p99 = s.jitter_quantile(0.99);
     snapshot_.loop.worst_case = s.period().max();
   }
-  // A run that ended on anything but its own completion leaves its reason on screen.
-  if (view.outcome != RunOutcome::kRunning && view.outcome != RunOutcome::kFinished) {
+  // A run that ended on anything but its own completion or the operator's abort leaves its
+  // reason on screen as a fault (an abort is what the operator asked for: ABORTED, no FAULT).
+  if (view.outcome != RunOutcome::kRunning && view.outcome != RunOutcome::kFinished &&
+      view.outcome != RunOutcome::kAborted) {
     set_fault(view.stop_reason);
   }
   model_.update(snapshot_);

@@ -444,6 +444,18 @@ int run_console_session(const FirmwareConfig& config) {
         devices->sensor->source().poll(edges.data(), edges.size(), now);
     link_status(sensor_link, poll.health == drivers::SensorHealth::kOk,
                 devices->sensor->source().message());
+    // A sensor that goes unhealthy while idle (stuck on, lost) is a fault with its cause in
+    // full on the detail rows (its link slot holds a few words only). It replaces the last
+    // run's stop reason (the log keeps that), not a latched e-stop's cause.
+    if (poll.health != drivers::SensorHealth::kOk && !devices->base.motors_latched_off() &&
+        std::strncmp(op.fault(), "sensor:", 7) != 0) {
+      std::array<char, console::kDetailCapacity> cause{};
+      const char* message = devices->sensor->source().message();
+      std::snprintf(cause.data(), cause.size(), "sensor: %s",
+                    message[0] != '\0' ? message : drivers::describe(poll.health));
+      op.set_fault(cause.data());
+      model->note(cause.data());
+    }
     // A sensor fault (the driver's stuck line, or the mission's) clears once the sensor is
     // healthy and reads off again: the next run can start.
     if (poll.health == drivers::SensorHealth::kOk && !poll.fired() && !op.snapshot_fault_empty() &&

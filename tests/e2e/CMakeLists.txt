@@ -10,6 +10,11 @@
 #   e2e_console_latch  the console at 80x24, no key during a run: its clock and table keep up;
 #                      SPACE latches the e-stop (motors off at the emulator for 30 s, r
 #                      refused), x + y resets it with no motion (console_latch_e2e.sh, ~60 s)
+#   e2e_console_recovery the console at 80x24, one session: 3 s idle; a second run away from
+#                      the start refused with its reason on screen, then confirmed; p parks the
+#                      arm (the servos at 0 rad at the emulator); a sensor held on by serve
+#                      (SIGUSR1) shows FAULT with its cause and clears once released
+#                      (console_recovery_e2e.sh, ~16 s)
 #   e2e_faults         the simulator killed mid-run, then restarted (fault_e2e.sh)
 #   e2e_fault_injection garbage, byte loss, delays and pauses on the Pioneer and Dynamixel links
 #                      through a pty man-in-the-middle, each fault's outcome and stop time
@@ -31,7 +36,7 @@ set(FIDSEEK_E2E_ENV
   "SCENARIO=${PROJECT_SOURCE_DIR}/simulation/scenarios/short.toml"
   "CONFIG=${CMAKE_CURRENT_SOURCE_DIR}/short.fidseek.toml"
   "LANG=C.UTF-8")
-foreach(script mission console console_latch faults)
+foreach(script mission console console_latch console_recovery faults)
   add_test(NAME e2e_${script}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}_e2e.sh)
   set_tests_properties(e2e_${script} PROPERTIES

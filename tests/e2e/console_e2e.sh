@@ -14,8 +14,6 @@ serve_err="$devices.serve.err"
 speed_m_s=0.03
 brake_s=$(awk -v v=$speed_m_s 'BEGIN { print v / 0.3 }')  # paper.toml base acceleration 0.3 m/s^2
 
-pane() { tmux -S "$TMUX_SOCKET" capture-pane -p -t fidseek; }
-keys() { tmux -S "$TMUX_SOCKET" send-keys -t fidseek "$@"; }
 # True when the last base status line of serve says the base is moving under a setpoint.
 base_moving() { grep ' base ' "$serve_err" | tail -n 1 | grep -q 'e_stop=off.*setpoint_v_m_s=0.0300.*rest=no'; }
 

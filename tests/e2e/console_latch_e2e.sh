@@ -19,10 +19,7 @@ devices="$WORK/robot"
 serve_err="$devices.serve.err"
 hold_s="${LATCH_HOLD_S:-30}"
 
-pane() { tmux -S "$TMUX_SOCKET" capture-pane -p -t fidseek; }
-keys() { tmux -S "$TMUX_SOCKET" send-keys -t fidseek "$@"; }
 last_base() { grep ' base ' "$serve_err" | tail -n 1; }
-session_clock() { pane | sed -n 's/.*session \([0-9.]*\) s.*/\1/p' | head -n 1; }
 # The shared VM pauses every process for 100-350 ms now and then, and the firmware rightly
 # stops a run on such a gap (e2e_lib.sh host_stall); the short mission may also finish before
 # the e-stop. Only those are retried: r again (twice: the base is off its start now, the second

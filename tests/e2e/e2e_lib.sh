@@ -8,6 +8,9 @@
 #                           fidseek's console in tmux session "fidseek" on $TMUX_SOCKET against
 #                           serve's devices in DIR, logs in $WORK/logs, stderr in
 #                           $WORK/fidseek.err, exit code in $WORK/fidseek.exit; waits for IDLE
+#   pane / keys ARGS...     the console's screen as text / keys typed into it (tmux session
+#                           "fidseek" on $TMUX_SOCKET)
+#   session_clock           the header's "session X s" on the screen now
 set -u
 
 : "${FIDSEEK:?}" "${FIDSEEK_SIM:?}" "${SCENARIO:?}" "${CONFIG:?}"
@@ -116,3 +119,7 @@ start_console_in_tmux() {
   done
   die "the console did not come up: $shown"
 }
+
+pane() { tmux -S "$TMUX_SOCKET" capture-pane -p -t fidseek; }
+keys() { tmux -S "$TMUX_SOCKET" send-keys -t fidseek "$@"; }
+session_clock() { pane | sed -n 's/.*session \([0-9.]*\) s.*/\1/p' | head -n 1; }

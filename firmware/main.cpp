@@ -59,6 +59,12 @@ int main(int argc, char** argv) {
     config = load(command);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fidseek: %s\n", e.what());
+    if (command.config_path == kDefaultConfigPath) {  // a bare fidseek: say what it looked for
+      std::fprintf(stderr,
+                   "fidseek: that is the installed default (cmake --install puts it there); "
+                   "give another with --config FILE, e.g. --config firmware/fidseek.sim.toml "
+                   "against fidseek-sim serve (README.md)\n");
+    }
     return kExitConfiguration;
   }
   if (command.kind == CommandKind::kCheckConfig) {

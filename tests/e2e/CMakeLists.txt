@@ -65,3 +65,23 @@ endforeach()
 add_test(NAME check_run_log_grammar
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_run_log_grammar.py
           ${PROJECT_SOURCE_DIR}/tests/data/run_log_grammar.txt)
+
+# Every short command of the top-level README.md, as written, with the built programs put on
+# PATH by toolchain/path.sh as the README says; the long ones are listed with the reason in the
+# script (readme_commands_test.py; --list shows the classes).
+add_test(NAME readme_commands
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands_test.py ${PROJECT_SOURCE_DIR}
+          ${PROJECT_BINARY_DIR})
+set_tests_properties(readme_commands PROPERTIES
+  TIMEOUT 240
+  LABELS e2e
+  # Its sweeps use every core.
+  RUN_SERIAL TRUE)
+
+# A bare fidseek on a host where nothing is installed: exit 3 (configuration), and the message
+# says the missing file is the installed default and how to give one (skipped where one is).
+add_test(NAME "fidseek without --config names its default and how to give another"
+  COMMAND bash -c "out=$(\"$0\" </dev/null 2>&1); code=$?; grep -q 'cannot read the configuration file' <<<\"$out\" || exit 77; [ $code -eq 3 ] && grep -q 'installed default.*--config FILE, e.g. --config firmware/fidseek.sim.toml' <<<\"$out\""
+          $<TARGET_FILE:fidseek>)
+set_tests_properties("fidseek without --config names its default and how to give another"
+  PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 10)

@@ -9,6 +9,7 @@
 
 #include "simulation/cli/commands.hpp"
 #include "simulation/cli/output_check.hpp"
+#include "simulation/cli/readable_range.hpp"
 #include "simulation/cli/scenario_option.hpp"
 #include "simulation/experiment/confidence.hpp"
 #include "simulation/experiment/results.hpp"
@@ -36,7 +37,7 @@ void add_ladder_command(CLI::App& app, const CommonOptions& common) {
   ladder->add_option("--hard-scenario", options->hard, "the ladder's top rung")
       ->capture_default_str();
   ladder->add_option("--rungs", options->rungs, "difficulties, 0 (the --scenario world) to 1")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(readable_range(0.0, 1.0));
   ladder->add_option("--repetitions", options->repetitions, "runs per method, speed and rung")
       ->check(CLI::Range(2, 1000))
       ->capture_default_str();

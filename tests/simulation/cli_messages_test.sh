@@ -31,6 +31,7 @@ expect_usage() {
 expect_usage "--duration: -1 is not in range 0 s or more" serve --duration -1
 expect_usage "--speed: 50 is not in range 0.1 to 20 cm/s" run --speed 50
 expect_usage "--step-ms: 0 is not in range 0.1 to 100 ms" serve --world --step-ms 0
+expect_usage "--rungs: 1.5 is not in range 0 to 1" ladder --rungs 1.5
 
 # planning_iterations = 100 on line 3 of a scenario.
 printf '# line 1\n[search]\nplanning_iterations = 100\n' >"$work/iterations.toml"

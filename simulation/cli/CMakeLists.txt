@@ -11,7 +11,9 @@ add_executable(fidseek-sim
   command_serve.cpp
   command_replay.cpp
   command_report.cpp
-  output_check.cpp)
+  output_check.cpp
+  sweep_outputs.cpp
+  sweep_size.cpp)
 target_include_directories(fidseek-sim PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fidseek-sim PRIVATE fidseek_experiment fidseek_pioneer_emulator
   fidseek_dynamixel_emulator fidseek_sensor_emulator fidseek_sil fidseek_report fidseek_tcp_bridge

@@ -13,6 +13,8 @@ struct CommonOptions {
 
 void add_run_command(CLI::App& app, const CommonOptions& common);
 void add_sweep_command(CLI::App& app, const CommonOptions& common);
+// fidseek-sim merge SHARD.runs... : the shards of `sweep --shard K/N` as one sweep (no scenario).
+void add_merge_command(CLI::App& app);  // command_sweep.cpp
 void add_paper_command(CLI::App& app, const CommonOptions& common);
 void add_ladder_command(CLI::App& app, const CommonOptions& common);
 void add_samples_command(CLI::App& app, const CommonOptions& common);

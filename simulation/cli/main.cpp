@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   add_run_command(app, common);
   add_sweep_command(app, common);
+  add_merge_command(app);
   add_paper_command(app, common);
   add_ladder_command(app, common);
   add_samples_command(app, common);

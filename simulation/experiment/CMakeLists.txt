@@ -9,6 +9,7 @@ add_library(fidseek_experiment STATIC
   paper_report.cpp
   report_files.cpp
   results.cpp
+  shard_file.cpp
   statistics.cpp
   sweep.cpp)
 target_include_directories(fidseek_experiment PUBLIC ${PROJECT_SOURCE_DIR})

@@ -115,21 +115,31 @@ SweepSummary summarize(const std::vector<RunResult>& results) {
   return summary;
 }
 
-void write_runs_csv(std::ostream& out, const std::vector<RunResult>& results) {
-  out << "method,speed_m_s,repetition,seed,fiducial,state,search_time_s,position_error_m,"
+const char* runs_csv_header() {
+  return "method,speed_m_s,repetition,seed,fiducial,state,search_time_s,position_error_m,"
          "true_miss_m,points_tried,plans\n";
+}
+
+void append_runs_csv_rows(std::string& out, const RunResult& run) {
   char line[256];
+  for (std::size_t i = 0; i < run.fiducials.size(); ++i) {
+    const FiducialOutcome& f = run.fiducials[i];
+    std::snprintf(line, sizeof line, "%s,%.4f,%d,%llu,%zu,%s,%.4f,%.6f,%.6f,%d,%d\n",
+                  mission::to_string(run.spec.method), run.spec.speed, run.spec.repetition,
+                  static_cast<unsigned long long>(run.spec.seed), i + 1,
+                  mission::to_string(f.record.state), f.record.search_time, f.record.position_error,
+                  f.true_miss_distance, f.record.points_tried, f.record.plans);
+    out += line;
+  }
+}
+
+void write_runs_csv(std::ostream& out, const std::vector<RunResult>& results) {
+  out << runs_csv_header();
+  std::string rows;
   for (const RunResult& run : results) {
-    for (std::size_t i = 0; i < run.fiducials.size(); ++i) {
-      const FiducialOutcome& f = run.fiducials[i];
-      std::snprintf(line, sizeof line, "%s,%.4f,%d,%llu,%zu,%s,%.4f,%.6f,%.6f,%d,%d\n",
-                    mission::to_string(run.spec.method), run.spec.speed, run.spec.repetition,
-                    static_cast<unsigned long long>(run.spec.seed), i + 1,
-                    mission::to_string(f.record.state), f.record.search_time,
-                    f.record.position_error, f.true_miss_distance, f.record.points_tried,
-                    f.record.plans);
-      out << line;
-    }
+    rows.clear();
+    append_runs_csv_rows(rows, run);
+    out << rows;
   }
 }
 

@@ -4,6 +4,7 @@
 // runs.
 
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include "simulation/experiment/json_writer.hpp"
@@ -31,6 +32,9 @@ struct SweepSummary {
 
 [[nodiscard]] SweepSummary summarize(const std::vector<RunResult>& results);
 
+// The runs CSV: its header line, one run's rows (a row per fiducial), or all of it.
+[[nodiscard]] const char* runs_csv_header();
+void append_runs_csv_rows(std::string& out, const RunResult& run);
 void write_runs_csv(std::ostream& out, const std::vector<RunResult>& results);
 void write_summary_json(JsonWriter& json, const SweepSummary& summary);
 // One run; with `events`, the mission's event log too (fidseek-sim run).

@@ -9,6 +9,7 @@ add_library(fidseek_experiment STATIC
   paper_report.cpp
   report_files.cpp
   results.cpp
+  search_belief.cpp
   shard_file.cpp
   statistics.cpp
   sweep.cpp)

@@ -26,9 +26,13 @@ add_test(NAME "fidseek-sim serve --link-dir creates the folder"
           $<TARGET_FILE:fidseek-sim>)
 set_tests_properties("fidseek-sim serve --link-dir creates the folder" PROPERTIES TIMEOUT 20)
 
+# fidseek-sim's experiment code (simulation/experiment): the bayesian belief `samples` prints,
+# against closed forms.
+fidseek_add_test(NAME experiment_tests SOURCES search_belief_test.cpp LIBS fidseek_experiment)
+
 # sweep --shard K/N and merge: 3 shards merge byte for byte into the unsharded CSV and summary;
 # a killed sweep keeps whole, identical rows; absurd sizes are refused before any mission;
-# (host-only: bash).
+# samples' numbers add up (host-only: bash, python3).
 add_test(NAME "fidseek-sim sweep shards merge to the unsharded output"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_shards_test.sh $<TARGET_FILE:fidseek-sim>
           ${PROJECT_SOURCE_DIR}/simulation/scenarios/short.toml)
@@ -38,6 +42,10 @@ add_test(NAME "fidseek-sim sweep killed keeps its finished rows"
 add_test(NAME "fidseek-sim sweep refuses more than 50000 missions before any"
   COMMAND bash -c "out=$(\"$0\" sweep --speeds 1 1.5 2 2.5 3 3.5 4 4.5 5 5.5 6 6.5 7 --repetitions 1000 --csv /nonexistent/x.csv 2>&1); s=$?; [ $s -eq 2 ] && echo \"$out\" | grep -q '52000 missions, about .* --force' && out=$(\"$0\" sweep --speeds 1 2 --repetitions 1000 --csv /nonexistent/x.csv 2>&1); [ $? -eq 5 ] && echo \"$out\" | grep -q 'warning: 8000 missions, about'"
           $<TARGET_FILE:fidseek-sim>)
+add_test(NAME "fidseek-sim samples: sample counts and belief masses add up"
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/samples_test.py $<TARGET_FILE:fidseek-sim>
+          ${PROJECT_SOURCE_DIR}/simulation/scenarios/short.toml)
 set_tests_properties("fidseek-sim sweep shards merge to the unsharded output"
   "fidseek-sim sweep killed keeps its finished rows"
-  "fidseek-sim sweep refuses more than 50000 missions before any" PROPERTIES TIMEOUT 120)
+  "fidseek-sim sweep refuses more than 50000 missions before any"
+  "fidseek-sim samples: sample counts and belief masses add up" PROPERTIES TIMEOUT 120)

@@ -1,0 +1,55 @@
+#pragma once
+// What a search plan was drawn from, for `fidseek-sim samples` (the paper's figure 2): the
+// filter's prediction at the plan's start (eq. 3: the distribution eq. 6 samples), and the
+// moments of the bayesian method's belief grid.
+
+#include <cstddef>
+
+#include "algorithms/mission/fiducial_search_mission.hpp"
+
+namespace fidseek::sim {
+
+struct PredictedBelief {
+  bool valid = false;        // false: the method uses no filter (spiral), or it cannot predict
+  double filter_age = 0.0;   // s from the filter's last update to t0
+  Vec2 mean = Vec2::Zero();  // b_hat(t0|t_u), W (m)
+  Mat2 covariance = Mat2::Zero();  // Sigma_pp(t0|t_u), W (m^2)
+};
+
+// The filter predicted from its last update to t0, as the mission predicts it for a plan
+// (one predict(t0 - t_u) on a copy). t_u is not exposed by the mission; it follows from the
+// mission's believed position, b_hat(t0) = x + v (t0 - t_u), as ((b_hat(t0) - x) . v) / |v|^2.
+[[nodiscard]] PredictedBelief predicted_belief(const mission::FiducialSearchMission& mission,
+                                               double t0);
+
+struct GridMoments {
+  double total = 0.0;              // sum of the weights (1 for a normalised grid)
+  Vec2 mean = Vec2::Zero();        // E[e], W (m)
+  Mat2 covariance = Mat2::Zero();  // Cov[e], W (m^2)
+};
+
+// Mean and covariance of a belief grid's weights at the cells' centres.
+template <std::size_t N>
+[[nodiscard]] GridMoments grid_moments(const search::BeliefGrid<N>& grid) {
+  GridMoments m;
+  for (std::size_t i = 0; i < N; ++i) {
+    for (std::size_t j = 0; j < N; ++j) {
+      m.total += grid.weight(i, j);
+      m.mean += grid.weight(i, j) * grid.cell_error(i, j);
+    }
+  }
+  if (!(m.total > 0.0)) {
+    return m;
+  }
+  m.mean /= m.total;
+  for (std::size_t i = 0; i < N; ++i) {
+    for (std::size_t j = 0; j < N; ++j) {
+      const Vec2 d = grid.cell_error(i, j) - m.mean;
+      m.covariance += grid.weight(i, j) * d * d.transpose();
+    }
+  }
+  m.covariance /= m.total;
+  return m;
+}
+
+}  // namespace fidseek::sim

@@ -83,6 +83,18 @@ def cell_mass(centre):
     return mass
 
 
+# The points were laid about the printed mean: world - mean = R(theta) planned for one theta,
+# so lengths agree and every point turns by the same angle.
+turns = []
+for p in s["points"]:
+    off = [p["world"][0] - mean[0], p["world"][1] - mean[1]]
+    check(close(math.hypot(*off), math.hypot(*p["planned"]), 1e-9),
+          f"stochastic: point {p['order']} is not laid about the printed mean")
+    if math.hypot(*p["planned"]) > 1e-4:  # the angle of a point near the centre is noise
+        turn = math.atan2(off[1], off[0]) - math.atan2(p["planned"][1], p["planned"][0])
+        turns.append((turn + math.pi) % (2 * math.pi) - math.pi)
+check(max(turns) - min(turns) < 1e-6, "stochastic: the points do not share one heading")
+
 # Each point aims at the base hypothesis c = p_i - R(theta) planned = p_i - (world - mean): a
 # cell centre on the grid of pitch gamma anchored at the mean (sec. 2.1.3), whose sample count
 # is binomial(n_s, cell mass) under the printed belief.

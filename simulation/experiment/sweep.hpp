@@ -3,9 +3,13 @@
 // the thread count, and handed on in that order as they finish (so a CSV can be streamed).
 //
 // Jobs are numbered in the unsharded order (method, then speed, then repetition). A shard K/N
-// runs the jobs j with j mod N == K - 1: every shard gets every N-th job, so each holds an even
-// mix of methods, speeds and repetitions (and of their costs), and the N shards together run
-// each job exactly once with the seed the unsharded sweep gives it (run_seed).
+// runs the jobs j with j mod N == K - 1: the R repetitions of each (method, speed) are dealt
+// round-robin, each group starting where the one before stopped, so every shard gets floor or
+// ceil of R / N of every group (a mission's cost is set by its speed: the shards' costs match
+// as their mixes do) and the shards' sizes differ by at most one. When R < N a group reaches
+// only R shards, the next group the R after them (mod N): the mix is then even over all the
+// groups together, not within each. The N shards together run each job exactly once, with
+// the seed the unsharded sweep gives it (run_seed).
 
 #include <cstddef>
 #include <functional>

@@ -30,6 +30,14 @@ set_tests_properties("fidseek-sim serve --link-dir creates the folder" PROPERTIE
 # against closed forms.
 fidseek_add_test(NAME experiment_tests SOURCES search_belief_test.cpp LIBS fidseek_experiment)
 
+# Under ASan + UBSan at -O0 every fidseek-sim process spends ~13 s building the arm's reach and
+# a mission takes ~60 times as long: the bounds below scale (as tests/firmware's do).
+if(FIDSEEK_SANITIZE)
+  set(FIDSEEK_SIM_TEST_TIMEOUT 900)
+else()
+  set(FIDSEEK_SIM_TEST_TIMEOUT 60)
+endif()
+
 # sweep --shard K/N and merge: 3 shards merge byte for byte into the unsharded CSV and summary;
 # a killed sweep keeps whole, identical rows; absurd sizes are refused before any mission;
 # samples' numbers add up (host-only: bash, python3).
@@ -48,4 +56,5 @@ add_test(NAME "fidseek-sim samples: sample counts and belief masses add up"
 set_tests_properties("fidseek-sim sweep shards merge to the unsharded output"
   "fidseek-sim sweep killed keeps its finished rows"
   "fidseek-sim sweep refuses more than 50000 missions before any"
-  "fidseek-sim samples: sample counts and belief masses add up" PROPERTIES TIMEOUT 120)
+  "fidseek-sim samples: sample counts and belief masses add up" PROPERTIES
+  TIMEOUT ${FIDSEEK_SIM_TEST_TIMEOUT})

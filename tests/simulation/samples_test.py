@@ -33,13 +33,15 @@ def samples(method, fiducial, speed, seed):
     return json.loads(out)
 
 
-def first_search(method):
-    """The first (fiducial, seed) at 3 cm/s whose approach missed, so a search was planned."""
-    for seed in range(1, 30):
-        for fiducial in (1, 2, 3):
-            s = samples(method, fiducial, 3, seed)
-            if s["searched"] and s["points"]:
-                return s
+def first_search(method, fiducial, seed):
+    """The plan of (fiducial, seed) at 3 cm/s, a case whose approach missed in short.toml; if the
+    world changed so that it hits now, the first case after it that searches (each call builds
+    the arm's reach: seconds under the sanitizers, so the known case comes first)."""
+    cases = [(fiducial, seed)] + [(f, s) for s in range(1, 30) for f in (1, 2, 3)]
+    for f, s in cases:
+        plan = samples(method, f, 3, s)
+        if plan["searched"] and plan["points"]:
+            return plan
     raise SystemExit(f"no {method} search planned in 29 seeds")
 
 
@@ -52,7 +54,7 @@ def spd(c):
     return close(c[0][1], c[1][0]) and c[0][0] > 0 and c[0][0] * c[1][1] - c[0][1] ** 2 > 0
 
 
-s = first_search("stochastic")
+s = first_search("stochastic", 1, 4)
 n = s["sample_count"]
 pitch = s["grid_pitch_m"]
 mean = s["belief"]["mean_m"]
@@ -113,7 +115,7 @@ dof = len(counts)
 check(chi2 <= dof + 5 * math.sqrt(2 * dof) + 5,
       f"stochastic: counts vs the belief's cell masses: chi^2 {chi2:.1f} over {dof} cells")
 
-b = first_search("bayesian")
+b = first_search("bayesian", 2, 2)
 pd = b["belief_grid"]["detection_probability"]
 check(close(b["belief_grid"]["total"], 1.0), "bayesian: the grid is not normalised")
 check(spd(b["belief_grid"]["covariance_m2"]), "bayesian: grid covariance not positive definite")

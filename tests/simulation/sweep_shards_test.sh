@@ -1,6 +1,6 @@
 #!/bin/bash
 # fidseek-sim sweep --shard K/N and merge: N = 3 shards of a small sweep (short.toml, all
-# methods, 2 speeds x 2 repetitions = 16 missions) merge into exactly the unsharded CSV and
+# methods at 3 cm/s x 3 repetitions = 12 missions: small, as the sanitizer build is slow) merge into exactly the unsharded CSV and
 # summary, byte for byte; the shards are disjoint and cover every job; a bad K/N, a missing
 # shard and a shard given twice are refused with exit 2 and a message naming the problem.
 #   sweep_shards_test.sh FIDSEEK_SIM SCENARIO
@@ -10,8 +10,8 @@ scenario=$2
 d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
-sweep=(--scenario "$scenario" sweep --speeds 2 3 --repetitions 2 --threads 2)
-jobs=16  # 4 methods x 2 speeds x 2 repetitions
+sweep=(--scenario "$scenario" sweep --speeds 3 --repetitions 3 --threads 2)
+jobs=12  # 4 methods x 1 speed x 3 repetitions
 
 "$sim" "${sweep[@]}" --csv "$d/all.csv" --summary "$d/all.json" 2>/dev/null
 for k in 1 2 3; do
@@ -22,7 +22,7 @@ done
 cmp "$d/all.csv" "$d/merged.csv" || fail "merged CSV differs from the unsharded one"
 cmp "$d/all.json" "$d/merged.json" || fail "merged summary differs from the unsharded one"
 
-# Disjoint and covering: the job numbers of the three shard files are 0..15, each once.
+# Disjoint and covering: the job numbers of the three shard files are 0..11, each once.
 awk '$1 == "run" { print $2 }' "$d"/shard*.runs | sort -n > "$d/jobs"
 seq 0 $((jobs - 1)) | cmp - "$d/jobs" || fail "shard jobs are not 0..$((jobs - 1)) once each"
 # Shard k holds the jobs j with j mod 3 = k - 1.
@@ -31,7 +31,7 @@ for k in 1 2 3; do
     "$d/shard$k.runs" || fail "shard $k/3 holds a job of another shard"
 done
 # The shards' own CSV rows are the unsharded rows (same text), split between them, and each
-# shard mixes the methods (every third job of method-major order).
+# shard mixes the methods (every third job of method-major order: one repetition of each).
 [ "$(tail -n +2 "$d/all.csv" | wc -l)" -eq $((jobs * 3)) ] || fail "expected 3 rows per run"
 for k in 1 2 3; do tail -n +2 "$d/shard$k.csv"; done | sort > "$d/shard-rows"
 tail -n +2 "$d/all.csv" | sort | cmp - "$d/shard-rows" || fail "shard CSV rows differ"

@@ -308,6 +308,8 @@ void read_cyton(Section& s, drivers::cyton::CytonConfig& out) {
   read_cyton_models(s, out);
   s.text("port", out.device, 127);
   s.integer("baud", out.baud, 9600, 4500000);
+  // The servos' firmware: 1 = protocol 1.0, 2 = MX(2.0); checked in config_limits.cpp.
+  s.integer("protocol", out.protocol, 0, 255);
   s.boolean("require_gripper", out.require_gripper);
   s.integer("reply_timeout_ms", out.reply_timeout_ms, 1, 1000);
   s.integer("retries", out.retries, 0, 10);

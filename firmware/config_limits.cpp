@@ -33,6 +33,7 @@ constexpr double kMaxStuckAfter = 30.0;      // s
 constexpr int kPioneerBauds[] = {9600, 19200, 38400, 57600, 115200};
 // 2 Mbps / (n + 1) for an MX baud register n, and a rate drivers/serial can set.
 constexpr int kCytonBauds[] = {9600, 19200, 57600, 115200, 500000, 1000000};
+constexpr int kCytonProtocols[] = {1, 2};
 
 std::string number_text(double v) {
   std::ostringstream out;
@@ -210,6 +211,9 @@ void check_config_limits(const FirmwareConfig& config) {
          "Pioneer spec: ARCOS HOSTBAUD 0..4, reference/pioneer-arcos.md");
   one_of(config, "cyton.baud", config.cyton.baud, kCytonBauds,
          "servo spec: MX baud register 2 Mbps / (n + 1) at a rate the serial driver can set");
+  one_of(config, "cyton.protocol", config.cyton.protocol, kCytonProtocols,
+         "servo firmware: MX speaks protocol 1.0, MX(2.0) protocol 2.0, "
+         "reference/cyton-dynamixel.md");
   check_devices(config);
   check_timing(config);
   check_motion(config);

@@ -5,6 +5,7 @@
 add_library(fidseek_cyton_codec STATIC
   status_error.cpp
   mx_units.cpp
+  mx2_units.cpp
   protocol1_codec.cpp
   protocol1_decoder.cpp
   protocol2_codec.cpp
@@ -13,7 +14,7 @@ add_library(fidseek_cyton_codec STATIC
 target_include_directories(fidseek_cyton_codec PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fidseek_cyton_codec PRIVATE fidseek::warnings)
 
-add_library(fidseek_cyton STATIC cyton_config.cpp cyton_client.cpp)
+add_library(fidseek_cyton STATIC cyton_config.cpp servo_protocol.cpp cyton_client.cpp)
 target_include_directories(fidseek_cyton PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fidseek_cyton PUBLIC fidseek_cyton_codec fidseek_serial PRIVATE fidseek::warnings)
 target_link_libraries(fidseek_drivers INTERFACE fidseek_cyton)

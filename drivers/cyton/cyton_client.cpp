@@ -4,26 +4,15 @@
 #include <cstdio>
 #include <utility>
 
+#include "drivers/cyton/mx2_control_table.hpp"
 #include "drivers/cyton/mx_control_table.hpp"
 #include "drivers/cyton/mx_units.hpp"
 #include "drivers/cyton/status_error.hpp"
 
 namespace fidseek::drivers::cyton {
 
-namespace dxl = dynamixel;
 namespace mx = dynamixel::mx;
-namespace p1 = dynamixel::protocol1;
-
-namespace {
-
-// BULK_READ span: present position (36), present speed (38), present load (40), 2 bytes each.
-constexpr std::uint8_t kStateAddress = mx::address::kPresentPosition;
-constexpr std::uint8_t kStateLength = 6;
-// SYNC_WRITE span: goal position (30) then moving speed (32), 2 bytes each.
-constexpr std::uint8_t kGoalAddress = mx::address::kGoalPosition;
-constexpr std::uint8_t kGoalLength = 4;
-
-}  // namespace
+namespace mx2 = dynamixel::mx2;
 
 const char* status_name(CytonStatus status) {
   switch (status) {
@@ -84,7 +73,8 @@ bool ArmState::any_fault() const {
 }
 
 std::size_t format_faults(const std::array<std::uint8_t, kJointCount>& error, char* buffer,
-                          std::size_t size) {
+                          std::size_t size, int protocol) {
+  const ServoProtocol reader(protocol == 2 ? 2 : 1);
   std::size_t length = 0;
   auto room = [&]() -> std::size_t { return length < size ? size - length : 0; };
   auto at = [&]() -> char* { return length < size ? buffer + length : nullptr; };
@@ -96,7 +86,7 @@ std::size_t format_faults(const std::array<std::uint8_t, kJointCount>& error, ch
       continue;
     }
     char names[96];
-    (void)dxl::format_status_error(error[j], names, sizeof names);
+    (void)reader.format_error(error[j], names, sizeof names);
     const int n = std::snprintf(at(), room(), "%s%s (id %u): %s", length > 0 ? "; " : "",
                                 servo_name(j), static_cast<unsigned>(joint_servo_id(j)), names);
     if (n > 0) {
@@ -113,11 +103,14 @@ std::size_t format_faults(const std::array<std::uint8_t, kJointCount>& error, ch
   return length;
 }
 
-CytonClient::CytonClient(CytonConfig config) : config_(std::move(config)) { validate(config_); }
+CytonClient::CytonClient(CytonConfig config)
+    : config_(std::move(config)), protocol_((validate(config_), config_.protocol)) {
+  speed_limit_.fill(protocol_.default_speed_limit());
+}
 
 CytonClient::CytonClient(CytonConfig config, ByteStream& link)
-    : config_(std::move(config)), link_(&link) {
-  validate(config_);
+    : config_(std::move(config)), link_(&link), protocol_((validate(config_), config_.protocol)) {
+  speed_limit_.fill(protocol_.default_speed_limit());
 }
 
 void CytonClient::set_error(const char* format, ...) {
@@ -136,19 +129,19 @@ CytonStatus CytonClient::open() {
     set_error("cannot open the bus: %s", link_->last_error());
     return CytonStatus::kPortError;
   }
-  decoder_.reset();
+  protocol_.reset();
   error_[0] = '\0';
   return CytonStatus::kOk;
 }
 
-CytonStatus CytonClient::send(const p1::PacketBytes& request) {
+CytonStatus CytonClient::send(const ServoProtocol::Request& request) {
   if (!link_->is_open()) {
     set_error("bus not open");
     return CytonStatus::kNotOpen;
   }
   // Stale bytes (a late reply to an earlier request) must not be taken for this one's answer.
   link_->discard_input();
-  decoder_.reset();
+  protocol_.reset();
   if (!link_->write_all(request.data(), request.size(), config_.write_timeout_ms)) {
     set_error("cannot send: %s", link_->last_error());
     return CytonStatus::kPortError;
@@ -170,20 +163,18 @@ CytonClient::Wait CytonClient::read_more(Clock::time_point deadline) {
   }
   for (long i = 0; i < got; ++i) {
     // The decoder is drained after every push below, so it always has room.
-    if (!decoder_.push(read_buffer_[static_cast<std::size_t>(i)])) {
-      decoder_.reset();
-    }
+    protocol_.push(read_buffer_[static_cast<std::size_t>(i)]);
     for (;;) {
-      const p1::Decoder::Event event = decoder_.poll();
-      if (event == p1::Decoder::Event::kNeedMore) {
+      const ServoProtocol::Event event = protocol_.poll(parsed_);
+      if (event == ServoProtocol::Event::kNeedMore) {
         break;
       }
-      if (event == p1::Decoder::Event::kPacket) {
+      if (event == ServoProtocol::Event::kStatus) {
         // Park complete packets: await_status() consumes them one by one.
-        if (!pending_.push_back(decoder_.packet())) {
+        if (!pending_.push_back(parsed_)) {
           ++statistics_.stray_packets;
         }
-      } else if (event == p1::Decoder::Event::kBadChecksum) {
+      } else {
         ++statistics_.bad_checksums;
       }
     }
@@ -192,10 +183,10 @@ CytonClient::Wait CytonClient::read_more(Clock::time_point deadline) {
 }
 
 CytonClient::Wait CytonClient::await_status(std::uint8_t id, Clock::time_point deadline,
-                                            p1::Packet& reply) {
+                                            Status& reply) {
   for (;;) {
     while (pending_head_ < pending_.size()) {
-      const p1::Packet& packet = pending_[pending_head_++];
+      const Status& packet = pending_[pending_head_++];
       if (pending_head_ == pending_.size()) {
         pending_.clear();
         pending_head_ = 0;
@@ -215,14 +206,14 @@ CytonClient::Wait CytonClient::await_status(std::uint8_t id, Clock::time_point d
 
 CytonStatus CytonClient::servo_fault(std::uint8_t id, std::uint8_t error, const char* what) {
   char names[96];
-  (void)dxl::format_status_error(error, names, sizeof names);
+  (void)protocol_.format_error(error, names, sizeof names);
   set_error("%s (id %u) reports %s during %s", servo_name(id), static_cast<unsigned>(id), names,
             what);
   return CytonStatus::kServoFault;
 }
 
-CytonStatus CytonClient::transact(const p1::PacketBytes& request, std::uint8_t id, const char* what,
-                                  p1::Packet& reply) {
+CytonStatus CytonClient::transact(const ServoProtocol::Request& request, std::uint8_t id,
+                                  const char* what, Status& reply) {
   for (unsigned attempt = 0; attempt <= config_.retries; ++attempt) {
     if (attempt > 0) {
       ++statistics_.retries;
@@ -252,7 +243,7 @@ CytonStatus CytonClient::transact(const p1::PacketBytes& request, std::uint8_t i
 }
 
 CytonStatus CytonClient::ping(std::uint8_t id, std::uint8_t& error) {
-  if (p1::encode_ping(id, request_) != p1::EncodeResult::kOk) {
+  if (!protocol_.encode_ping(id, request_)) {
     set_error("cannot ping id %u", static_cast<unsigned>(id));
     return CytonStatus::kInvalidArgument;
   }
@@ -264,29 +255,37 @@ CytonStatus CytonClient::ping(std::uint8_t id, std::uint8_t& error) {
   return CytonStatus::kOk;
 }
 
-CytonStatus CytonClient::read_identity(std::uint8_t id, std::uint16_t& model,
-                                       std::uint8_t& firmware) {
-  static_assert(mx::address::kFirmwareVersion == mx::address::kModelNumber + 2,
-                "model (2 bytes) and firmware version are adjacent");
-  if (p1::encode_read(id, mx::address::kModelNumber, 3, request_) != p1::EncodeResult::kOk) {
-    set_error("cannot read the model of id %u", static_cast<unsigned>(id));
+CytonStatus CytonClient::read_register(std::uint8_t id, std::uint16_t address, std::uint16_t length,
+                                       const char* what) {
+  if (!protocol_.encode_read(id, address, length, request_)) {
+    set_error("cannot encode the %s of id %u", what, static_cast<unsigned>(id));
     return CytonStatus::kInvalidArgument;
   }
-  const CytonStatus status = transact(request_, id, "model read", reply_);
+  const CytonStatus status = transact(request_, id, what, reply_);
   if (status != CytonStatus::kOk) {
     return status;
   }
-  if (reply_.params.size() != 3) {
-    set_error("%s (id %u) answered the model read with %zu bytes, not 3", servo_name(id),
-              static_cast<unsigned>(id), reply_.params.size());
+  if (reply_.params.size() != length) {
+    set_error("%s (id %u) answered the %s with %zu bytes, not %u", servo_name(id),
+              static_cast<unsigned>(id), what, reply_.params.size(), static_cast<unsigned>(length));
     return CytonStatus::kTimeout;
   }
-  model = mx::read_u16(reply_.params.data());
-  firmware = reply_.params[2];
   if (reply_.error() != 0) {
-    return servo_fault(id, reply_.error(), "model read");
+    return servo_fault(id, reply_.error(), what);
   }
   return CytonStatus::kOk;
+}
+
+CytonStatus CytonClient::read_identity(std::uint8_t id, std::uint16_t& model,
+                                       std::uint8_t& firmware) {
+  const CytonStatus status =
+      read_register(id, protocol_.identity_address(), protocol_.identity_length(), "model read");
+  if (status == CytonStatus::kOk || status == CytonStatus::kServoFault) {
+    if (reply_.params.size() == protocol_.identity_length()) {
+      protocol_.parse_identity(reply_.params.data(), model, firmware);
+    }
+  }
+  return status;
 }
 
 CytonStatus CytonClient::read_model(std::uint8_t id, std::uint16_t& model) {
@@ -331,9 +330,7 @@ CytonStatus CytonClient::initialise(ScanResult& result) {
       return CytonStatus::kMissingServo;
     }
     const std::uint16_t expected = config_.expected_models[id];
-    const bool model_ok =
-        expected == kAnyMxModel ? mx::is_mx_model(info->model) : info->model == expected;
-    if (!model_ok) {
+    if (!protocol_.model_matches(expected, info->model)) {
       set_error("%s (id %u) is model %u (%s), expected %s%u", servo_name(id),
                 static_cast<unsigned>(id), static_cast<unsigned>(info->model),
                 mx::model_name(info->model), expected == kAnyMxModel ? "any MX, not " : "",
@@ -342,20 +339,42 @@ CytonStatus CytonClient::initialise(ScanResult& result) {
     }
   }
   for (const ServoInfo& info : result.found) {
+    bool write_delay = true;
+    if (protocol_.version() == 2) {
+      // MX(2.0) EEPROM (Return Delay, 9) takes writes only with the torque off, and shutdown
+      // leaves the arm holding: write it only when it differs, so a restart finds it set.
+      const CytonStatus read =
+          read_register(info.id, protocol_.return_delay_address(), 1, "return delay read");
+      if (read != CytonStatus::kOk) {
+        return read;
+      }
+      write_delay = reply_.params[0] != config_.return_delay;
+    }
     const CytonStatus written =
-        write_register(info.id, mx::address::kReturnDelayTime, &config_.return_delay, 1);
+        write_delay
+            ? write_register(info.id, protocol_.return_delay_address(), &config_.return_delay, 1)
+            : CytonStatus::kOk;
     if (written != CytonStatus::kOk) {
       return written;
+    }
+    if (protocol_.version() == 2) {
+      // Profile Velocity above Velocity Limit (44) is refused (data limit): stay under it.
+      const CytonStatus read =
+          read_register(info.id, mx2::address::kVelocityLimit, 4, "velocity limit read");
+      if (read != CytonStatus::kOk) {
+        return read;
+      }
+      speed_limit_[info.id] = mx2::read_u32(reply_.params.data());
     }
   }
   error_[0] = '\0';
   return CytonStatus::kOk;
 }
 
-CytonStatus CytonClient::write_register(std::uint8_t id, std::uint8_t address,
+CytonStatus CytonClient::write_register(std::uint8_t id, std::uint16_t address,
                                         const std::uint8_t* data, std::size_t count) {
-  if (p1::encode_write(id, address, data, count, request_) != p1::EncodeResult::kOk ||
-      id == dxl::kBroadcastId) {
+  if (!protocol_.encode_write(id, address, data, count, request_) ||
+      id == dynamixel::kBroadcastId) {
     set_error("cannot write %zu bytes at address %u of id %u", count,
               static_cast<unsigned>(address), static_cast<unsigned>(id));
     return CytonStatus::kInvalidArgument;
@@ -374,7 +393,7 @@ CytonStatus CytonClient::set_torque(bool enabled) {
   const std::uint8_t value = enabled ? 1 : 0;
   const std::size_t count = config_.require_gripper ? kServoCount : kJointCount;
   for (std::uint8_t id = 0; id < count; ++id) {
-    const CytonStatus status = write_register(id, mx::address::kTorqueEnable, &value, 1);
+    const CytonStatus status = write_register(id, protocol_.torque_enable_address(), &value, 1);
     if (status != CytonStatus::kOk) {
       return status;
     }
@@ -385,24 +404,23 @@ CytonStatus CytonClient::set_torque(bool enabled) {
 CytonStatus CytonClient::write_goals(const JointVector& position_rad,
                                      const JointVector& speed_rad_s, GoalReport& report) {
   std::array<std::uint8_t, kJointCount> ids{};
-  std::array<std::uint8_t, kJointCount * kGoalLength> data{};
+  std::array<std::uint8_t, kJointCount * ServoProtocol::kMaxGoalLength> data{};
+  const std::size_t length = protocol_.goal_length();
   for (std::size_t j = 0; j < kJointCount; ++j) {
     const GoalTick goal = ticks_from_radians(config_.joints[j], position_rad[j]);
     if (!goal.valid) {
       set_error("goal of %s is not a finite angle; nothing sent", servo_name(j));
       return CytonStatus::kInvalidArgument;
     }
-    const mx::MovingSpeed speed = mx::moving_speed_from_rad_per_s(speed_rad_s[j]);
+    ids[j] = joint_servo_id(j);
+    const mx::MovingSpeed speed = protocol_.speed(speed_rad_s[j], speed_limit_[ids[j]]);
     report.goal_ticks[j] = goal.tick;
     report.position_clamped[j] = goal.clamped;
     report.speed_counts[j] = speed.count;
     report.speed_clamped[j] = speed.clamped;
-    ids[j] = joint_servo_id(j);
-    mx::write_u16(goal.tick, &data[j * kGoalLength]);
-    mx::write_u16(speed.count, &data[j * kGoalLength + 2]);
+    protocol_.goal_bytes(goal.tick, speed.count, &data[j * length]);
   }
-  if (p1::encode_sync_write(kGoalAddress, kGoalLength, ids.data(), data.data(), kJointCount,
-                            request_) != p1::EncodeResult::kOk) {
+  if (!protocol_.encode_goals(ids.data(), data.data(), kJointCount, request_)) {
     set_error("cannot encode the goal SYNC_WRITE");
     return CytonStatus::kInvalidArgument;
   }
@@ -417,21 +435,20 @@ CytonStatus CytonClient::write_gripper(double position_rad, double speed_rad_s, 
     set_error("gripper goal is not a finite angle; nothing sent");
     return CytonStatus::kInvalidArgument;
   }
-  const mx::MovingSpeed speed = mx::moving_speed_from_rad_per_s(speed_rad_s);
+  const mx::MovingSpeed speed = protocol_.speed(speed_rad_s, speed_limit_[kGripperId]);
   clamped = goal.clamped;
-  std::uint8_t data[kGoalLength];
-  mx::write_u16(goal.tick, &data[0]);
-  mx::write_u16(speed.count, &data[2]);
-  return write_register(kGripperId, kGoalAddress, data, kGoalLength);
+  std::uint8_t data[ServoProtocol::kMaxGoalLength];
+  protocol_.goal_bytes(goal.tick, speed.count, data);
+  return write_register(kGripperId, protocol_.goal_address(), data, protocol_.goal_length());
 }
 
 CytonStatus CytonClient::read_state(ArmState& state) {
-  std::array<p1::BulkReadItem, kJointCount> items{};
+  std::array<std::uint8_t, kJointCount> ids{};
   for (std::size_t j = 0; j < kJointCount; ++j) {
-    items[j] = p1::BulkReadItem{joint_servo_id(j), kStateAddress, kStateLength};
+    ids[j] = joint_servo_id(j);
   }
-  if (p1::encode_bulk_read(items.data(), items.size(), request_) != p1::EncodeResult::kOk) {
-    set_error("cannot encode the state BULK_READ");
+  if (!protocol_.encode_state_read(ids.data(), ids.size(), request_)) {
+    set_error("cannot encode the state read");
     return CytonStatus::kInvalidArgument;
   }
   std::size_t joint = 0;
@@ -445,7 +462,8 @@ CytonStatus CytonClient::read_state(ArmState& state) {
     if (sent != CytonStatus::kOk) {
       return sent;
     }
-    // Servos answer in list order, each after the one before it (reference, BULK_READ).
+    // Servos answer in list order, each after the one before it (reference, BULK_READ; 2.0
+    // SYNC_READ likewise).
     const Clock::time_point deadline =
         Clock::now() + std::chrono::milliseconds(config_.reply_timeout_ms);
     for (joint = 0; joint < kJointCount; ++joint) {
@@ -459,17 +477,18 @@ CytonStatus CytonClient::read_state(ArmState& state) {
       if (got == Wait::kTimeout) {
         break;
       }
-      if (reply_.params.size() != kStateLength) {
+      if (reply_.params.size() != protocol_.state_length()) {
         break;  // a short answer is treated like no answer: retry the whole read
       }
       const JointCalibration& calibration = config_.joints[joint];
-      const std::uint16_t tick = mx::read_u16(&reply_.params[0]);
+      std::uint16_t tick = 0;
+      double velocity = 0.0;
+      double load = 0.0;
+      protocol_.parse_state(reply_.params.data(), tick, velocity, load);
       state.position_ticks[joint] = tick;
       state.position_rad[joint] = calibration.radians_from_ticks(tick);
-      state.velocity_rad_s[joint] = calibration.direction() * mx::rad_per_s_from_present_speed(
-                                                                  mx::read_u16(&reply_.params[2]));
-      state.load[joint] = calibration.direction() *
-                          mx::load_fraction_from_present_load(mx::read_u16(&reply_.params[4]));
+      state.velocity_rad_s[joint] = calibration.direction() * velocity;
+      state.load[joint] = calibration.direction() * load;
       state.error[joint] = reply_.error();
     }
     if (joint == kJointCount) {
@@ -485,7 +504,7 @@ CytonStatus CytonClient::read_state(ArmState& state) {
   }
   if (state.any_fault()) {
     char faults[kMaxErrorLength];
-    (void)format_faults(state.error, faults, sizeof faults);
+    (void)format_faults(state.error, faults, sizeof faults, protocol_.version());
     set_error("servo fault: %s", faults);
     return CytonStatus::kServoFault;
   }

@@ -34,6 +34,9 @@ void validate(const CytonConfig& config) {
   if (config.reply_timeout_ms == 0 || config.write_timeout_ms == 0) {
     throw std::invalid_argument("cyton config: timeouts must be at least 1 ms");
   }
+  if (config.protocol != 1 && config.protocol != 2) {
+    throw std::invalid_argument("cyton config: protocol must be 1 (protocol 1.0) or 2 (2.0)");
+  }
   if (config.retries > 10) {
     throw std::invalid_argument("cyton config: more than 10 retries would stall the control loop");
   }

@@ -52,6 +52,9 @@ struct CytonConfig {
 
   // Return Delay Time written at start-up (x 2 us): 0, per the reference's timing notes.
   std::uint8_t return_delay = 0;
+
+  // The servos' firmware: 1 = protocol 1.0 (MX), 2 = protocol 2.0 (MX(2.0)); a bus speaks one.
+  int protocol = 1;
 };
 
 // Throws std::invalid_argument naming the first bad field (start-up only).

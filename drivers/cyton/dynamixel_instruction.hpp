@@ -20,6 +20,7 @@ inline constexpr std::uint8_t kFactoryReset = 0x06;
 inline constexpr std::uint8_t kReboot = 0x08;
 // Protocol 2.0 only: the instruction byte of every status packet.
 inline constexpr std::uint8_t kStatus = 0x55;
+inline constexpr std::uint8_t kSyncRead = 0x82;  // protocol 2.0 only
 inline constexpr std::uint8_t kSyncWrite = 0x83;
 inline constexpr std::uint8_t kBulkRead = 0x92;
 }  // namespace instruction

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "drivers/cyton/mx2_control_table.hpp"
 #include "drivers/cyton/mx_control_table.hpp"
 
 namespace fidseek::drivers::dynamixel::mx {
@@ -36,6 +37,12 @@ const char* model_name(std::uint16_t model_number) {
       return "MX-64";
     case model::kMx106:
       return "MX-106";
+    case mx2::model::kMx28:
+      return "MX-28(2.0)";
+    case mx2::model::kMx64:
+      return "MX-64(2.0)";
+    case mx2::model::kMx106:
+      return "MX-106(2.0)";
     default:
       return "unknown";
   }

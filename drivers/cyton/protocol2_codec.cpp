@@ -120,6 +120,50 @@ EncodeResult encode_write(std::uint8_t id, std::uint16_t address, const std::uin
   return encode_packet(id, instruction::kWrite, params, count + 2, out);
 }
 
+namespace {
+
+// SYNC_WRITE (data: count x length bytes) and SYNC_READ (data null): address u16, length u16,
+// then per servo its id and, for a write, its bytes.
+EncodeResult encode_sync(std::uint8_t instruction, std::uint16_t address, std::uint16_t length,
+                         const std::uint8_t* ids, const std::uint8_t* data, std::size_t count,
+                         PacketBytes& out) {
+  out.clear();
+  if (length == 0 || count == 0) {
+    return EncodeResult::kInvalidArgument;
+  }
+  Parameters params;
+  bool ok = params.push_back(static_cast<std::uint8_t>(address & 0xFFU)) &&
+            params.push_back(static_cast<std::uint8_t>(address >> 8U)) &&
+            params.push_back(static_cast<std::uint8_t>(length & 0xFFU)) &&
+            params.push_back(static_cast<std::uint8_t>(length >> 8U));
+  for (std::size_t i = 0; ok && i < count; ++i) {
+    ok = ids[i] <= kMaxServoId && params.push_back(ids[i]);
+    for (std::size_t k = 0; ok && data != nullptr && k < length; ++k) {
+      ok = params.push_back(data[i * length + k]);
+    }
+  }
+  if (!ok) {
+    return EncodeResult::kTooLong;
+  }
+  return encode_packet(kBroadcastId, instruction, params.data(), params.size(), out);
+}
+
+}  // namespace
+
+EncodeResult encode_sync_write(std::uint16_t address, std::uint16_t length, const std::uint8_t* ids,
+                               const std::uint8_t* data, std::size_t count, PacketBytes& out) {
+  if (data == nullptr) {
+    out.clear();
+    return EncodeResult::kInvalidArgument;
+  }
+  return encode_sync(instruction::kSyncWrite, address, length, ids, data, count, out);
+}
+
+EncodeResult encode_sync_read(std::uint16_t address, std::uint16_t length, const std::uint8_t* ids,
+                              std::size_t count, PacketBytes& out) {
+  return encode_sync(instruction::kSyncRead, address, length, ids, nullptr, count, out);
+}
+
 EncodeResult encode_status(std::uint8_t id, std::uint8_t error, const std::uint8_t* params,
                            std::size_t count, PacketBytes& out) {
   out.clear();

@@ -65,6 +65,15 @@ struct Packet {
 [[nodiscard]] EncodeResult encode_write(std::uint8_t id, std::uint16_t address,
                                         const std::uint8_t* data, std::size_t count,
                                         PacketBytes& out);
+// SYNC_WRITE (broadcast): address u16, length u16, then [id, `length` bytes] per servo; `data`
+// holds the servos' bytes back to back (count x length).
+[[nodiscard]] EncodeResult encode_sync_write(std::uint16_t address, std::uint16_t length,
+                                             const std::uint8_t* ids, const std::uint8_t* data,
+                                             std::size_t count, PacketBytes& out);
+// SYNC_READ (broadcast): address u16, length u16, then the ids; the servos answer in list order.
+[[nodiscard]] EncodeResult encode_sync_read(std::uint16_t address, std::uint16_t length,
+                                            const std::uint8_t* ids, std::size_t count,
+                                            PacketBytes& out);
 // STATUS: INST 0x55, ERR, parameters.
 [[nodiscard]] EncodeResult encode_status(std::uint8_t id, std::uint8_t error,
                                          const std::uint8_t* params, std::size_t count,

@@ -4,7 +4,9 @@
 // then serves until SIGINT or SIGTERM (or --duration).
 //
 // With --tcp [PORT] the ARCOS controller is also on TCP 127.0.0.1:PORT (default 8101, the
-// MobileSim convention ARIA programs try first), beside its pseudo-terminal.
+// MobileSim convention ARIA programs try first), beside its pseudo-terminal. With
+// --dynamixel-protocol 2 the arm's servos are MX(2.0): protocol 2.0 packets and control table
+// (simulation/emulators/dynamixel/protocol2_bus.hpp); the default is protocol 1.0.
 //
 // Without --world the devices run on their own simple models (a unicycle base, MX servos moving
 // toward their goals, a sensor line that stays off). With --world the scenario's simulated world
@@ -54,8 +56,9 @@ struct ServeOptionsCli {
   std::uint64_t seed = 0;
   bool seed_given = false;
   double step_ms = 1.0;
-  std::string truth_dir;  // --world: the world's truth goes to truth_dir/world-truth.txt
-  int tcp_port = 0;       // 0: no TCP endpoint
+  std::string truth_dir;       // --world: the world's truth goes to truth_dir/world-truth.txt
+  int tcp_port = 0;            // 0: no TCP endpoint
+  int dynamixel_protocol = 1;  // the arm's servos' firmware: 1 (protocol 1.0) or 2 (MX(2.0))
 };
 
 // The ARCOS controller on TCP too (--tcp), started; null without --tcp.
@@ -111,7 +114,9 @@ void serve_device_models(const ServeOptionsCli& options) {
   }
   UnicycleBase base;
   ArcosEmulator pioneer(base, pioneer_config);
-  dynamixel::DynamixelEmulator cyton;
+  dynamixel::DynamixelEmulatorConfig cyton_config;
+  cyton_config.protocol = options.dynamixel_protocol;
+  dynamixel::DynamixelEmulator cyton(cyton_config);
   if (!options.link_dir.empty()) {
     cyton.link_to(options.link_dir + "/cyton");
   }
@@ -143,6 +148,7 @@ void serve_world(const ServeOptionsCli& options, const std::string& scenario_pat
   const std::uint64_t seed = options.seed_given ? options.seed : scenario.experiment.seed;
   sil::SimulatedRobotOptions robot_options;
   robot_options.sensor_socket = options.sensor_socket;
+  robot_options.dynamixel_protocol = options.dynamixel_protocol;
   if (!options.link_dir.empty()) {
     robot_options.pioneer.link_path = options.link_dir + "/pioneer";
     robot_options.cyton_link = options.link_dir + "/cyton";
@@ -254,6 +260,12 @@ void add_serve_command(CLI::App& app, const CommonOptions& common) {
                        "MobileSim's)")
           ->expected(0, 1)
           ->check(CLI::Range(1, 65535));
+  serve
+      ->add_option("--dynamixel-protocol", options->dynamixel_protocol,
+                   "protocol the arm's servos speak: 1 (protocol 1.0) or 2 (MX(2.0) firmware, "
+                   "protocol 2.0 control table)")
+      ->check(CLI::IsMember({1, 2}))
+      ->capture_default_str();
   serve->add_option("--step-ms", options->step_ms, "world thread period, ms (with --world)")
       ->check(CLI::Range(0.1, 100.0))
       ->capture_default_str();

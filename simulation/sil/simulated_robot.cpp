@@ -41,7 +41,7 @@ SimulatedRobot::SimulatedRobot(const Scenario& scenario, std::uint64_t seed,
       link_(scenario_.world, kinematics_, seed),
       base_(link_, artifact_outline(scenario_.world)),
       pioneer_(base_, options.pioneer),
-      arm_(link_, options.calibration, scenario_.world.servo_models),
+      arm_(link_, options.calibration, scenario_.world.servo_models, options.dynamixel_protocol),
       sensor_(options.sensor_socket),
       cyton_link_(options.cyton_link) {
   if (!cyton_link_.empty()) {

@@ -33,6 +33,7 @@ namespace fidseek::sim::sil {
 struct SimulatedRobotOptions {
   ArcosEmulatorConfig pioneer;  // its link_path, if set, names the Pioneer's port
   std::string cyton_link;       // if set, a symlink to the arm's port
+  int dynamixel_protocol = 1;   // the arm's servos' firmware: protocol 1.0 or 2.0
   std::string sensor_socket = "/tmp/fidseek-sensor.sock";
   ArmCalibration calibration = cyton_default_calibration();
 };

@@ -15,8 +15,8 @@ double steady_seconds() {
 }  // namespace
 
 WorldArmBus::WorldArmBus(WorldLink& link, const ArmCalibration& calibration,
-                         const ServoModels& models)
-    : devices_(link, calibration, models) {}
+                         const ServoModels& models, int protocol)
+    : devices_(link, calibration, models, protocol) {}
 
 WorldArmBus::~WorldArmBus() { stop(); }
 

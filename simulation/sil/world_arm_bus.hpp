@@ -19,7 +19,7 @@ class WorldArmBus {
  public:
   // Opens the pseudo-terminal (throws std::system_error if it cannot).
   WorldArmBus(WorldLink& link, const ArmCalibration& calibration,
-              const ServoModels& models = WorldConfig{}.servo_models);
+              const ServoModels& models = WorldConfig{}.servo_models, int protocol = 1);
   ~WorldArmBus();
   WorldArmBus(const WorldArmBus&) = delete;
   WorldArmBus& operator=(const WorldArmBus&) = delete;

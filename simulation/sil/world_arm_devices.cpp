@@ -29,10 +29,11 @@ dynamixel::MxServoConfig gripper_config(std::uint16_t model) {
 }  // namespace
 
 WorldArmDevices::WorldArmDevices(WorldLink& link, const ArmCalibration& calibration,
-                                 const ServoModels& models)
+                                 const ServoModels& models, int protocol)
     : link_(link),
       joints_(make_joints(calibration, link.arm_state().position, models)),
-      gripper_(gripper_config(models[kArmJoints])) {
+      gripper_(gripper_config(models[kArmJoints])),
+      bus_(protocol) {
   for (WorldJointServo& joint : joints_) {
     if (!bus_.attach(joint)) {
       throw std::logic_error("world arm devices: bus full");

@@ -1,8 +1,9 @@
 #pragma once
 // The Cyton's bus as the firmware sees it, over the world's arm: seven WorldJointServos
 // (ids 0..6) and the gripper (id 7, a plain MxServo moving on its own: the world has no gripper)
-// behind the protocol 1.0 bus. Pure (no I/O, no clock of its own, no heap after construction):
-// WorldArmBus puts it on a pseudo-terminal; a test can feed it packets directly.
+// behind the protocol 1.0 or 2.0 bus (servo_bus.hpp). Pure (no I/O, no clock of its own, no heap
+// after construction): WorldArmBus puts it on a pseudo-terminal; a test can feed it packets
+// directly.
 //
 // Per batch of request bytes: the joints' present values are refreshed from one snapshot of the
 // world, the bus answers, and if any joint's goal, speed or torque changed, the seven goals and
@@ -12,8 +13,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "simulation/emulators/dynamixel/dynamixel_bus.hpp"
 #include "simulation/emulators/dynamixel/mx_servo.hpp"
+#include "simulation/emulators/dynamixel/servo_bus.hpp"
 #include "simulation/sil/servo_calibration.hpp"
 #include "simulation/sil/world_joint_servo.hpp"
 #include "simulation/sil/world_link.hpp"
@@ -26,9 +27,10 @@ inline constexpr std::uint16_t kGripperInitTick = 1902;
 class WorldArmDevices {
  public:
   // `link` must outlive the devices; the joints start where the world's arm is.
-  // `models`: the Model Number of ids 0..7 (scenario [arm] servo_models).
+  // `models`: the Model Number of ids 0..7 (scenario [arm] servo_models); `protocol`: the
+  // servos' firmware, 1 or 2 (throws std::invalid_argument otherwise).
   WorldArmDevices(WorldLink& link, const ArmCalibration& calibration,
-                  const ServoModels& models = WorldConfig{}.servo_models);
+                  const ServoModels& models = WorldConfig{}.servo_models, int protocol = 1);
   WorldArmDevices(const WorldArmDevices&) = delete;
   WorldArmDevices& operator=(const WorldArmDevices&) = delete;
 
@@ -48,7 +50,7 @@ class WorldArmDevices {
   WorldLink& link_;
   std::array<WorldJointServo, kArmJoints> joints_;
   dynamixel::MxServo gripper_;
-  dynamixel::DynamixelBus bus_;
+  dynamixel::ServoBus bus_;
   double last_time_s_ = -1.0;
   std::uint64_t arm_commands_ = 0;
 };

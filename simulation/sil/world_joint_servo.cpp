@@ -71,6 +71,23 @@ std::uint8_t WorldJointServo::write(std::uint8_t address, const std::uint8_t* da
   return error;
 }
 
+void WorldJointServo::factory_reset(bool keep_id, bool keep_baud) {
+  registers_.factory_reset(keep_id, keep_baud);
+  hold_present();
+}
+
+void WorldJointServo::reboot() {
+  registers_.reboot();
+  hold_present();
+}
+
+void WorldJointServo::hold_present() {
+  std::uint8_t bytes[2] = {0, 0};
+  mx::write_u16(present_tick_, bytes);
+  (void)registers_.write(addr::kGoalPosition, bytes, 2);  // in range: 0..4095, no limits set
+  command_changed_ = true;
+}
+
 void WorldJointServo::set_present(double angle_rad, double velocity_rad_s) {
   present_tick_ = present_tick_from_radians(calibration_, angle_rad);
   present_speed_ = present_speed_from_joint_velocity(calibration_, velocity_rad_s);

@@ -30,6 +30,10 @@ class WorldJointServo final : public dynamixel::BusDevice {
                                   std::uint8_t* out) const override;
   [[nodiscard]] std::uint8_t write(std::uint8_t address, const std::uint8_t* data,
                                    std::size_t count) override;
+  // The registers' reset, then Goal Position = the world's present tick (torque is off: the
+  // world's joint holds); both mark the command as changed.
+  void factory_reset(bool keep_id, bool keep_baud) override;
+  void reboot() override;
 
   // The world joint now (rad, rad/s).
   void set_present(double angle_rad, double velocity_rad_s);
@@ -44,6 +48,8 @@ class WorldJointServo final : public dynamixel::BusDevice {
   [[nodiscard]] std::uint16_t present_tick() const { return present_tick_; }
 
  private:
+  void hold_present();
+
   drivers::cyton::JointCalibration calibration_;
   dynamixel::MxServo registers_;
   std::uint16_t present_tick_ = 0;

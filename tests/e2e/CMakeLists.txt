@@ -5,6 +5,8 @@
 #                      emulators' device seams (simulation/sil)
 #   e2e_mission        fidseek --headless --run completes the short mission, both methods,
 #                      and leaves a valid run log (mission_e2e.sh)
+#   e2e_mission_protocol2  the same, stochastic only, with the arm's servos on protocol 2.0
+#                      (serve --dynamixel-protocol 2, [cyton] protocol = 2)
 #   e2e_console        the operator console in tmux: a run started with keys, the fiducial
 #                      table filling in, the e-stop confirmed by the emulator (console_e2e.sh)
 #   e2e_console_latch  the console at 80x24, no key during a run: its clock and table keep up;
@@ -42,6 +44,16 @@ foreach(script mission console console_latch faults)
     # Real-time runs: they measure nothing useful while sharing two cores with each other.
     RUN_SERIAL TRUE)
 endforeach()
+
+# The short mission again with the arm's servos on protocol 2.0 (MX(2.0) firmware), one method:
+# the same script, its parameters in the environment.
+add_test(NAME e2e_mission_protocol2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mission_e2e.sh)
+set_tests_properties(e2e_mission_protocol2 PROPERTIES
+  ENVIRONMENT "${FIDSEEK_E2E_ENV};DYNAMIXEL_PROTOCOL=2;METHODS=stochastic"
+  TIMEOUT 240
+  LABELS e2e
+  SKIP_RETURN_CODE 77
+  RUN_SERIAL TRUE)
 
 # e2e_report: fidseek-sim report of a SIL run, same environment (tests/simulation/report).
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/simulation/report ${CMAKE_CURRENT_BINARY_DIR}/report)

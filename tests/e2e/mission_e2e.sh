@@ -3,14 +3,29 @@
 # pseudo-terminals: the short mission completes with both methods at 3 cm/s, intercepts at
 # least one fiducial, exits 0 and leaves a valid run log (check_run_log.py). Each method gets a
 # fresh simulator, so each run starts from the scenario's start pose.
+#
+# Parameters (environment, both optional):
+#   METHODS="stochastic spiral"  the methods to run, in order
+#   DYNAMIXEL_PROTOCOL=1|2       the arm's servos speak this protocol: serve gets
+#                                --dynamixel-protocol N and fidseek a copy of $CONFIG with
+#                                [cyton] protocol = N (e2e_mission_protocol2 runs 2)
 source "$(dirname "$0")/e2e_lib.sh"
-e2e_setup e2e-mission
+e2e_setup "e2e-mission${DYNAMIXEL_PROTOCOL:+-p$DYNAMIXEL_PROTOCOL}"
 
-for method in stochastic spiral; do
+SERVE_ARGS=()
+if [[ -n "${DYNAMIXEL_PROTOCOL:-}" ]]; then
+  SERVE_ARGS=(--dynamixel-protocol "$DYNAMIXEL_PROTOCOL")
+  awk -v p="$DYNAMIXEL_PROTOCOL" '{ print } /^\[cyton\]$/ { print "protocol = " p }' "$CONFIG" \
+    >"$WORK/fidseek.toml"
+  grep -q "^protocol = $DYNAMIXEL_PROTOCOL\$" "$WORK/fidseek.toml" || die "no [cyton] in $CONFIG"
+  CONFIG="$WORK/fidseek.toml"
+fi
+
+for method in ${METHODS:-stochastic spiral}; do
   rc=1
   for attempt in 1 2 3; do
     run="$WORK/$method-$attempt"
-    start_serve "$run"
+    start_serve "$run" "${SERVE_ARGS[@]}"
     timeout 120 "$FIDSEEK" --headless --run --config "$CONFIG" --pioneer-port "$run/pioneer" \
       --cyton-port "$run/cyton" --sensor-socket "$run/sensor.sock" --log-dir "$run/logs" \
       --method "$method" --speed 3 >"$run.summary.json" 2>"$run.fidseek.err"
@@ -35,7 +50,12 @@ for method in stochastic spiral; do
     --min-intercepted 1)" || die "$method: run log check failed"
   fired="$(grep -o 'edge=rising fiducial=[0-9]*' "$run.serve.err" | sort -u | wc -l)"
   duration="$(json_field "$run.summary.json" duration_s)"
+  if [[ -n "${DYNAMIXEL_PROTOCOL:-}" && "$DYNAMIXEL_PROTOCOL" == 2 ]]; then
+    # The servos the firmware found are named in summary.json: MX(2.0) numbers, not 1.0 ones.
+    grep -q 'MX-28(2.0)' "$run.summary.json" || die "$method: summary names no MX(2.0) servo"
+  fi
   echo "e2e_mission: $method completed in ${duration} s after $attempt attempt(s): $check;" \
-    "the world's sensor fired on $fired distinct fiducial(s)"
+    "the world's sensor fired on $fired distinct fiducial(s)" \
+    "(dynamixel protocol ${DYNAMIXEL_PROTOCOL:-of the config})"
 done
 echo "e2e_mission: passed"

@@ -230,6 +230,14 @@ SCENARIO("[pioneer.limits] sets the limits the firmware gives the controller") {
   }
 }
 
+SCENARIO("[cyton] protocol chooses the servos' protocol, 1.0 by default") {
+  CHECK(load_config_text(kLayout, "t.toml").cyton.protocol == 1);
+  CHECK(load_config_text("[cyton]\nprotocol = 2\n" + kLayout, "t.toml").cyton.protocol == 2);
+  // 'protocol = ' is 11 characters: the value starts in column 12.
+  CHECK(error_for("[cyton]\nprotocol = \"2.0\"\n" + kLayout) ==
+        "bad.toml:2:12: key 'cyton.protocol': expected an integer from 0 to 255, found \"2.0\"");
+}
+
 SCENARIO("[cyton] models names the Model Number each servo must report") {
   GIVEN("MX-106 shoulders, MX-64 elbows and wrists, an MX-28 gripper") {
     const FirmwareConfig c = load_config_text(

@@ -9,6 +9,13 @@
 
 namespace fidseek::sim::dynamixel {
 
+// Status Return Level (1.0 address 16, 2.0 address 68): which requests get a status.
+enum class ReplyKind { kPing, kRead, kOther };
+[[nodiscard]] constexpr bool answers_at_level(std::uint8_t level, ReplyKind kind) {
+  // 0: PING only; 1: PING and the reads (READ, BULK_READ, SYNC_READ); 2: everything.
+  return kind == ReplyKind::kPing || (kind == ReplyKind::kRead && level >= 1) || level >= 2;
+}
+
 class BusDevice {
  public:
   virtual ~BusDevice() = default;
@@ -27,6 +34,13 @@ class BusDevice {
   // CW/CCW limits).
   [[nodiscard]] virtual std::uint8_t write(std::uint8_t address, const std::uint8_t* data,
                                            std::size_t count) = 0;
+  // FACTORY_RESET: the control table back to the factory defaults, ID 1 unless keep_id, the
+  // baud rate register its default unless keep_baud (a pseudo-terminal has no line rate, so the
+  // device stays reachable); torque off, the shaft stays where it is.
+  virtual void factory_reset(bool keep_id, bool keep_baud) = 0;
+  // REBOOT (protocol 2.0): RAM back to its power-on values (torque off, goal = present position),
+  // alarms cleared, EEPROM kept.
+  virtual void reboot() = 0;
 
  protected:
   BusDevice() = default;

@@ -13,20 +13,8 @@ namespace inst = drivers::dynamixel::instruction;
 
 namespace {
 
-enum class ReplyKind { kPing, kRead, kOther };
-
-// Status return level (MX control table address 16): which instructions get a status.
 bool answers(const BusDevice& device, ReplyKind kind) {
-  const std::uint8_t level = device.status_return_level();
-  switch (kind) {
-    case ReplyKind::kPing:
-      return true;
-    case ReplyKind::kRead:
-      return level >= 1;
-    case ReplyKind::kOther:
-      return level >= 2;
-  }
-  return false;
+  return answers_at_level(device.status_return_level(), kind);
 }
 
 }  // namespace
@@ -197,6 +185,33 @@ void DynamixelBus::handle(const p1::Packet& request, ReplyBytes& replies) {
       if (answers(*device, ReplyKind::kOther)) {
         reply(*device, error, nullptr, 0, replies);
       }
+      return;
+    }
+    case inst::kFactoryReset: {
+      const bool well_formed = request.params.empty();
+      if (broadcast) {
+        for (BusDevice* device : devices_) {
+          if (well_formed) {
+            device->factory_reset(false, false);
+          }
+        }
+        return;
+      }
+      BusDevice* device = find(request.id);
+      if (device == nullptr) {
+        return;
+      }
+      if (!well_formed) {
+        if (answers(*device, ReplyKind::kOther)) {
+          reply(*device, dxl::status_error::kInstruction, nullptr, 0, replies);
+        }
+        return;
+      }
+      // The status leaves before the reset takes effect, with the old id and return level.
+      if (answers(*device, ReplyKind::kOther)) {
+        reply(*device, 0, nullptr, 0, replies);
+      }
+      device->factory_reset(false, false);
       return;
     }
     case inst::kSyncWrite: {

@@ -13,8 +13,11 @@
 //     several servos together) or the addressed servo's, and forgets them (e-manual, protocol
 //     1.0 "Reg Write" / "Action"). REG_WRITE is answered like WRITE; the Registered register
 //     (address 44) is not modelled.
-// FACTORY_RESET and REBOOT are answered with the instruction bit (not modelled: a real reset
-// would move the servo to id 1 at 57600 baud, off this bus).
+//   - FACTORY_RESET (0x06, no parameters) reloads the addressed servo's factory defaults (ID 1,
+//     baud rate register 34 = 57600) and is answered from the id it had (e-manual protocol 1.0
+//     "Reset": the status of id 0 is FF FF 00 02 00 FD); broadcast resets every servo, silently.
+//     A pseudo-terminal has no line rate, so a reset servo stays reachable, at id 1.
+// REBOOT is not a protocol 1.0 instruction of the MX firmware: answered with the instruction bit.
 
 #include <array>
 #include <cstddef>

@@ -28,7 +28,8 @@ DynamixelEmulator::DynamixelEmulator(const DynamixelEmulatorConfig& config)
               MxServo(servo_config(config, 2)), MxServo(servo_config(config, 3)),
               MxServo(servo_config(config, 4)), MxServo(servo_config(config, 5)),
               MxServo(servo_config(config, 6)), MxServo(servo_config(config, 7))},
-      servo_count_(config.servo_count > kCytonServoCount ? kCytonServoCount : config.servo_count) {
+      servo_count_(config.servo_count > kCytonServoCount ? kCytonServoCount : config.servo_count),
+      bus_(config.protocol) {
   for (std::size_t i = 0; i < servo_count_; ++i) {
     if (!bus_.attach(servos_[i])) {
       throw std::logic_error("dynamixel emulator: bus full");

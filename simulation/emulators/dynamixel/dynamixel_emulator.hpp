@@ -1,6 +1,6 @@
 #pragma once
 // The Cyton's Dynamixel bus on a pseudo-terminal: seven MX servos (ids 0..6) and the gripper
-// (id 7) behind the protocol 1.0 bus of dynamixel_bus.hpp. A client opens port() exactly as it
+// (id 7) behind the protocol 1.0 or 2.0 bus of servo_bus.hpp. A client opens port() exactly as it
 // would open /dev/ttyUSB0 (any baud: a pseudo-terminal has no line rate). Either start() a thread
 // that serves the bus and advances the servos in real time, or call poll(now) from one's own loop.
 // The servos are reached, under the emulator's lock, through with_servo() (fault injection,
@@ -16,8 +16,8 @@
 #include <thread>
 
 #include "drivers/cyton/mx_control_table.hpp"
-#include "simulation/emulators/dynamixel/dynamixel_bus.hpp"
 #include "simulation/emulators/dynamixel/mx_servo.hpp"
+#include "simulation/emulators/dynamixel/servo_bus.hpp"
 #include "simulation/emulators/pseudo_terminal.hpp"
 
 namespace fidseek::sim::dynamixel {
@@ -31,6 +31,8 @@ struct DynamixelEmulatorConfig {
                                                                2048, 2048, 2048, 2048};
   // Servos on the bus: ids 0 .. servo_count-1 (fewer than 8 emulates a missing servo).
   std::size_t servo_count = kCytonServoCount;
+  // The servos' firmware: 1 (protocol 1.0) or 2 (MX(2.0), protocol 2.0).
+  int protocol = 1;
 };
 
 class DynamixelEmulator {
@@ -77,7 +79,7 @@ class DynamixelEmulator {
   PseudoTerminal pty_;
   std::array<MxServo, kCytonServoCount> servos_;
   std::size_t servo_count_;
-  DynamixelBus bus_;
+  ServoBus bus_;
   DynamixelBus::ReplyBytes replies_;
   std::array<std::uint8_t, 512> input_{};
   double last_time_s_ = -1.0;

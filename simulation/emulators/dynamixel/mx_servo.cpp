@@ -80,12 +80,25 @@ void put16(std::array<std::uint8_t, addr::kTableSize>& table, std::uint8_t a, st
 
 }  // namespace
 
-MxServo::MxServo(const MxServoConfig& config) {
-  // e-manual defaults (protocol 1.0 firmware).
-  put16(table_, addr::kModelNumber, config.model);
+MxServo::MxServo(const MxServoConfig& config) : model_(config.model) {
+  const std::uint16_t start = config.initial_position > mx::kMaxPositionTick
+                                  ? mx::kMaxPositionTick
+                                  : config.initial_position;
+  position_ticks_ = start;
+  // The Cyton's servos run at 1 Mbps (baud register 1), set up before they were mounted.
+  load_defaults(config.id, 1);
+  no_load_speed_rad_s_ = config.no_load_speed_rad_s > 0.0 ? config.no_load_speed_rad_s
+                                                          : model_no_load_speed(config.model);
+  refresh_present(0.0);
+}
+
+void MxServo::load_defaults(std::uint8_t id, std::uint8_t baud) {
+  // e-manual defaults (MX-28/MX-64/MX-106 protocol 1.0 control table, "Initial Value").
+  table_ = Table{};
+  put16(table_, addr::kModelNumber, model_);
   table_[addr::kFirmwareVersion] = 36;
-  table_[addr::kId] = config.id;
-  table_[addr::kBaudRate] = 1;
+  table_[addr::kId] = id;
+  table_[addr::kBaudRate] = baud;
   table_[addr::kReturnDelayTime] = 250;
   put16(table_, addr::kCwAngleLimit, 0);
   put16(table_, addr::kCcwAngleLimit, 4095);
@@ -97,19 +110,38 @@ MxServo::MxServo(const MxServoConfig& config) {
   table_[addr::kAlarmLed] = 36;
   table_[addr::kAlarmShutdown] = 36;  // overheating + overload
   table_[addr::kResolutionDivider] = 1;
-  table_[addr::kPGain] = 32;
-  const std::uint16_t start = config.initial_position > mx::kMaxPositionTick
-                                  ? mx::kMaxPositionTick
-                                  : config.initial_position;
-  put16(table_, addr::kGoalPosition, start);
-  put16(table_, addr::kTorqueLimit, 1023);
   table_[addr::kPresentVoltage] = 120;
   table_[addr::kPresentTemperature] = 35;
+  load_ram_defaults();
+}
+
+void MxServo::load_ram_defaults() {
+  for (std::size_t a = addr::kEepromEnd; a < table_.size(); ++a) {
+    if (a != addr::kPresentVoltage && a != addr::kPresentTemperature) {
+      table_[a] = 0;
+    }
+  }
+  table_[addr::kPGain] = 32;
+  // Goal Position starts at the present position, so power-up and reset never move the shaft.
+  const double rounded = std::round(position_ticks_);
+  put16(table_, addr::kGoalPosition,
+        static_cast<std::uint16_t>(rounded < 0.0 ? 0.0 : (rounded > 4095.0 ? 4095.0 : rounded)));
+  put16(table_, addr::kTorqueLimit, u16(table_, addr::kMaxTorque));
   put16(table_, addr::kPunch, 32);
-  position_ticks_ = start;
-  no_load_speed_rad_s_ = config.no_load_speed_rad_s > 0.0 ? config.no_load_speed_rad_s
-                                                          : model_no_load_speed(config.model);
   refresh_present(0.0);
+}
+
+void MxServo::factory_reset(bool keep_id, bool keep_baud) {
+  const std::uint8_t id = keep_id ? table_[addr::kId] : 1;
+  // e-manual protocol 1.0 "Reset": ID 1, Baud Rate 34 (57600 bps).
+  const std::uint8_t baud = keep_baud ? table_[addr::kBaudRate] : 34;
+  alarms_ = 0;
+  load_defaults(id, baud);
+}
+
+void MxServo::reboot() {
+  clear_faults();
+  load_ram_defaults();
 }
 
 std::uint8_t MxServo::id() const { return table_[addr::kId]; }

@@ -4,7 +4,9 @@
 // and a first-order motion model advanced by the emulator loop: with torque on, the position runs
 // toward Goal Position at Moving Speed (0 = the model's no-load speed), without acceleration.
 // Injected faults set their status bit; those in Alarm Shutdown (default overload + overheating)
-// turn torque off and keep it off until cleared, as a real MX does. No heap.
+// turn torque off and keep it off until cleared, as a real MX does. FACTORY_RESET reloads the
+// e-manual defaults (ID 1, baud rate 34 = 57600, return delay 250, torque off); REBOOT reloads
+// the RAM area (24..73) and clears the alarms. No heap.
 
 #include <array>
 #include <cstddef>
@@ -36,6 +38,8 @@ class MxServo final : public BusDevice {
                                   std::uint8_t* out) const override;
   [[nodiscard]] std::uint8_t write(std::uint8_t address, const std::uint8_t* data,
                                    std::size_t count) override;
+  void factory_reset(bool keep_id, bool keep_baud) override;
+  void reboot() override;
 
   // Moves dt seconds forward and refreshes the present-value registers.
   void advance(double dt_s);
@@ -53,9 +57,13 @@ class MxServo final : public BusDevice {
 
  private:
   using Table = std::array<std::uint8_t, drivers::dynamixel::mx::address::kTableSize>;
+  // e-manual defaults with this id and baud rate register; Goal Position = the present tick.
+  void load_defaults(std::uint8_t id, std::uint8_t baud);
+  void load_ram_defaults();
   void refresh_present(double velocity_ticks_s);
   void apply_shutdown();
 
+  std::uint16_t model_ = 0;
   Table table_{};
   double position_ticks_ = 0.0;
   double external_load_ = 0.0;

@@ -7,6 +7,6 @@ fidseek_add_test(NAME cyton_codec_tests
 
 if(FIDSEEK_BUILD_SIMULATOR)
   fidseek_add_test(NAME cyton_client_tests
-    SOURCES dynamixel_bus_test.cpp cyton_client_test.cpp
+    SOURCES dynamixel_bus_test.cpp protocol2_bus_test.cpp cyton_client_test.cpp
     LIBS fidseek_cyton fidseek_dynamixel_emulator)
 endif()

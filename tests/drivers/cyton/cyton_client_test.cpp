@@ -109,6 +109,22 @@ class ScriptedStream final : public fidseek::drivers::ByteStream {
   std::vector<std::uint8_t> unread_;
 };
 
+// Reads the state until every joint is within one tick of its goal (bounded wait).
+bool converges(cyton::CytonClient& client, const cyton::GoalReport& report,
+               cyton::ArmState& state) {
+  return eventually([&] {
+    if (client.read_state(state) != CytonStatus::kOk) {
+      return false;
+    }
+    for (std::size_t j = 0; j < 7; ++j) {
+      if (std::abs(static_cast<int>(state.position_ticks[j]) - report.goal_ticks[j]) > 1) {
+        return false;
+      }
+    }
+    return true;
+  });
+}
+
 std::uint16_t servo_register(DynamixelEmulator& emulator, std::uint8_t id, std::uint8_t address) {
   std::uint16_t value = 0;
   REQUIRE(emulator.with_servo(id, [&](MxServo& servo) { value = servo.register16(address); }));
@@ -244,17 +260,7 @@ SCENARIO("all seven joints move to their goals at the commanded speed") {
   }
   THEN("the positions read back converge to the goals within one tick") {
     cyton::ArmState state;
-    REQUIRE(eventually([&] {
-      if (client.read_state(state) != CytonStatus::kOk) {
-        return false;
-      }
-      for (std::size_t j = 0; j < 7; ++j) {
-        if (std::abs(static_cast<int>(state.position_ticks[j]) - report.goal_ticks[j]) > 1) {
-          return false;
-        }
-      }
-      return true;
-    }));
+    REQUIRE(converges(client, report, state));
     for (std::size_t j = 0; j < 7; ++j) {
       REQUIRE(state.position_rad[j] == Approx(goal[j]).margin(1.5 * kRadiansPerTick));
       REQUIRE(state.error[j] == 0);
@@ -441,6 +447,111 @@ SCENARIO("a stream handed to the client carries its packets instead of its own s
         REQUIRE(message.find("fake: write refused") != std::string::npos);
         REQUIRE(error == 0xFF);
       }
+    }
+  }
+}
+
+SCENARIO("the client speaks protocol 2.0 to MX(2.0) servos when configured to") {
+  DynamixelEmulatorConfig bus = emulator_config();
+  bus.protocol = 2;
+  DynamixelEmulator emulator(bus);
+  emulator.start();
+  cyton::CytonConfig config = client_config(emulator.port());
+  config.protocol = 2;
+  for (std::size_t j = 0; j < 7; ++j) {
+    config.expected_models[j] = model::kMx64;  // the 1.0 number: MX-64(2.0) reports 311
+  }
+  cyton::CytonClient client(config);
+  REQUIRE(open_or_explain(client) == CytonStatus::kOk);
+  cyton::ScanResult scan;
+  REQUIRE(client.initialise(scan) == CytonStatus::kOk);
+  THEN("the scan reads the MX(2.0) models (311, gripper 30) and firmware (address 6: 45)") {
+    REQUIRE(scan.found.size() == 8);
+    for (std::uint8_t id = 0; id < 8; ++id) {
+      REQUIRE(scan.find(id)->model == (id < 7 ? 311 : 30));
+      REQUIRE(scan.find(id)->firmware == 45);
+    }
+  }
+  THEN("Return Delay (2.0 address 9) reached every servo: the 1.0 register behind it is 0") {
+    for (std::uint8_t id = 0; id < 8; ++id) {
+      std::uint16_t delay = 1;
+      REQUIRE(emulator.with_servo(
+          id, [&](MxServo& servo) { delay = servo.register8(addr::kReturnDelayTime); }));
+      REQUIRE(delay == 0);
+    }
+  }
+  WHEN("torque is on and goals go out at 1 rad/s") {
+    REQUIRE(client.set_torque(true) == CytonStatus::kOk);
+    const cyton::JointVector goal{0.3, -0.4, 0.5, -0.6, 0.2, -0.1, 0.45};
+    const cyton::JointVector speed{1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
+    cyton::GoalReport report;
+    REQUIRE(client.write_goals(goal, speed, report) == CytonStatus::kOk);
+    THEN("Profile Velocity is 1 rad/s = 9.549 rpm / 0.229 = 42 units, and the joints converge") {
+      REQUIRE(report.speed_counts[0] == 42);
+      REQUIRE_FALSE(report.any_speed_clamped());
+      // 42 x 0.229 / 0.114 = 84.4: the servo's 1.0 Moving Speed behind the 2.0 table.
+      REQUIRE(eventually([&] { return servo_register(emulator, 6, addr::kMovingSpeed) == 84; }));
+      cyton::ArmState state;
+      REQUIRE(converges(client, report, state));
+      for (std::size_t j = 0; j < 7; ++j) {
+        REQUIRE(state.position_rad[j] == Approx(goal[j]).margin(1.5 * kRadiansPerTick));
+      }
+    }
+    THEN("a speed above the servo's Velocity Limit (230 units) is clamped to it and flagged") {
+      const cyton::JointVector fast{6.5, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
+      REQUIRE(client.write_goals(goal, fast, report) == CytonStatus::kOk);
+      REQUIRE(report.speed_counts[0] == 230);
+      REQUIRE(report.speed_clamped[0]);
+    }
+  }
+  WHEN("joint 3 overloads") {
+    REQUIRE(client.set_torque(true) == CytonStatus::kOk);
+    REQUIRE(emulator.inject_fault(3, MxFault::kOverload));
+    cyton::ArmState state;
+    REQUIRE(client.read_state(state) == CytonStatus::kServoFault);
+    THEN("its status carries the alert bit and the message names the joint") {
+      REQUIRE(state.error[3] == 0x80);
+      REQUIRE(std::string(client.last_error()).find("elbow_pitch (id 3): hardware alert") !=
+              std::string::npos);
+    }
+  }
+  WHEN("the firmware starts again while the arm holds (torque on)") {
+    REQUIRE(client.set_torque(true) == CytonStatus::kOk);
+    cyton::CytonClient again(config);
+    REQUIRE(again.open() == CytonStatus::kOk);
+    THEN("initialise succeeds: Return Delay is already 0, so no EEPROM write (refused now)") {
+      REQUIRE(again.initialise(scan) == CytonStatus::kOk);
+    }
+  }
+  WHEN("MX-28 joints are expected") {
+    config.expected_models[0] = model::kMx28;
+    cyton::CytonClient strict(config);
+    REQUIRE(strict.open() == CytonStatus::kOk);
+    THEN("the MX-64(2.0) bus is refused, naming both models") {
+      REQUIRE(strict.initialise(scan) == CytonStatus::kModelMismatch);
+      const std::string message = strict.last_error();
+      REQUIRE(message.find("311 (MX-64(2.0))") != std::string::npos);
+      REQUIRE(message.find("expected 29") != std::string::npos);
+    }
+  }
+  WHEN("the per-cycle calls run") {
+    REQUIRE(client.set_torque(true) == CytonStatus::kOk);
+    const cyton::JointVector goal{0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1};
+    const cyton::JointVector speed{1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
+    cyton::GoalReport report;
+    cyton::ArmState state;
+    REQUIRE(client.write_goals(goal, speed, report) == CytonStatus::kOk);
+    REQUIRE(client.read_state(state) == CytonStatus::kOk);
+    CytonStatus read = CytonStatus::kNotOpen;
+    const std::size_t allocations = fidseek::test::count_allocations([&] {
+      for (int cycle = 0; cycle < 20; ++cycle) {
+        (void)client.write_goals(goal, speed, report);
+        read = client.read_state(state);
+      }
+    });
+    THEN("they do not allocate") {
+      REQUIRE(read == CytonStatus::kOk);
+      REQUIRE(allocations == 0);
     }
   }
 }

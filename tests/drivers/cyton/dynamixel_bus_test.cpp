@@ -89,10 +89,46 @@ SCENARIO("the emulated bus answers like the reference") {
               Bytes{0xFF, 0xFF, 0x01, 0x02, 0x10, 0xEC});
     }
   }
-  WHEN("an unmodelled instruction (FACTORY_RESET) is sent to id 1") {
+  WHEN("an instruction the MX protocol 1.0 firmware lacks (REBOOT, 0x08) is sent to id 1") {
     THEN("the instruction bit is set: FF FF 01 02 40 BC") {
-      REQUIRE(bench.send(Bytes{0xFF, 0xFF, 0x01, 0x02, 0x06, 0xF6}) ==
+      REQUIRE(bench.send(Bytes{0xFF, 0xFF, 0x01, 0x02, 0x08, 0xF4}) ==
               Bytes{0xFF, 0xFF, 0x01, 0x02, 0x40, 0xBC});
+    }
+  }
+}
+
+SCENARIO("FACTORY_RESET (0x06) reloads the factory defaults, ID 1 included") {
+  Bench bench;
+  // Return Delay (5) = 0 and CW Angle Limit (6) = 500 on id 2, acknowledged.
+  REQUIRE(bench.write(2, addr::kReturnDelayTime, {0}).size() == 6);
+  REQUIRE(bench.write(2, addr::kCwAngleLimit, {0xF4, 0x01}).size() == 6);
+  WHEN("id 2 gets FF FF 02 02 06 F5 (CHK = ~(02 + 02 + 06))") {
+    const Bytes reply = bench.send(Bytes{0xFF, 0xFF, 0x02, 0x02, 0x06, 0xF5});
+    THEN("it answers from id 2, FF FF 02 02 00 FB, then is id 1 at the defaults") {
+      REQUIRE(reply == Bytes{0xFF, 0xFF, 0x02, 0x02, 0x00, 0xFB});
+      REQUIRE(bench.servo2.id() == 1);
+      REQUIRE(bench.servo2.register8(addr::kBaudRate) == 34);  // 57600 bps
+      REQUIRE(bench.servo2.register8(addr::kReturnDelayTime) == 250);
+      REQUIRE(bench.servo2.register16(addr::kCwAngleLimit) == 0);
+      REQUIRE(bench.servo2.register16(addr::kModelNumber) == 310);  // still an MX-64
+      REQUIRE_FALSE(bench.servo2.torque_enabled());
+      REQUIRE(bench.servo2.register16(addr::kGoalPosition) == 1000);  // where it stands
+    }
+  }
+  WHEN("the reset is broadcast, FF FF FE 02 06 F9") {
+    THEN("nobody answers and both servos are id 1") {
+      REQUIRE(bench.send(Bytes{0xFF, 0xFF, 0xFE, 0x02, 0x06, 0xF9}).empty());
+      REQUIRE(bench.servo1.id() == 1);
+      REQUIRE(bench.servo2.id() == 1);
+      REQUIRE(bench.servo2.register8(addr::kReturnDelayTime) == 250);
+    }
+  }
+  WHEN("a reset carries a parameter (protocol 1.0 takes none)") {
+    THEN("the instruction bit is set and nothing is reset") {
+      // ~(02 + 03 + 06 + 01) = ~0C = F3; status ~(02 + 02 + 40) = ~44 = BB.
+      REQUIRE(bench.send(Bytes{0xFF, 0xFF, 0x02, 0x03, 0x06, 0x01, 0xF3}) ==
+              Bytes{0xFF, 0xFF, 0x02, 0x02, 0x40, 0xBB});
+      REQUIRE(bench.servo2.id() == 2);
     }
   }
 }

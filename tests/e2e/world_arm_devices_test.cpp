@@ -8,6 +8,7 @@
 
 #include "simulation/world/cyton_tool_kinematics.hpp"
 #include "simulation/world/scenario.hpp"
+#include "tests/drivers/cyton/dynamixel2_frames.hpp"
 #include "tests/support/allocation_counter.hpp"
 
 using namespace fidseek::sim;
@@ -128,4 +129,47 @@ SCENARIO("The scenario's servo models are what the arm's servos report") {
   // MX-64 = 310 = 0x0136: ~(03+05+00+36+01+24) = 0x9C.
   CHECK(std::vector<std::uint8_t>(replies.begin(), replies.end()) ==
         std::vector<std::uint8_t>{0xFF, 0xFF, 0x03, 0x05, 0x00, 0x36, 0x01, 0x24, 0x9C});
+}
+
+SCENARIO("Over protocol 2.0 the same goal moves the world's joint, and a reset holds it") {
+  const Scenario scenario = paper_scenario();
+  const CytonToolKinematics kinematics(arm_config(scenario));
+  WorldLink link(scenario.world, kinematics, 3);
+  WorldArmDevices devices(link, cyton_default_calibration(), WorldConfig{}.servo_models, 2);
+  Reply replies;
+  using fidseek::test::frame2;
+  using fidseek::test::status2;
+  const auto send = [&](double now, const std::vector<std::uint8_t>& request) {
+    replies.clear();
+    devices.receive(now, request.data(), request.size(), replies);
+    return to_vector(replies);
+  };
+  // MX(2.0): Torque Enable 64 = 0x40; Profile Velocity 112 = 0x70 then Goal Position 116, 4
+  // bytes each: 42 x 0.229 rpm is the 1.0 Moving Speed 84 (1.00279 rad/s) of the scenario
+  // above, and 2582 = 0x0A16 its goal.
+  REQUIRE(send(0.0, frame2(3, 0x03, {0x40, 0x00, 0x01})) == status2(3, 0));
+  REQUIRE(send(0.0, frame2(3, 0x03, {0x70, 0x00, 42, 0, 0, 0, 0x16, 0x0A, 0, 0})) == status2(3, 0));
+  WHEN("1.5 s pass") {
+    run_for(link, 1.5);
+    THEN("Present Position (132 = 0x84, 4 bytes) reads the goal, 2582, as in protocol 1.0") {
+      CHECK(send(1.5, frame2(3, 0x02, {0x84, 0x00, 0x04, 0x00})) ==
+            status2(3, 0, {0x16, 0x0A, 0x00, 0x00}));
+      CHECK(link.arm_state().position(3) == Approx(3.14159265358979 / 4.0).margin(1e-12));
+    }
+  }
+  WHEN("id 3 is factory reset (0x01, keep the ID) half-way") {
+    run_for(link, 0.5);
+    REQUIRE(send(0.5, frame2(3, 0x06, {0x01})) == status2(3, 0));
+    const double held = link.arm_state().position(3);
+    run_for(link, 1.0);
+    THEN("the torque is off and the world's joint brakes to a stop short of the old goal") {
+      CHECK(devices.joint(3).speed_limit_rad_s() == 0.0);
+      // Braking from v = 1.00279 rad/s at a = 4 rad/s^2 takes v^2 / (2a) = 0.12570 rad.
+      CHECK(link.arm_state().position(3) == Approx(held + 0.12570).margin(1e-3));
+      const double stopped = link.arm_state().position(3);
+      run_for(link, 0.5);
+      CHECK(link.arm_state().position(3) == stopped);
+      CHECK(stopped < 3.14159265358979 / 4.0 - 0.1);
+    }
+  }
 }

@@ -21,6 +21,9 @@ set_tests_properties("fidseek-sim refuses an unwritable --csv before any mission
   TIMEOUT 20)
 add_test(NAME "fidseek-sim --seed -1 is a usage error, exit 2"
   COMMAND bash -c "\"$0\" run --seed -1 2>/dev/null; [ $? -eq 2 ]" $<TARGET_FILE:fidseek-sim>)
+add_test(NAME "fidseek-sim serve --dynamixel-protocol 3 is a usage error, exit 2"
+  COMMAND bash -c "\"$0\" serve --dynamixel-protocol 3 2>&1 | grep -q -- '--dynamixel-protocol: 3 not in {1,2}' && { \"$0\" serve --dynamixel-protocol 3 2>/dev/null; [ $? -eq 2 ]; }"
+          $<TARGET_FILE:fidseek-sim>)
 add_test(NAME "fidseek-sim serve --link-dir creates the folder"
   COMMAND bash -c "d=$(mktemp -d)/a/b; \"$0\" serve --link-dir \"$d\" >/dev/null 2>&1 & p=$!; ok=1; for i in $(seq 50); do [ -L \"$d/pioneer\" ] && [ -L \"$d/cyton\" ] && { ok=0; break; }; sleep 0.1; done; kill $p; wait $p; exit $ok"
           $<TARGET_FILE:fidseek-sim>)

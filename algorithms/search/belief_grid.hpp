@@ -80,14 +80,16 @@ class BeliefGrid {
  public:
   static constexpr std::size_t kSide = N;
 
-  // Prior N(0, covariance) (W, m^2) on the grid aligned with `heading`.
+  // Prior N(0, covariance) (W, m^2) on the grid aligned with `heading`. Every argument is
+  // checked, and the prior's total computed, before anything is stored: a refused reset leaves
+  // the belief as it was.
   [[nodiscard]] SearchStatus reset(const Mat2& covariance, double heading,
                                    const BeliefGridParams& params) {
     if (!covariance.allFinite() || !std::isfinite(heading) || !(params.extent_sigmas > 0.0) ||
-        !(params.min_cell > 0.0)) {
+        !(params.min_cell > 0.0) || !(params.tail_weight >= 0.0 && params.tail_weight < 1.0) ||
+        !(params.tail_scale >= 1.0)) {
       return SearchStatus::kInvalidParameters;
     }
-    heading_ = heading;
     // The covariance in the track frame: Sigma_t = R(-theta) Sigma R(theta).
     const double c = std::cos(heading);
     const double s = std::sin(heading);
@@ -98,14 +100,11 @@ class BeliefGrid {
     if (!(track(0, 0) > 0.0) || !(track(1, 1) > 0.0) || !(det > 0.0)) {
       return SearchStatus::kCovarianceNotPositive;
     }
-    if (!(params.tail_weight >= 0.0 && params.tail_weight < 1.0) || !(params.tail_scale >= 1.0)) {
-      return SearchStatus::kInvalidParameters;
-    }
     const double n = static_cast<double>(N);
     const double wide = params.tail_weight > 0.0 ? params.tail_scale : 1.0;
-    cell_u_ =
+    const double cell_u =
         std::max(params.min_cell, 2.0 * params.extent_sigmas * wide * std::sqrt(track(0, 0)) / n);
-    cell_w_ =
+    const double cell_w =
         std::max(params.min_cell, 2.0 * params.extent_sigmas * wide * std::sqrt(track(1, 1)) / n);
     // Density at each cell centre (uniform cells: mass proportional to density). The wide
     // component's density is kappa^-2 exp(-q / (2 kappa^2)) for the same quadratic form q.
@@ -115,21 +114,31 @@ class BeliefGrid {
     const double k2 = params.tail_scale * params.tail_scale;
     const double core = 1.0 - params.tail_weight;
     const double tail = params.tail_weight / k2;
+    const auto density = [&](std::size_t i, std::size_t j) {
+      const double u = centre(i, cell_u);
+      const double w = centre(j, cell_w);
+      const double q = iuu * u * u + 2.0 * iuw * u * w + iww * w * w;
+      return core * std::exp(-0.5 * q) + tail * std::exp(-0.5 * q / k2);
+    };
+    // Two passes, so that a prior with no mass on the grid is refused before it is stored.
     double total = 0.0;
     for (std::size_t i = 0; i < N; ++i) {
-      const double u = centre_u(i);
       for (std::size_t j = 0; j < N; ++j) {
-        const double w = centre_w(j);
-        const double q = iuu * u * u + 2.0 * iuw * u * w + iww * w * w;
-        const double weight = core * std::exp(-0.5 * q) + tail * std::exp(-0.5 * q / k2);
-        weights_[i * N + j] = weight;
-        total += weight;
+        total += density(i, j);
       }
     }
     if (!(total > 0.0) || !std::isfinite(total)) {
       return SearchStatus::kNotFinite;
     }
-    scale(1.0 / total);
+    heading_ = heading;
+    cell_u_ = cell_u;
+    cell_w_ = cell_w;
+    const double normaliser = 1.0 / total;
+    for (std::size_t i = 0; i < N; ++i) {
+      for (std::size_t j = 0; j < N; ++j) {
+        weights_[i * N + j] = density(i, j) * normaliser;
+      }
+    }
     return SearchStatus::kOk;
   }
 
@@ -240,12 +249,12 @@ class BeliefGrid {
   [[nodiscard]] double half_extent_w() const { return 0.5 * cell_w_ * static_cast<double>(N); }
 
  private:
-  [[nodiscard]] double centre_u(std::size_t i) const {
-    return (static_cast<double>(i) + 0.5 - 0.5 * static_cast<double>(N)) * cell_u_;
+  // The centre of cell i along an axis of cells of side `cell`, the grid centred on 0.
+  [[nodiscard]] static double centre(std::size_t i, double cell) {
+    return (static_cast<double>(i) + 0.5 - 0.5 * static_cast<double>(N)) * cell;
   }
-  [[nodiscard]] double centre_w(std::size_t j) const {
-    return (static_cast<double>(j) + 0.5 - 0.5 * static_cast<double>(N)) * cell_w_;
-  }
+  [[nodiscard]] double centre_u(std::size_t i) const { return centre(i, cell_u_); }
+  [[nodiscard]] double centre_w(std::size_t j) const { return centre(j, cell_w_); }
   void scale(double factor) {
     for (double& w : weights_) {
       w *= factor;

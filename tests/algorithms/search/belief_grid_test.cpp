@@ -255,3 +255,51 @@ SCENARIO("a covariance that is not positive definite is refused") {
   bad_tail.tail_weight = 1.0;
   CHECK(belief.reset(1e-4 * Mat2::Identity(), 0.0, bad_tail) == SearchStatus::kInvalidParameters);
 }
+
+SCENARIO("a refused reset leaves the belief as it was") {
+  GIVEN("a belief reset to sigma = 10 mm at heading 0.3 and updated by a miss") {
+    BeliefGrid<20> belief;
+    REQUIRE(belief.reset(1e-4 * Mat2::Identity(), 0.3, plain_gaussian()) == SearchStatus::kOk);
+    belief.observe_miss(Vec2(0.002, -0.001), 0.004, 0.9);
+    const BeliefGrid<20> before = belief;
+    const auto unchanged = [&]() {
+      CHECK(belief.heading() == before.heading());
+      CHECK(belief.cell_u() == before.cell_u());
+      CHECK(belief.cell_w() == before.cell_w());
+      std::size_t differing = 0;
+      for (std::size_t i = 0; i < BeliefGrid<20>::kSide; ++i) {
+        for (std::size_t j = 0; j < BeliefGrid<20>::kSide; ++j) {
+          differing += belief.weight(i, j) == before.weight(i, j) ? 0 : 1;
+        }
+      }
+      CHECK(differing == 0);
+    };
+    WHEN("a reset at a new heading has a covariance that is not positive definite") {
+      Mat2 indefinite;
+      indefinite << 1e-4, 2e-4, 2e-4, 1e-4;  // det = 1e-8 - 4e-8 < 0
+      CHECK(belief.reset(indefinite, 1.2, plain_gaussian()) ==
+            SearchStatus::kCovarianceNotPositive);
+      THEN("heading, cells and weights are the old ones") { unchanged(); }
+    }
+    WHEN("a reset at a new heading has a tail weight of 1 (no core left)") {
+      BeliefGridParams bad_tail = plain_gaussian();
+      bad_tail.tail_weight = 1.0;
+      CHECK(belief.reset(4e-4 * Mat2::Identity(), 1.2, bad_tail) ==
+            SearchStatus::kInvalidParameters);
+      THEN("heading, cells and weights are the old ones") { unchanged(); }
+    }
+    WHEN("a reset has a NaN heading") {
+      CHECK(belief.reset(4e-4 * Mat2::Identity(), std::nan(""), plain_gaussian()) ==
+            SearchStatus::kInvalidParameters);
+      THEN("heading, cells and weights are the old ones") { unchanged(); }
+    }
+    WHEN("a reset's cells are so large that the prior has no mass at any cell centre") {
+      // min_cell = 1000 m: the nearest centres are 500 m = 5e4 sigma out per axis, so each
+      // density is exp(-0.5 * 2 * 2.5e9) = 0 in double and the total is 0.
+      BeliefGridParams huge_cells = plain_gaussian();
+      huge_cells.min_cell = 1000.0;
+      CHECK(belief.reset(1e-4 * Mat2::Identity(), 1.2, huge_cells) == SearchStatus::kNotFinite);
+      THEN("heading, cells and weights are the old ones") { unchanged(); }
+    }
+  }
+}

@@ -232,10 +232,38 @@ class Scanner {
         break;
       default:
         in_token_ = !key_context_;  // a number, date, boolean... begins
+        if (in_token_ && date_then_lone_digit()) {
+          fail("a date followed by a single digit (expected a time HH:MM:SS or nothing)");
+          return;
+        }
         break;
     }
     statement_start_ = false;
     advance(1);
+  }
+
+  // toml++ 3.3.0 parse_value(): a bare value of ten characters (underscores not counted) with
+  // '-' 5th and 8th, then a space, may be a date with a space before its time; the parser takes
+  // the next digit and scans on, asserting (TOML_ASSERT_ASSUME) that the character after it is
+  // not a value terminator: `a = 1979-05-27 1` aborts there (found by fuzz_firmware_config).
+  // A lone digit after a value is never valid TOML, so any such token is refused, at its start.
+  [[nodiscard]] bool date_then_lone_digit() const {
+    std::size_t length = 0;  // bytes of the token
+    std::size_t counted = 0;
+    bool dashes = true;
+    for (; at_ + length < text_.size() && !is_value_terminator(peek(length)); ++length) {
+      const char c = peek(length);
+      if (c == '_') {
+        continue;
+      }
+      if (counted == 4 || counted == 7) {
+        dashes = dashes && c == '-';
+      }
+      ++counted;
+    }
+    const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+    return counted == 10 && dashes && peek(length) == ' ' && digit(peek(length + 1)) &&
+           (at_ + length + 2 >= text_.size() || is_value_terminator(peek(length + 2)));
   }
 
   static bool is_value_terminator(char c) {

@@ -56,6 +56,15 @@ SCENARIO("the issue's inputs are stopped before toml++ sees them") {
     CHECK(defect_of("a.\"[x\" = 1\n[=\n").rfind("2:2: table header", 0) == 0);
     CHECK(defect_of("aa= 1--------- 1\x0b\x00]") ==
           "1:17: control character U+000B outside a string");
+    // Found by fuzz_firmware_config: ten date-like characters, a space and one digit make
+    // parse_value() scan on past a terminator (an assertion); column 5 is the value's start.
+    const std::string lone = "1:5: a date followed by a single digit";
+    CHECK(defect_of("a = 1979-05-27 1\n") ==
+          "1:5: a date followed by a single digit (expected a time HH:MM:SS or nothing)");
+    CHECK(defect_of("aa= 1--------- 1#").rfind(lone, 0) == 0);
+    CHECK(defect_of("a = 1979-05-27 1").rfind(lone, 0) == 0);
+    CHECK(defect_of("a = [1_979-05-27 2]\n").rfind("1:6: a date", 0) == 0);
+    CHECK(defect_of("a = 1979-05-27 1,").rfind(lone, 0) == 0);
     // A bare value runs to a terminator: '[' and quotes inside it are the token's.
     CHECK(defect_of("a = [2[\"\"\"\xc3\xa9\"\"\"]\n").rfind("1:11: character U+00E9 outside", 0) ==
           0);
@@ -94,6 +103,10 @@ SCENARIO("ordinary TOML passes, non-ASCII included where TOML allows it") {
   CHECK(
       defect_of("a = [\n  [1, 2],\n  {x = 1},\n  [+1],\n]\n[t]\n[[u]]\n[\"q\"]\n['r']\n").empty());
   CHECK(defect_of("[ t ]\n[[ u ]]\n[]\n").empty());
+  CHECK(
+      defect_of("d = 1979-05-27\nt = 1979-05-27 07:32:00\nu = [1979-05-27, 1979-05-27 07:32:00Z]\n"
+                "v = 1979-05-27 # 1\n")
+          .empty());  // dates, date-times with a space, none with a lone digit after them
   CHECK(defect_of("a.\"caf\xc3\xa9\".b = 1\nc = {x=\"\xc3\xa9\", 'y'.\"\xc3\xa9\" = 2}\n")
             .empty());  // '[]': toml++ reports blank keys itself
 }

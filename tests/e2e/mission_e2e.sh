@@ -4,26 +4,13 @@
 # least one fiducial, exits 0 and leaves a valid run log (check_run_log.py). Each method gets a
 # fresh simulator, so each run starts from the scenario's start pose.
 source "$(dirname "$0")/e2e_lib.sh"
+source "$(dirname "$0")/headless_run_lib.sh"
 e2e_setup e2e-mission
 
 for method in stochastic spiral; do
-  rc=1
-  for attempt in 1 2 3; do
-    run="$WORK/$method-$attempt"
-    start_serve "$run"
-    timeout 120 "$FIDSEEK" --headless --run --config "$CONFIG" --pioneer-port "$run/pioneer" \
-      --cyton-port "$run/cyton" --sensor-socket "$run/sensor.sock" --log-dir "$run/logs" \
-      --method "$method" --speed 3 >"$run.summary.json" 2>"$run.fidseek.err"
-    rc=$?
-    stop_serve
-    reason="$(json_field "$run.summary.json" reason 2>/dev/null) $(json_field "$run.summary.json" outcome 2>/dev/null)"
-    if [[ $rc -ne 0 ]] && host_stall "$reason"; then
-      echo "e2e_mission: $method attempt $attempt stopped by a host pause ($reason); again"
-      continue
-    fi
-    break
-  done
-  [[ $rc -eq 0 ]] || die "$method: fidseek exited $rc: $(cat "$run.summary.json")"
+  headless_run "e2e_mission: $method" "$WORK/$method" "$method"
+  run="$RUN"
+  [[ $RUN_RC -eq 0 ]] || die "$method: fidseek exited $RUN_RC: $(cat "$run.summary.json")"
   [[ "$(json_field "$run.summary.json" completed)" == True ]] || die "$method: not completed"
   [[ "$(json_field "$run.summary.json" method)" == "$method" ]] || die "$method: summary method"
   folder="$(json_field "$run.summary.json" run_folder)"
@@ -35,7 +22,7 @@ for method in stochastic spiral; do
     --min-intercepted 1)" || die "$method: run log check failed"
   fired="$(grep -o 'edge=rising fiducial=[0-9]*' "$run.serve.err" | sort -u | wc -l)"
   duration="$(json_field "$run.summary.json" duration_s)"
-  echo "e2e_mission: $method completed in ${duration} s after $attempt attempt(s): $check;" \
+  echo "e2e_mission: $method completed in ${duration} s after $RUN_ATTEMPT attempt(s): $check;" \
     "the world's sensor fired on $fired distinct fiducial(s)"
 done
 echo "e2e_mission: passed"

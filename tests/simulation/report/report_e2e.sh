@@ -10,26 +10,13 @@
 #   (d) a log of another format version, and one without a header: refused with a message
 #       naming the version this reader needs.
 source "$(dirname "$0")/../../e2e/e2e_lib.sh"
+source "$(dirname "$0")/../../e2e/headless_run_lib.sh"
 e2e_setup report-e2e
 HERE="$(cd "$(dirname "$0")" && pwd)"
 
-rc=1
-for attempt in 1 2 3; do
-  run="$WORK/run-$attempt"
-  start_serve "$run" --truth-dir "$run/logs"
-  timeout 120 "$FIDSEEK" --headless --run --config "$CONFIG" --pioneer-port "$run/pioneer" \
-    --cyton-port "$run/cyton" --sensor-socket "$run/sensor.sock" --log-dir "$run/logs" \
-    --method stochastic --speed 3 >"$run.summary.json" 2>"$run.fidseek.err"
-  rc=$?
-  stop_serve
-  reason="$(json_field "$run.summary.json" reason 2>/dev/null) $(json_field "$run.summary.json" outcome 2>/dev/null)"
-  if [[ $rc -ne 0 ]] && host_stall "$reason"; then
-    echo "report_e2e: attempt $attempt stopped by a host pause ($reason); again"
-    continue
-  fi
-  break
-done
-[[ $rc -eq 0 ]] || die "fidseek exited $rc: $(cat "$run.summary.json")"
+headless_run report_e2e "$WORK/run" stochastic --truth-dir "{run}/logs"
+run="$RUN"
+[[ $RUN_RC -eq 0 ]] || die "fidseek exited $RUN_RC: $(cat "$run.summary.json")"
 folder="$(json_field "$run.summary.json" run_folder)"
 [[ -f "$run/logs/world-truth.txt" ]] || die "serve --truth-dir wrote no world-truth.txt"
 

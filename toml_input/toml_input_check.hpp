@@ -40,5 +40,8 @@ struct TomlInputDefect {
 // True for the code points that toml++ 3.3.0's is_non_ascii_horizontal_whitespace() does not
 // handle (see above). Exposed for the tests.
 [[nodiscard]] bool is_unhandled_by_toml_whitespace_table(char32_t c);
+// True for the non-ASCII code points that function calls horizontal whitespace (U+00A0, U+FEFF,
+// ...): after a line-ending backslash in a multi-line string toml++ skips them. Exposed likewise.
+[[nodiscard]] bool is_toml_non_ascii_horizontal_whitespace(char32_t c);
 
 }  // namespace fidseek::toml_input

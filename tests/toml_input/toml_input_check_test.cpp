@@ -12,6 +12,7 @@
 #include <string>
 
 using fidseek::toml_input::check_toml_input;
+using fidseek::toml_input::is_toml_non_ascii_horizontal_whitespace;
 using fidseek::toml_input::is_unhandled_by_toml_whitespace_table;
 using fidseek::toml_input::TomlInputDefect;
 
@@ -86,6 +87,16 @@ SCENARIO("a multi-line basic string's backslash is followed by no character toml
             .rfind("1:9: character U+00E9 after a backslash", 0) == 0);
   CHECK(defect_of("a = \"\"\"x\\\n   \xc3\xa9\"\"\"\n")
             .rfind("2:4: character U+00E9 after a backslash", 0) == 0);
+  // Found by fuzz_scenario: toml++ skips U+FEFF (and U+00A0, U+3000...) as whitespace after a
+  // line-ending backslash, so the é after it is asked as well.
+  CHECK(defect_of("a = \"\"\"x\\\n\xef\xbb\xbf \xc3\xa9\"\"\"\n")
+            .rfind("2:3: character U+00E9 after a backslash", 0) == 0);
+  CHECK(defect_of("a = \"\"\"x\\\n\xc2\xa0\n\xe3\x80\x80\xc3\xa9\"\"\"\n")
+            .rfind("3:2: character U+00E9 after a backslash", 0) == 0);
+  CHECK(is_toml_non_ascii_horizontal_whitespace(0xFEFF));
+  CHECK(is_toml_non_ascii_horizontal_whitespace(0x00A0));
+  CHECK_FALSE(is_toml_non_ascii_horizontal_whitespace(0x00E9));
+  CHECK_FALSE(is_toml_non_ascii_horizontal_whitespace(0x2028));  // vertical: ends the skipping
   THEN("characters the library handles pass, and so does é elsewhere in the string") {
     CHECK(defect_of("a = \"\"\"x\\\n   \xe4\xb8\xad\"\"\"\n").empty());       // U+4E2D
     CHECK(defect_of("a = \"\"\"caf\xc3\xa9 \\\\ \xc3\xa9\"\"\"\n").empty());  // "\\" then é

@@ -236,6 +236,10 @@ class Scanner {
           fail("a date followed by a single digit (expected a time HH:MM:SS or nothing)");
           return;
         }
+        if (in_token_ && date_t_without_time()) {
+          fail("a date-time without a time after its 'T' (expected YYYY-MM-DDTHH:MM:SS)");
+          return;
+        }
         break;
     }
     statement_start_ = false;
@@ -264,6 +268,19 @@ class Scanner {
     const auto digit = [](char c) { return c >= '0' && c <= '9'; };
     return counted == 10 && dashes && peek(length) == ' ' && digit(peek(length + 1)) &&
            (at_ + length + 2 >= text_.size() || is_value_terminator(peek(length + 2)));
+  }
+
+  // toml++ 3.3.0 parse_date_time(): after a valid YYYY-MM-DD and its 'T' (or 't') parse_time()
+  // asserts (TOML_ASSERT_ASSUME) that a digit follows: `a = 1980-05-05toq:` aborts (found by
+  // fuzz_scenario). A date-time always has a digit there, so anything else is refused.
+  [[nodiscard]] bool date_t_without_time() const {
+    for (std::size_t i = 0; i <= 10; ++i) {
+      if (at_ + i >= text_.size() || is_value_terminator(peek(i))) {
+        return false;  // the token ends before its 11th character
+      }
+    }
+    return peek(4) == '-' && peek(7) == '-' && (peek(10) == 'T' || peek(10) == 't') &&
+           !(peek(11) >= '0' && peek(11) <= '9');
   }
 
   static bool is_value_terminator(char c) {

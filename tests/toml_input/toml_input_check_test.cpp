@@ -66,6 +66,11 @@ SCENARIO("the issue's inputs are stopped before toml++ sees them") {
     CHECK(defect_of("a = 1979-05-27 1").rfind(lone, 0) == 0);
     CHECK(defect_of("a = [1_979-05-27 2]\n").rfind("1:6: a date", 0) == 0);
     CHECK(defect_of("a = 1979-05-27 1,").rfind(lone, 0) == 0);
+    // Found by fuzz_scenario: a date, its 'T' and no digit reach parse_time()'s assertion.
+    CHECK(defect_of("a = 1980-05-05toq:\n") ==
+          "1:5: a date-time without a time after its 'T' (expected YYYY-MM-DDTHH:MM:SS)");
+    CHECK(defect_of("a = [1980-05-05T:00]\n").rfind("1:6: a date-time without", 0) == 0);
+    CHECK(defect_of("a = 1980-05-05T").rfind("1:5: a date-time without", 0) == 0);  // cut short
     // A bare value runs to a terminator: '[' and quotes inside it are the token's.
     CHECK(defect_of("a = [2[\"\"\"\xc3\xa9\"\"\"]\n").rfind("1:11: character U+00E9 outside", 0) ==
           0);
@@ -116,7 +121,7 @@ SCENARIO("ordinary TOML passes, non-ASCII included where TOML allows it") {
   CHECK(defect_of("[ t ]\n[[ u ]]\n[]\n").empty());
   CHECK(
       defect_of("d = 1979-05-27\nt = 1979-05-27 07:32:00\nu = [1979-05-27, 1979-05-27 07:32:00Z]\n"
-                "v = 1979-05-27 # 1\n")
+                "v = 1979-05-27 # 1\nw = 1979-05-27T07:32:00Z\nx = 1979-05-27t07:32:00.5\n")
           .empty());  // dates, date-times with a space, none with a lone digit after them
   CHECK(defect_of("a.\"caf\xc3\xa9\".b = 1\nc = {x=\"\xc3\xa9\", 'y'.\"\xc3\xa9\" = 2}\n")
             .empty());  // '[]': toml++ reports blank keys itself

@@ -10,6 +10,7 @@
 #                                --dynamixel-protocol N and fidseek a copy of $CONFIG with
 #                                [cyton] protocol = N (e2e_mission_protocol2 runs 2)
 source "$(dirname "$0")/e2e_lib.sh"
+source "$(dirname "$0")/headless_run_lib.sh"
 e2e_setup "e2e-mission${DYNAMIXEL_PROTOCOL:+-p$DYNAMIXEL_PROTOCOL}"
 
 SERVE_ARGS=()
@@ -22,23 +23,9 @@ if [[ -n "${DYNAMIXEL_PROTOCOL:-}" ]]; then
 fi
 
 for method in ${METHODS:-stochastic spiral}; do
-  rc=1
-  for attempt in 1 2 3; do
-    run="$WORK/$method-$attempt"
-    start_serve "$run" "${SERVE_ARGS[@]}"
-    timeout 120 "$FIDSEEK" --headless --run --config "$CONFIG" --pioneer-port "$run/pioneer" \
-      --cyton-port "$run/cyton" --sensor-socket "$run/sensor.sock" --log-dir "$run/logs" \
-      --method "$method" --speed 3 >"$run.summary.json" 2>"$run.fidseek.err"
-    rc=$?
-    stop_serve
-    reason="$(json_field "$run.summary.json" reason 2>/dev/null) $(json_field "$run.summary.json" outcome 2>/dev/null)"
-    if [[ $rc -ne 0 ]] && host_stall "$reason"; then
-      echo "e2e_mission: $method attempt $attempt stopped by a host pause ($reason); again"
-      continue
-    fi
-    break
-  done
-  [[ $rc -eq 0 ]] || die "$method: fidseek exited $rc: $(cat "$run.summary.json")"
+  headless_run "e2e_mission: $method" "$WORK/$method" "$method" "${SERVE_ARGS[@]}"
+  run="$RUN"
+  [[ $RUN_RC -eq 0 ]] || die "$method: fidseek exited $RUN_RC: $(cat "$run.summary.json")"
   [[ "$(json_field "$run.summary.json" completed)" == True ]] || die "$method: not completed"
   [[ "$(json_field "$run.summary.json" method)" == "$method" ]] || die "$method: summary method"
   folder="$(json_field "$run.summary.json" run_folder)"
@@ -54,7 +41,7 @@ for method in ${METHODS:-stochastic spiral}; do
     # The servos the firmware found are named in summary.json: MX(2.0) numbers, not 1.0 ones.
     grep -q 'MX-28(2.0)' "$run.summary.json" || die "$method: summary names no MX(2.0) servo"
   fi
-  echo "e2e_mission: $method completed in ${duration} s after $attempt attempt(s): $check;" \
+  echo "e2e_mission: $method completed in ${duration} s after $RUN_ATTEMPT attempt(s): $check;" \
     "the world's sensor fired on $fired distinct fiducial(s)" \
     "(dynamixel protocol ${DYNAMIXEL_PROTOCOL:-of the config})"
 done

@@ -12,6 +12,7 @@
 #include <string>
 
 using fidseek::toml_input::check_toml_input;
+using fidseek::toml_input::is_toml_non_ascii_horizontal_whitespace;
 using fidseek::toml_input::is_unhandled_by_toml_whitespace_table;
 using fidseek::toml_input::TomlInputDefect;
 
@@ -56,6 +57,20 @@ SCENARIO("the issue's inputs are stopped before toml++ sees them") {
     CHECK(defect_of("a.\"[x\" = 1\n[=\n").rfind("2:2: table header", 0) == 0);
     CHECK(defect_of("aa= 1--------- 1\x0b\x00]") ==
           "1:17: control character U+000B outside a string");
+    // Found by fuzz_firmware_config: ten date-like characters, a space and one digit make
+    // parse_value() scan on past a terminator (an assertion); column 5 is the value's start.
+    const std::string lone = "1:5: a date followed by a single digit";
+    CHECK(defect_of("a = 1979-05-27 1\n") ==
+          "1:5: a date followed by a single digit (expected a time HH:MM:SS or nothing)");
+    CHECK(defect_of("aa= 1--------- 1#").rfind(lone, 0) == 0);
+    CHECK(defect_of("a = 1979-05-27 1").rfind(lone, 0) == 0);
+    CHECK(defect_of("a = [1_979-05-27 2]\n").rfind("1:6: a date", 0) == 0);
+    CHECK(defect_of("a = 1979-05-27 1,").rfind(lone, 0) == 0);
+    // Found by fuzz_scenario: a date, its 'T' and no digit reach parse_time()'s assertion.
+    CHECK(defect_of("a = 1980-05-05toq:\n") ==
+          "1:5: a date-time without a time after its 'T' (expected YYYY-MM-DDTHH:MM:SS)");
+    CHECK(defect_of("a = [1980-05-05T:00]\n").rfind("1:6: a date-time without", 0) == 0);
+    CHECK(defect_of("a = 1980-05-05T").rfind("1:5: a date-time without", 0) == 0);  // cut short
     // A bare value runs to a terminator: '[' and quotes inside it are the token's.
     CHECK(defect_of("a = [2[\"\"\"\xc3\xa9\"\"\"]\n").rfind("1:11: character U+00E9 outside", 0) ==
           0);
@@ -77,6 +92,16 @@ SCENARIO("a multi-line basic string's backslash is followed by no character toml
             .rfind("1:9: character U+00E9 after a backslash", 0) == 0);
   CHECK(defect_of("a = \"\"\"x\\\n   \xc3\xa9\"\"\"\n")
             .rfind("2:4: character U+00E9 after a backslash", 0) == 0);
+  // Found by fuzz_scenario: toml++ skips U+FEFF (and U+00A0, U+3000...) as whitespace after a
+  // line-ending backslash, so the é after it is asked as well.
+  CHECK(defect_of("a = \"\"\"x\\\n\xef\xbb\xbf \xc3\xa9\"\"\"\n")
+            .rfind("2:3: character U+00E9 after a backslash", 0) == 0);
+  CHECK(defect_of("a = \"\"\"x\\\n\xc2\xa0\n\xe3\x80\x80\xc3\xa9\"\"\"\n")
+            .rfind("3:2: character U+00E9 after a backslash", 0) == 0);
+  CHECK(is_toml_non_ascii_horizontal_whitespace(0xFEFF));
+  CHECK(is_toml_non_ascii_horizontal_whitespace(0x00A0));
+  CHECK_FALSE(is_toml_non_ascii_horizontal_whitespace(0x00E9));
+  CHECK_FALSE(is_toml_non_ascii_horizontal_whitespace(0x2028));  // vertical: ends the skipping
   THEN("characters the library handles pass, and so does é elsewhere in the string") {
     CHECK(defect_of("a = \"\"\"x\\\n   \xe4\xb8\xad\"\"\"\n").empty());       // U+4E2D
     CHECK(defect_of("a = \"\"\"caf\xc3\xa9 \\\\ \xc3\xa9\"\"\"\n").empty());  // "\\" then é
@@ -94,6 +119,10 @@ SCENARIO("ordinary TOML passes, non-ASCII included where TOML allows it") {
   CHECK(
       defect_of("a = [\n  [1, 2],\n  {x = 1},\n  [+1],\n]\n[t]\n[[u]]\n[\"q\"]\n['r']\n").empty());
   CHECK(defect_of("[ t ]\n[[ u ]]\n[]\n").empty());
+  CHECK(
+      defect_of("d = 1979-05-27\nt = 1979-05-27 07:32:00\nu = [1979-05-27, 1979-05-27 07:32:00Z]\n"
+                "v = 1979-05-27 # 1\nw = 1979-05-27T07:32:00Z\nx = 1979-05-27t07:32:00.5\n")
+          .empty());  // dates, date-times with a space, none with a lone digit after them
   CHECK(defect_of("a.\"caf\xc3\xa9\".b = 1\nc = {x=\"\xc3\xa9\", 'y'.\"\xc3\xa9\" = 2}\n")
             .empty());  // '[]': toml++ reports blank keys itself
 }

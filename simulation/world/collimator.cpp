@@ -1,5 +1,6 @@
 #include "simulation/world/collimator.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 namespace fidseek::sim {
@@ -41,6 +42,30 @@ BeamVerdict Collimator::evaluate(const Vec2& fiducial, const Beam& beam) const {
     return BeamVerdict::kOutOfRange;
   }
   return BeamVerdict::kSeen;
+}
+
+TubePose TubePose::tilted(const Vec3& reflector, const Vec3& axis) {
+  TubePose pose;
+  pose.reflector = reflector;
+  const Vec3 z = axis.normalized();
+  Vec3 x = Vec3::UnitX() - z.x() * z;  // W's x, off the axis (the axis is near vertical)
+  x.normalize();
+  const Vec3 y = z.cross(x);
+  pose.world_to_tube.row(0) = x.transpose();
+  pose.world_to_tube.row(1) = y.transpose();
+  pose.world_to_tube.row(2) = z.transpose();
+  pose.upright = reflector.z() == 0.0 && z == Vec3::UnitZ();
+  return pose;
+}
+
+BeamVerdict Collimator::evaluate(const TubePose& tube, const Beam& beam) const {
+  if (tube.upright) {
+    return evaluate(Vec2(tube.reflector.x(), tube.reflector.y()), beam);
+  }
+  Beam local;
+  local.origin = tube.world_to_tube * (beam.origin - tube.reflector);
+  local.direction = tube.world_to_tube * beam.direction;
+  return evaluate(Vec2::Zero(), local);
 }
 
 double Collimator::acceptance_half_angle() const {

@@ -27,6 +27,13 @@
 //   alpha_max = atan(2 (R - r_b) / H)   (10.78 deg for 12.7 x 66.7 mm and r_b = 0).
 //
 // The sensor also has a maximum range: the reflector is seen only if t_bot <= max_range.
+//
+// A tilted tube (an artifact not level on the floor, a tube not glued upright: tilted.toml) is
+// the same test in the tube's own frame T: origin at the reflector's centre, z along the tube's
+// axis. The beam is carried into T (o_T = R (o - c), d_T = R d, R the rotation W -> T) and the
+// two planes are z_T = H and z_T = 0, so a vertical beam into a tube tilted by theta must
+// enter two discs H tan(theta) apart (the lens of issue 12), and a beam tilted with the tube
+// sees the whole disc again.
 
 #include "algorithms/common/geometry.hpp"
 
@@ -51,6 +58,18 @@ struct Beam {
   Vec3 direction = Vec3(0.0, 0.0, -1.0);
 };
 
+// Where a tube stands: its reflector's centre and its axis, W. An upright tube on the ground
+// (reflector at z = 0, axis +z) is the paper's.
+struct TubePose {
+  Vec3 reflector = Vec3::Zero();
+  Mat3 world_to_tube = Mat3::Identity();  // R: rows are the tube frame's axes in W
+  bool upright = true;                    // R = I and reflector z = 0: the fast path
+
+  // The tube whose axis is `axis` (W, any positive length, pointing up out of the opening),
+  // reflector at `reflector`. The frame's x axis is W's x projected off the axis.
+  [[nodiscard]] static TubePose tilted(const Vec3& reflector, const Vec3& axis);
+};
+
 enum class BeamVerdict {
   kSeen,                // reaches the reflector without touching the tube
   kNotPointingDown,     // d_z >= 0: the beam never reaches the ground
@@ -68,6 +87,11 @@ class Collimator {
   [[nodiscard]] BeamVerdict evaluate(const Vec2& fiducial, const Beam& beam) const;
   [[nodiscard]] bool sees(const Vec2& fiducial, const Beam& beam) const {
     return evaluate(fiducial, beam) == BeamVerdict::kSeen;
+  }
+  // The same for a tube standing anywhere, tilted or not (upright poses take the test above).
+  [[nodiscard]] BeamVerdict evaluate(const TubePose& tube, const Beam& beam) const;
+  [[nodiscard]] bool sees(const TubePose& tube, const Beam& beam) const {
+    return evaluate(tube, beam) == BeamVerdict::kSeen;
   }
 
   // alpha_max = atan(2 (R - r_b) / H); 0 when the beam is as wide as the tube.

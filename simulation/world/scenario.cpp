@@ -280,6 +280,24 @@ void read_scenario(std::string_view source, const toml::table& root, Scenario& s
     r.number("height_m", s.world.collimator.height, Range::kPositive);
   });
 
+  // Tilted tubes (world.hpp): hidden from the robot, whose [robot] says what it may assume.
+  section(source, top, "artifact", [&](TableReader& r) {
+    r.number("roll_rad", s.world.artifact_roll, Range::kAny);
+    r.number("pitch_rad", s.world.artifact_pitch, Range::kAny);
+    r.number("tube_tilt_sigma_rad", s.world.tube_tilt_sigma, Range::kNonNegative);
+    const std::pair<const char*, double> angles[] = {
+        {"roll_rad", s.world.artifact_roll},
+        {"pitch_rad", s.world.artifact_pitch},
+        {"tube_tilt_sigma_rad", s.world.tube_tilt_sigma}};
+    for (const auto& [key, value] : angles) {
+      if (!(std::abs(value) < 0.5)) {
+        r.fail(r.location(key), key,
+               "expected under 0.5 rad (29 deg) in magnitude: beyond any collimator's "
+               "acceptance, and no artifact stands that crooked");
+      }
+    }
+  });
+
   section(source, top, "sensor", [&](TableReader& r) {
     r.number("beam_radius_m", s.world.beam.radius, Range::kNonNegative);
     r.number("max_range_m", s.world.beam.max_range, Range::kPositive);
@@ -335,6 +353,11 @@ void read_scenario(std::string_view source, const toml::table& root, Scenario& s
     r.number("heading_sigma_rad", k.heading_sigma, Range::kPositive);
     r.number("aim_sigma_m", k.aim_sigma, Range::kNonNegative);
     r.number("tool_tilt_sigma_rad", k.tool_tilt_sigma, Range::kNonNegative);
+    r.number("tube_tilt_sigma_rad", k.tube_tilt_sigma, Range::kPositive);
+    if (!(k.tube_tilt_sigma < 0.5)) {
+      r.fail(r.location("tube_tilt_sigma_rad"), "tube_tilt_sigma_rad",
+             "expected under 0.5 rad: a tube leaning more is past any collimator's acceptance");
+    }
     const std::vector<double> q = r.numbers("position_noise_per_m", 2, Range::kNonNegative);
     if (!q.empty()) {
       k.position_noise_per_m = Vec2(q[0], q[1]);

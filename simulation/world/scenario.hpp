@@ -66,6 +66,10 @@ struct RobotKnowledge {
   // The tool axis's tilt from vertical, per axis, from the same joint zeros (rad): it narrows
   // the band in which a beam passes both ends of the tube (the detection radius).
   double tool_tilt_sigma = 0.0087;
+  // The tubes' lean from vertical, per axis (rad), for the 6DOF methods' prior: tubes pressed
+  // into a hand-drilled plate hold ~3 deg of perpendicularity, a shop floor ~1 deg of level:
+  // 3.2 deg.
+  double tube_tilt_sigma = 0.056;
   // Its process noise per metre driven (constant_velocity_filter.hpp kDistanceDriven).
   Vec2 position_noise_per_m = Vec2(1.0e-6, 1.0e-6);
   Vec2 velocity_noise_per_m = Vec2(1.0e-6, 1.9e-5);

@@ -44,6 +44,9 @@ Scenario interpolate_worlds(const Scenario& easy, const Scenario& hard, double l
   arm.position_lag = lerp(easy.world.arm.position_lag, hard.world.arm.position_lag, lambda);
   s.world.arm_command_latency =
       lerp(easy.world.arm_command_latency, hard.world.arm_command_latency, lambda);
+  s.world.artifact_roll = lerp(easy.world.artifact_roll, hard.world.artifact_roll, lambda);
+  s.world.artifact_pitch = lerp(easy.world.artifact_pitch, hard.world.artifact_pitch, lambda);
+  s.world.tube_tilt_sigma = lerp(easy.world.tube_tilt_sigma, hard.world.tube_tilt_sigma, lambda);
   return s;
 }
 

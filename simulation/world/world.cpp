@@ -33,6 +33,9 @@ const WorldConfig& checked(const WorldConfig& config) {
           "base acceleration and max_turn_rate must be positive");
   require(config.arm.acceleration > 0.0, "arm acceleration must be positive");
   require(config.joint_offset_sigma >= 0.0, "joint_offset_sigma must not be negative");
+  require(std::abs(config.artifact_roll) < 0.5 && std::abs(config.artifact_pitch) < 0.5 &&
+              config.tube_tilt_sigma >= 0.0 && config.tube_tilt_sigma < 0.5,
+          "artifact roll and pitch must be under 0.5 rad, tube_tilt_sigma 0 to 0.5");
   require(config.arm.max_speed > 0.0, "servo max_speed must be positive");
   require(config.arm.position_lag >= 0.0 && std::isfinite(config.arm.position_lag),
           "servo position_lag must be finite and not negative");
@@ -69,7 +72,7 @@ World::World(const WorldConfig& config, const ToolKinematics& kinematics, std::u
       joint_offsets_(static_cast<Eigen::Index>(j + 1)) = config.joint_offset_sigma * n.second;
     }
   }
-  tan_acceptance_ = std::tan(collimator_.acceptance_half_angle());
+  place_tubes(split.next());
   lever_ = kinematics_.lever_bound();
   tool_in_base_ = kinematics_.tool_in_base(arm_.position() + joint_offsets_);
   beam_ = beam_at(base_.true_pose(), tool_in_base_);
@@ -80,6 +83,48 @@ World::World(const WorldConfig& config, const ToolKinematics& kinematics, std::u
     // A beam on a reflector at power-up: the output follows after the response time.
     condition_fiducial_ = visible_;
     (void)sensor_.set_condition(0.0, true);
+  }
+}
+
+void World::place_tubes(std::uint64_t tilt_seed) {
+  // Plate rotation R = Ry(pitch) Rx(roll) about the fiducials' centroid.
+  const FixedVector<Vec2, kMaxFiducials>& f = config_.fiducials;
+  Vec3 centroid = Vec3::Zero();
+  for (const Vec2& p : f) {
+    centroid += Vec3(p.x(), p.y(), 0.0);
+  }
+  if (!f.empty()) {
+    centroid /= static_cast<double>(f.size());
+  }
+  const double cr = std::cos(config_.artifact_roll);
+  const double sr = std::sin(config_.artifact_roll);
+  const double cp = std::cos(config_.artifact_pitch);
+  const double sp = std::sin(config_.artifact_pitch);
+  Mat3 roll;
+  roll << 1.0, 0.0, 0.0, 0.0, cr, -sr, 0.0, sr, cr;
+  Mat3 pitch;
+  pitch << cp, 0.0, sp, 0.0, 1.0, 0.0, -sp, 0.0, cp;
+  const Mat3 plate = pitch * roll;
+  const bool level = config_.artifact_roll == 0.0 && config_.artifact_pitch == 0.0;
+  Xoshiro256StarStar rng(tilt_seed);
+  const double alpha = collimator_.acceptance_half_angle();
+  const double c = collimator_.clearance();
+  const double height = config_.collimator.height;
+  for (const Vec2& p : f) {
+    const NormalPair n = standard_normal_pair(rng);  // drawn always: one stream per tube
+    const Vec3 lean(std::tan(config_.tube_tilt_sigma * n.first),
+                    std::tan(config_.tube_tilt_sigma * n.second), 1.0);
+    const Vec3 ground(p.x(), p.y(), 0.0);
+    const Vec3 reflector = level ? ground : Vec3(centroid + plate * (ground - centroid));
+    const Vec3 axis = (plate * lean).normalized();
+    const TubePose tube = TubePose::tilted(reflector, axis);
+    static_cast<void>(tubes_.push_back(tube));
+    const double tilt = std::acos(std::clamp(axis.z(), -1.0, 1.0));
+    TubeGate gate;
+    gate.opening = tube.upright ? Vec3(p.x(), p.y(), height) : Vec3(reflector + height * axis);
+    gate.tan_cone = std::tan(alpha + tilt);
+    gate.rise = c * std::sin(tilt);
+    static_cast<void>(gates_.push_back(gate));
   }
 }
 
@@ -114,7 +159,7 @@ void World::deliver_arm_commands() {
 int World::visible_fiducial(const Beam& beam) const {
   const std::size_t n = config_.fiducials.size();
   for (std::size_t i = 0; i < n; ++i) {
-    if (collimator_.sees(config_.fiducials[i], beam)) {
+    if (collimator_.sees(tubes_[i], beam)) {
       return static_cast<int>(i);
     }
   }
@@ -144,18 +189,21 @@ Beam World::beam() const {
 double World::gate_margin() const {
   // How far the tool point may move before it could enter any fiducial's view (see world.hpp):
   // not seen while d_h > c + (z - H) T; moving by delta changes d_h and z by at most delta, so
-  // the margin is min_i (d_h,i - c - (z - H) T) / (1 + T). Zero when gating is off.
+  // the margin is min_i (d_h,i - c - (z - H) T) / (1 + T). Zero when gating is off. A tube
+  // tilted by theta: the beam is within alpha_max + theta of vertical, T = tan(alpha_max +
+  // theta), and it enters the opening disc (centre O_i, within c sin(theta) of O_i's height),
+  // so d_h is measured from O_i and z - H becomes z - O_z + c sin(theta).
   if (!config_.proximity_gating || !std::isfinite(lever_) || visible_ >= 0) {
     return 0.0;
   }
   const double c = collimator_.clearance();
-  const double z_above = beam_.origin.z() - config_.collimator.height;
   double margin = std::numeric_limits<double>::infinity();
-  for (const Vec2& p : config_.fiducials) {
-    const double dx = beam_.origin.x() - p.x();
-    const double dy = beam_.origin.y() - p.y();
+  for (const TubeGate& gate : gates_) {
+    const double dx = beam_.origin.x() - gate.opening.x();
+    const double dy = beam_.origin.y() - gate.opening.y();
     const double d = std::sqrt(dx * dx + dy * dy);
-    margin = std::min(margin, (d - c - z_above * tan_acceptance_) / (1.0 + tan_acceptance_));
+    const double z_above = beam_.origin.z() - gate.opening.z() + gate.rise;
+    margin = std::min(margin, (d - c - z_above * gate.tan_cone) / (1.0 + gate.tan_cone));
   }
   // A micrometre of slack for rounding in the bound.
   return margin - 1e-6;

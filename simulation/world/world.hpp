@@ -69,6 +69,15 @@ struct WorldConfig {
   // write slot, the bus transfer at the configured baud, and the servos' return delay. 0 is
   // the ideal bus. At most kMaxArmCommandLatency.
   double arm_command_latency = 0.0;
+  // Tilted tubes (issue 12, tilted.toml). The artifact plate's roll about W's x (the track) and
+  // pitch about W's y (rad): a plate on a shop floor is not level, and the floor under the
+  // robot is the reference. The plate turns about the fiducials' centroid, so the reflectors
+  // rise and fall with it (1 deg over 0.5 m is 9 mm). Each tube's own lean from the plate's
+  // normal, per axis (rad, sigma; drawn per run from the seed's own stream): a
+  // tube pressed into a drilled plate by hand, not glued upright.
+  double artifact_roll = 0.0;
+  double artifact_pitch = 0.0;
+  double tube_tilt_sigma = 0.0;
   double physics_step = 0.001;  // s, the longest substep (1 kHz)
   // Skip the kinematics and the optics while the tool provably cannot reach any fiducial's
   // acceptance cone (see world.cpp); the edges are bit-identical either way.
@@ -123,10 +132,13 @@ class World {
   [[nodiscard]] bool sensor_output() const { return sensor_.output(); }
   [[nodiscard]] const WorldConfig& config() const { return config_; }
   [[nodiscard]] const Collimator& collimator() const { return collimator_; }
+  // Where each tube stands in this run (reflector and axis, W), in the order of the fiducials.
+  [[nodiscard]] const FixedVector<TubePose, kMaxFiducials>& tubes() const { return tubes_; }
   // Index of the first fiducial whose reflector the beam reaches, or -1.
   [[nodiscard]] int visible_fiducial(const Beam& beam) const;
 
  private:
+  void place_tubes(std::uint64_t tilt_seed);
   void substep(double h, StepResult& result);
   void deliver_arm_commands();
   [[nodiscard]] Beam beam_at(const BasePose& pose, const ToolRay& tool) const;
@@ -146,6 +158,15 @@ class World {
   };
   FixedVector<ArmCommand, kMaxArmCommandsInFlight> arm_commands_;  // in order of `due`
   JointVector joint_offsets_ = JointVector::Zero();
+  FixedVector<TubePose, kMaxFiducials> tubes_;
+  // Per tube, for the gate: the opening's centre (W), tan(alpha_max + tilt) and the opening
+  // disc's vertical half-extent c sin(tilt).
+  struct TubeGate {
+    Vec3 opening = Vec3::Zero();
+    double tan_cone = 0.0;
+    double rise = 0.0;
+  };
+  FixedVector<TubeGate, kMaxFiducials> gates_;
   SensorResponse sensor_;
   double time_ = 0.0;
   ToolRay tool_in_base_;
@@ -153,7 +174,6 @@ class World {
   int visible_ = -1;             // fiducial seen by the optical condition now
   int condition_fiducial_ = -1;  // fiducial of the last condition change to "seen"
   bool beam_current_ = true;     // tool_in_base_ and beam_ describe the present state
-  double tan_acceptance_ = 0.0;  // tan(alpha_max)
   double gate_budget_ = 0.0;     // tool motion (m) that cannot yet bring any fiducial in view
   double lever_ = 0.0;           // m per rad (ToolKinematics::lever_bound)
   double tool_radius_ = 0.0;     // bound on the tool's horizontal distance from the base origin

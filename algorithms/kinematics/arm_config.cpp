@@ -48,6 +48,11 @@ Vec3 base_to_arm(const MountPose& mount, const Vec3& p_base) {
   return Vec3(rotated.x(), rotated.y(), p_base.z() - mount.plate_height);
 }
 
+Vec3 base_to_arm_direction(const MountPose& mount, const Vec3& d_base) {
+  const Vec2 rotated = rotate(-mount.yaw, Vec2(d_base.x(), d_base.y()));
+  return Vec3(rotated.x(), rotated.y(), d_base.z());
+}
+
 Vec3 arm_to_base(const MountPose& mount, const Vec3& p_arm) {
   const Vec2 rotated = rotate(mount.yaw, Vec2(p_arm.x(), p_arm.y()));
   return Vec3(rotated.x() + mount.x, rotated.y() + mount.y, p_arm.z() + mount.plate_height);

@@ -105,6 +105,8 @@ struct ArmConfig {
 // Point transforms between the base frame B and the arm frame A (see the frame note above).
 [[nodiscard]] Vec3 base_to_arm(const MountPose& mount, const Vec3& p_base);
 [[nodiscard]] Vec3 arm_to_base(const MountPose& mount, const Vec3& p_arm);
+// A direction (not a point) from B to A: turned by -yaw about z, no offset.
+[[nodiscard]] Vec3 base_to_arm_direction(const MountPose& mount, const Vec3& d_base);
 
 // The ground-plane point of B under the arm's mount: the vertical axis the reach radius is
 // measured about.

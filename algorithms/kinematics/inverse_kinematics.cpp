@@ -100,6 +100,12 @@ bool ToolDownIk::within_reach_bound(const Vec3& target_arm) const {
   return wrist_from_shoulder.norm() <= reach_bound_;
 }
 
+bool ToolDownIk::within_reach_bound(const Vec3& target_arm, const Vec3& unit_axis) const {
+  const Vec3 wrist = target_arm - wrist_drop_ * unit_axis;
+  const Vec3 wrist_from_shoulder(wrist.x(), wrist.y(), wrist.z() - shoulder_height_);
+  return wrist_from_shoulder.norm() <= reach_bound_;
+}
+
 JointVector ToolDownIk::ready_seed(const Vec3& target_arm) const {
   // With roll 0, negative pitches (about +x) swing the arm toward +y of A: a target at bearing
   // b about A's z is faced with roll b - pi/2. The pitches sum to -pi so the tool points down.
@@ -115,7 +121,18 @@ IkResult ToolDownIk::solve_in_base(const Vec3& target_base, const JointVector& s
   return solve(base_to_arm(config_.mount, target_base), seed);
 }
 
+IkResult ToolDownIk::solve_in_base(const Vec3& target_base, const Vec3& axis_base,
+                                   const JointVector& seed) const {
+  return solve(base_to_arm(config_.mount, target_base),
+               base_to_arm_direction(config_.mount, axis_base), seed);
+}
+
 IkResult ToolDownIk::solve(const Vec3& target_arm, const JointVector& seed) const {
+  return solve(target_arm, Vec3(0.0, 0.0, -1.0), seed);
+}
+
+IkResult ToolDownIk::solve(const Vec3& target_arm, const Vec3& axis_arm,
+                           const JointVector& seed) const {
   const JointVector& lower = config_.lower_limit;
   const JointVector& upper = config_.upper_limit;
   const double w = options_.axis_weight;
@@ -123,14 +140,29 @@ IkResult ToolDownIk::solve(const Vec3& target_arm, const JointVector& seed) cons
   IkResult result;
   const JointVector start = seed.cwiseMax(lower).cwiseMin(upper);
   result.joints = start;
-  if (!target_arm.allFinite() || !start.allFinite()) {
+  const double axis_length = axis_arm.norm();
+  if (!target_arm.allFinite() || !start.allFinite() || !(axis_length > 0.0) ||
+      !std::isfinite(axis_length)) {
     result.status = IkStatus::kOutOfReach;
     return result;
   }
-  if (!within_reach_bound(target_arm)) {
+  // The tool pointing straight down takes the original tool-down arithmetic exactly (the
+  // paper's searches replay bit for bit); any other axis the general one.
+  const bool down = axis_arm.x() == 0.0 && axis_arm.y() == 0.0 && axis_arm.z() < 0.0;
+  const Vec3 target_axis = down ? Vec3(0.0, 0.0, -1.0) : Vec3(axis_arm / axis_length);
+  const bool in_bound =
+      down ? within_reach_bound(target_arm) : within_reach_bound(target_arm, target_axis);
+  if (!in_bound) {
     result.status = IkStatus::kOutOfReach;
     return result;
   }
+  // e1 = A's x off the target axis (A's y for an axis along x), e2 = e1 x d*.
+  Vec3 across_1 = Vec3::UnitX() - target_axis.x() * target_axis;
+  if (across_1.norm() < 1e-6) {
+    across_1 = Vec3::UnitY() - target_axis.y() * target_axis;
+  }
+  across_1.normalize();
+  const Vec3 across_2 = across_1.cross(target_axis);
 
   JointVector q = start;
   double best_task_error = std::numeric_limits<double>::infinity();
@@ -139,15 +171,28 @@ IkResult ToolDownIk::solve(const Vec3& target_arm, const JointVector& seed) cons
     const ChainState chain = compute_chain(config_, q);
     const Vec3 position_error = target_arm - chain.tool.position;
     const Vec3 axis = chain.tool.rotation.col(2);
-    // Rotation vector phi turning the tool axis a onto d = -z: direction a x d = (-a_y, a_x, 0),
-    // angle atan2(|a x d|, a . d). It has no vertical part.
-    const double sin_angle = horizontal_norm(axis);
-    const double angle = std::atan2(sin_angle, -axis.z());
+    // Rotation vector phi turning the tool axis a onto d*: direction a x d*, angle
+    // atan2(|a x d*|, a . d*), taken across d* (phi . e1, phi . e2). For d* = -z: a x d* =
+    // (-a_y, a_x, 0), no vertical part, e1 = x, e2 = y.
     Vec2 phi = Vec2::Zero();
-    if (sin_angle > 1e-15) {
-      phi = (angle / sin_angle) * Vec2(-axis.y(), axis.x());
-    } else if (angle > 0.5 * kPi) {
-      phi = Vec2(angle, 0.0);  // pointing straight up: any horizontal axis turns it down
+    double angle = 0.0;
+    if (down) {
+      const double sin_angle = horizontal_norm(axis);
+      angle = std::atan2(sin_angle, -axis.z());
+      if (sin_angle > 1e-15) {
+        phi = (angle / sin_angle) * Vec2(-axis.y(), axis.x());
+      } else if (angle > 0.5 * kPi) {
+        phi = Vec2(angle, 0.0);  // pointing straight up: any horizontal axis turns it down
+      }
+    } else {
+      const Vec3 turn = axis.cross(target_axis);
+      const double sin_angle = turn.norm();
+      angle = std::atan2(sin_angle, axis.dot(target_axis));
+      if (sin_angle > 1e-15) {
+        phi = (angle / sin_angle) * Vec2(turn.dot(across_1), turn.dot(across_2));
+      } else if (angle > 0.5 * kPi) {
+        phi = Vec2(angle, 0.0);  // pointing the opposite way: any axis across d* turns it
+      }
     }
 
     const double position_norm = position_error.norm();
@@ -176,8 +221,8 @@ IkResult ToolDownIk::solve(const Vec3& target_arm, const JointVector& seed) cons
       const Vec3& z = chain.joint_axis[static_cast<std::size_t>(i)];
       const Vec3 lever = chain.tool.position - chain.joint_origin[static_cast<std::size_t>(i)];
       jacobian.block<3, 1>(0, i) = z.cross(lever);
-      jacobian(3, i) = w * z.x();
-      jacobian(4, i) = w * z.y();
+      jacobian(3, i) = w * (down ? z.x() : z.dot(across_1));
+      jacobian(4, i) = w * (down ? z.y() : z.dot(across_2));
     }
     TaskVector error;
     error << position_error, w * phi;

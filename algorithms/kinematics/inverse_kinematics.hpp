@@ -1,13 +1,16 @@
 #pragma once
-// Inverse kinematics of the Cyton 1500 for a tool position with the tool axis pointing straight
-// down (-z), by damped least squares (Buss; Nakamura & Hanafusa, paper ref. [12]):
+// Inverse kinematics of the Cyton 1500 for a tool position and a tool axis d* (straight down,
+// -z, unless a tilted axis is asked for: the 6DOF search, issue 12), by damped least squares
+// (Buss; Nakamura & Hanafusa, paper ref. [12]):
 //
-//   e  = [ p* - p ;  w phi_xy ]                   5-row task: tool position (3) and the
-//                                                 horizontal part of the rotation vector phi
-//                                                 that turns the tool axis onto -z (2); the
-//                                                 rotation about the vertical (the tool's own
-//                                                 axis once it points down) is left free
-//   J  = [ z_i x (p - o_i) ;  w (z_i)_xy ]        5x7, z_i / o_i joint axis / origin
+//   e  = [ p* - p ;  w (phi . e1, phi . e2) ]     5-row task: tool position (3) and the part
+//                                                 of the rotation vector phi that turns the
+//                                                 tool axis a onto d* across d* (2), e1, e2 an
+//                                                 orthonormal pair across d* (e1 = A's x off
+//                                                 d*, e2 = e1 x d*: x and y for d* = -z); the
+//                                                 rotation about d* (the tool's own axis once
+//                                                 it points along d*) is left free
+//   J  = [ z_i x (p - o_i) ;  w z_i . e1 ; w z_i . e2 ]   5x7, z_i / o_i joint axis / origin
 //   J# = J^T (J J^T + lambda^2 I)^-1
 //   dq = J# e + (I - J# J) k (q_mid - q)          redundancy pulls joints toward mid-range
 //                                                 (k fades out, lambda drops as |e| < 1 cm)
@@ -15,7 +18,7 @@
 //
 // w (axis_weight, metres per radian) makes the two kinds of rows commensurable. Each step is
 // scaled down so no joint moves more than max_step. Iteration stops when the position error is
-// within position_tolerance and the tool axis within axis_tolerance of straight down.
+// within position_tolerance and the tool axis within axis_tolerance of d*.
 //
 // Failures are results: kOutOfReach (outside a geometric bound, no iteration), kJointLimit or
 // kNoConvergence (iterations exhausted or stalled). A failed result never carries a joint vector
@@ -71,8 +74,14 @@ class ToolDownIk {
 
   // Tool at target (frame A) pointing down, warm-started from seed.
   [[nodiscard]] IkResult solve(const Vec3& target_arm, const JointVector& seed) const;
-  // Same with the target in the base frame B.
+  // Tool at target (frame A) with its axis along `axis_arm` (A, any positive length; a zero or
+  // non-finite axis is kOutOfReach).
+  [[nodiscard]] IkResult solve(const Vec3& target_arm, const Vec3& axis_arm,
+                               const JointVector& seed) const;
+  // Same with the target (and axis) in the base frame B.
   [[nodiscard]] IkResult solve_in_base(const Vec3& target_base, const JointVector& seed) const;
+  [[nodiscard]] IkResult solve_in_base(const Vec3& target_base, const Vec3& axis_base,
+                                       const JointVector& seed) const;
 
   // A cold-start configuration for a target (frame A): the shoulder roll turned toward it and
   // the three pitch joints bent so the tool points roughly down, yaw joints at zero.
@@ -82,6 +91,8 @@ class ToolDownIk {
   // the wrist point (fixed height above a tool pointing down) is farther from the shoulder
   // pitch joint than the sum of the link lengths between them. A necessary condition only.
   [[nodiscard]] bool within_reach_bound(const Vec3& target_arm) const;
+  // The same for a tool along a unit axis (the wrist point then lies wrist_drop back along it).
+  [[nodiscard]] bool within_reach_bound(const Vec3& target_arm, const Vec3& unit_axis) const;
 
   [[nodiscard]] const ArmConfig& config() const { return config_; }
   [[nodiscard]] const IkOptions& options() const { return options_; }

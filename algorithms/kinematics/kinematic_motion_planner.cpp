@@ -32,19 +32,41 @@ Vec3 KinematicMotionPlanner::tool_target(const Vec2& target_base) const {
   return Vec3(target_base.x(), target_base.y(), config_.search_height);
 }
 
+Vec3 KinematicMotionPlanner::tool_target(const ToolAim& target_base) const {
+  const Vec2 tool = target_base.ground + config_.search_height * target_base.lean;
+  return Vec3(tool.x(), tool.y(), config_.search_height);
+}
+
 MoveTime KinematicMotionPlanner::next(const Vec2& target_base) {
+  const Vec3 target_arm = base_to_arm(ik_.config().mount, tool_target(target_base));
+  return move_to(target_base, target_arm, nullptr);
+}
+
+MoveTime KinematicMotionPlanner::next(const ToolAim& target_base) {
+  const MountPose& mount = ik_.config().mount;
+  const Vec3 tool = tool_target(target_base);
+  const Vec3 axis_base = beam_axis(target_base.lean);
+  const Vec3 axis_arm = base_to_arm_direction(mount, axis_base);
+  return move_to(Vec2(tool.x(), tool.y()), base_to_arm(mount, tool), &axis_arm);
+}
+
+MoveTime KinematicMotionPlanner::move_to(const Vec2& tool_xy, const Vec3& target_arm,
+                                         const Vec3* axis_arm) {
   const ArmConfig& arm = ik_.config();
-  if (config_.reach.valid && !within_reach(config_.reach, arm.mount, target_base)) {
+  if (config_.reach.valid && !within_reach(config_.reach, arm.mount, tool_xy)) {
     last_ik_ = IkResult{};
     last_ik_.status = IkStatus::kOutOfReach;
     last_ik_.joints = current_;
     last_move_ = SynchronizedMove();
     return MoveTime{false, 0.0};
   }
-  const Vec3 target_arm = base_to_arm(arm.mount, tool_target(target_base));
-  last_ik_ = ik_.solve(target_arm, current_);
+  const auto solve = [&](const JointVector& seed) {
+    return axis_arm == nullptr ? ik_.solve(target_arm, seed)
+                               : ik_.solve(target_arm, *axis_arm, seed);
+  };
+  last_ik_ = solve(current_);
   if (!last_ik_.ok() && last_ik_.status != IkStatus::kOutOfReach) {
-    last_ik_ = ik_.solve(target_arm, ik_.ready_seed(target_arm));
+    last_ik_ = solve(ik_.ready_seed(target_arm));
   }
   if (!last_ik_.ok()) {
     last_move_ = SynchronizedMove();

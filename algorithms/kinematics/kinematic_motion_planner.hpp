@@ -20,6 +20,7 @@
 
 #include "algorithms/common/geometry.hpp"
 #include "algorithms/common/motion_time.hpp"
+#include "algorithms/common/tool_aim.hpp"
 #include "algorithms/kinematics/arm_config.hpp"
 #include "algorithms/kinematics/inverse_kinematics.hpp"
 #include "algorithms/kinematics/joint_trapezoid.hpp"
@@ -56,6 +57,10 @@ class KinematicMotionPlanner {
 
   // Move time to the next target (see the top of this file).
   [[nodiscard]] MoveTime next(const Vec2& target_base);
+  // The same for a tilted tool (tool_aim.hpp): the tool at search_height above the ground
+  // crossing moved by search_height * lean, its axis along the beam. The reach test applies to
+  // the tool point; the IK decides the rest (the Cyton's wrist limits the lean it can take).
+  [[nodiscard]] MoveTime next(const ToolAim& target_base);
 
   // Joints after the last reachable target (the start after begin()).
   [[nodiscard]] const JointVector& joints() const { return current_; }
@@ -67,11 +72,14 @@ class KinematicMotionPlanner {
 
   // The tool target (B) the planner solves for a ground point: (x, y, search_height).
   [[nodiscard]] Vec3 tool_target(const Vec2& target_base) const;
+  [[nodiscard]] Vec3 tool_target(const ToolAim& target_base) const;
 
   [[nodiscard]] const ToolDownIk& ik() const { return ik_; }
   [[nodiscard]] const PlannerConfig& config() const { return config_; }
 
  private:
+  [[nodiscard]] MoveTime move_to(const Vec2& tool_xy, const Vec3& target_arm, const Vec3* axis_arm);
+
   ToolDownIk ik_;
   PlannerConfig config_;
   JointVector start_;

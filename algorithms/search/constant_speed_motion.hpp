@@ -9,6 +9,7 @@
 
 #include "algorithms/common/geometry.hpp"
 #include "algorithms/common/motion_time.hpp"
+#include "algorithms/common/tool_aim.hpp"
 
 namespace fidseek::search {
 
@@ -28,6 +29,9 @@ class ConstantSpeedMotion {
 
   void begin();
   [[nodiscard]] MoveTime next(const Vec2& target);
+  // A tilted point moves to its ground crossing: this model has no wrist (the kinematic
+  // planner times the turn).
+  [[nodiscard]] MoveTime next(const ToolAim& target) { return next(target.ground); }
 
   [[nodiscard]] const ConstantSpeedParams& params() const { return params_; }
 

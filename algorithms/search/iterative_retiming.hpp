@@ -11,7 +11,8 @@
 // base at arrival (see velocity_compensation.hpp). A point the model reports unreachable in any
 // pass is dropped for good; the following points are timed from the last reachable one.
 //
-// Model is any type with `void begin()` and `MoveTime next(const Vec2&)` (motion_time.hpp).
+// Model is any type with `void begin()` and `MoveTime next(const Point&)` (motion_time.hpp),
+// Point a Vec2 ground point or a ToolAim (tool_aim.hpp: eq. 7 moves its ground crossing).
 // Capacity is a template parameter; all storage lives in the caller's RetimedPlan.
 
 #include "algorithms/common/fixed_vector.hpp"
@@ -31,10 +32,11 @@ struct RetimingParams {
   std::size_t iterations = 5;  // n_i (paper sec. 3.2)
 };
 
-template <std::size_t Capacity>
+template <std::size_t Capacity, typename Point = Vec2>
 struct RetimedPlan {
+  using PointType = Point;
   // Final compensated points s_hat^{n_i}, in execution order (base frame, m).
-  FixedVector<Vec2, Capacity> points;
+  FixedVector<Point, Capacity> points;
   // delta_k: the model's move + settle time into each final point (s).
   FixedVector<double, Capacity> move_times;
   // T_k - t0 = cumulative move_times: when the arm arrives at each final point (s).
@@ -64,8 +66,8 @@ struct RetimedPlan {
 namespace detail {
 
 // One pass of the model over plan.points: fills move_times, drops the unreachable points.
-template <std::size_t Capacity, typename Model>
-[[nodiscard]] SearchStatus time_points(Model& model, RetimedPlan<Capacity>& plan) {
+template <std::size_t Capacity, typename Point, typename Model>
+[[nodiscard]] SearchStatus time_points(Model& model, RetimedPlan<Capacity, Point>& plan) {
   model.begin();
   std::size_t kept = 0;
   const std::size_t n = plan.points.size();
@@ -95,10 +97,10 @@ template <std::size_t Capacity, typename Model>
 
 // Retimes `points` into `plan` (cleared first). Returns kNoReachablePoint if every point was
 // dropped, kInvalidParameters if iterations > kMaxRetimingIterations.
-template <std::size_t NIn, std::size_t Capacity, typename Model>
-[[nodiscard]] SearchStatus retime(const FixedVector<Vec2, NIn>& points, const Vec2& base_velocity,
+template <std::size_t NIn, std::size_t Capacity, typename Point, typename Model>
+[[nodiscard]] SearchStatus retime(const FixedVector<Point, NIn>& points, const Vec2& base_velocity,
                                   Model& model, const RetimingParams& params,
-                                  RetimedPlan<Capacity>& plan) {
+                                  RetimedPlan<Capacity, Point>& plan) {
   static_assert(Capacity >= NIn, "the plan must hold every input point");
   plan.clear();
   if (params.iterations > kMaxRetimingIterations) {
@@ -110,7 +112,7 @@ template <std::size_t NIn, std::size_t Capacity, typename Model>
   // Capacity >= NIn, so none of these pushes can fail.
   bool stored = true;
   for (std::size_t k = 0; k < points.size(); ++k) {
-    if (!points[k].allFinite()) {
+    if (!finite_point(points[k])) {
       return SearchStatus::kNotFinite;
     }
     stored = plan.points.push_back(points[k]) && stored;
@@ -133,9 +135,9 @@ template <std::size_t NIn, std::size_t Capacity, typename Model>
     const std::size_t n = plan.points.size();
     for (std::size_t k = 0; k < n; ++k) {
       elapsed += plan.move_times[k];
-      const Vec2 compensated =
+      const Point compensated =
           compensate_base_motion(points[plan.source_index[k]], base_velocity, elapsed);
-      squared_sum += (compensated - plan.points[k]).squaredNorm();
+      squared_sum += squared_shift(compensated, plan.points[k]);
       plan.points[k] = compensated;
     }
     const double rmse = n == 0 ? 0.0 : std::sqrt(squared_sum / static_cast<double>(n));
@@ -158,9 +160,9 @@ template <std::size_t NIn, std::size_t Capacity, typename Model>
     if (!plan.arrival_times.push_back(elapsed)) {
       return SearchStatus::kCapacityExceeded;
     }
-    const Vec2 at_arrival =
+    const Point at_arrival =
         compensate_base_motion(points[plan.source_index[k]], base_velocity, elapsed);
-    residual_sum += (at_arrival - plan.points[k]).squaredNorm();
+    residual_sum += squared_shift(at_arrival, plan.points[k]);
   }
   plan.residual_rmse = n == 0 ? 0.0 : std::sqrt(residual_sum / static_cast<double>(n));
   return n == 0 ? SearchStatus::kNoReachablePoint : SearchStatus::kOk;

@@ -14,11 +14,17 @@
 // the cumulative time since t0, not the last segment, for the point to stay fixed in the world.)
 
 #include "algorithms/common/geometry.hpp"
+#include "algorithms/common/tool_aim.hpp"
 
 namespace fidseek::search {
 
 // s_hat = s - v_b * elapsed, elapsed = T_k - t0 in seconds.
 [[nodiscard]] Vec2 compensate_base_motion(const Vec2& point, const Vec2& base_velocity,
                                           double elapsed);
+// A tilted point: its ground crossing moves, its lean does not (the base does not turn it).
+[[nodiscard]] inline ToolAim compensate_base_motion(const ToolAim& point, const Vec2& base_velocity,
+                                                    double elapsed) {
+  return ToolAim{compensate_base_motion(point.ground, base_velocity, elapsed), point.lean};
+}
 
 }  // namespace fidseek::search

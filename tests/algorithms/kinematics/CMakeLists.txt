@@ -6,4 +6,5 @@ fidseek_add_test(NAME kinematics_tests
     reach_test.cpp
     joint_trapezoid_test.cpp
     kinematic_motion_planner_test.cpp
+    tilted_ik_test.cpp
   LIBS fidseek::algorithms)

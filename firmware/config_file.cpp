@@ -430,10 +430,20 @@ void read_bayesian_keys(Section& s, mission::BayesianConfig& b) {
   }
 }
 
+// The 6DOF methods' knowledge of the artifact (mission_config.hpp TiltConfig): the tubes'
+// lean per axis (rad; the prior takes its tangent) and the collimator's height.
+void read_tilt_keys(Section& s, mission::TiltConfig& t) {
+  double lean_sigma = std::atan(t.lean.sigma);
+  s.number("tube_tilt_sigma_rad", lean_sigma, Bounds{0.0, 0.5, true});
+  t.lean.sigma = std::tan(lean_sigma);
+  s.number("tube_height_m", t.lean.tube_height, Bounds{0.0, 0.5, true});
+  s.number("spiral_lean", t.spiral_lean, Bounds{0.0, 0.5, true});
+}
+
 void read_mission(Section& s, FirmwareConfig& c) {
   mission::MissionConfig& m = c.mission;
-  if (const auto method =
-          s.choice("method", {"stochastic", "spiral", "bayesian", "spiral-filter"})) {
+  if (const auto method = s.choice("method", {"stochastic", "spiral", "bayesian", "spiral-filter",
+                                              "bayesian-6dof", "spiral-6dof"})) {
     m.method = mission::kAllSearchMethods[*method];  // the same order as mission_config.hpp
   }
   // The p3dx accepts up to 1 m/s; the paper runs 1 .. 3 cm/s.
@@ -450,6 +460,7 @@ void read_mission(Section& s, FirmwareConfig& c) {
                                 : mission::SamplingCovariance::kPosterior;
   }
   read_bayesian_keys(s, m.bayesian);
+  read_tilt_keys(s, m.tilt);
   s.integer("sample_count", m.sample_count, 1,
             static_cast<std::int64_t>(search::kDefaultSampleCapacity));
   s.number("grid_pitch_m", m.grid_pitch, kPositive);
@@ -595,7 +606,8 @@ void apply_overrides(const ConfigOverrides& o, FirmwareConfig& config) {
   }
   if (!o.method.empty() && !mission::parse_search_method(o.method.c_str(), config.mission.method)) {
     throw ConfigError(
-        "--method: expected \"stochastic\", \"spiral\", \"bayesian\" or \"spiral-filter\", "
+        "--method: expected \"stochastic\", \"spiral\", \"bayesian\", \"spiral-filter\", "
+        "\"bayesian-6dof\" or \"spiral-6dof\", "
         "found \"" +
         o.method + "\"");
   }

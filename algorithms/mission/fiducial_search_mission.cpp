@@ -51,6 +51,15 @@ void check_config(const MissionConfig& config) {
         "mission: bayesian parameters out of range (detection radius > 0, probability in (0, 1], "
         "1 .. 32 points, sigmas and replan ratio >= 0)");
   }
+  const TiltConfig& tilt = config.tilt;
+  if (!(tilt.lean.sigma > 0.0) || !std::isfinite(tilt.lean.sigma) || !(tilt.lean.step >= 0.0) ||
+      !(tilt.lean.tube_height > 0.0) || !(tilt.lean_step > 0.0) ||
+      tilt.lean_rings > search::kMaxLeanRings || !(tilt.spiral_lean > 0.0) ||
+      !(tilt.spiral_lean < 0.5) || !tilt.lean.mean.allFinite()) {
+    throw std::invalid_argument(
+        "mission: 6DOF parameters out of range (lean sigma, steps and tube height > 0, at most 2 "
+        "lean rings, spiral lean 0 to 0.5)");
+  }
   if (search::spiral_point_count(config.spiral) == 0 ||
       search::spiral_point_count(config.spiral) > search::kDefaultSpiralCapacity) {
     throw std::invalid_argument("mission: the spiral parameters give no points or more than 64");
@@ -98,6 +107,14 @@ FiducialSearchMission::FiducialSearchMission(const MissionConfig& config,
   if (!reach_.valid) {
     throw std::invalid_argument("mission: the reach limits given are not valid");
   }
+  if (config.method == SearchMethod::kBayesian6dof) {
+    tilt_belief_ = std::make_unique<TiltBeliefType>();
+    tilt_plan_ = std::make_unique<TiltPlanType>();
+  }
+}
+
+bool FiducialSearchMission::uses_belief() const {
+  return config_.method == SearchMethod::kBayesian || config_.method == SearchMethod::kBayesian6dof;
 }
 
 std::size_t FiducialSearchMission::intercepted_count() const {
@@ -270,7 +287,7 @@ bool FiducialSearchMission::handle_edges(const MissionInputs& in, MissionOutputs
   return false;
 }
 
-Vec2 FiducialSearchMission::ground_point_at(double edge_time, const MissionInputs& in) const {
+JointVector FiducialSearchMission::joints_at(double edge_time, const MissionInputs& in) const {
   // The arm is sampled once per step: interpolate its joints to the edge's own timestamp.
   JointVector q = in.arm.joints;
   const double span = in.time - previous_time_;
@@ -278,7 +295,17 @@ Vec2 FiducialSearchMission::ground_point_at(double edge_time, const MissionInput
     const double w = std::clamp((edge_time - previous_time_) / span, 0.0, 1.0);
     q = previous_joints_ + w * (in.arm.joints - previous_joints_);
   }
-  return tool_ground_point(kinematics::tool_pose_in_base(config_.arm, q));
+  return q;
+}
+
+Vec2 FiducialSearchMission::ground_point_at(double edge_time, const MissionInputs& in) const {
+  return tool_ground_point(kinematics::tool_pose_in_base(config_.arm, joints_at(edge_time, in)));
+}
+
+Vec2 FiducialSearchMission::tool_lean_at(double edge_time, const MissionInputs& in) const {
+  const Vec3 axis =
+      kinematics::tool_pose_in_base(config_.arm, joints_at(edge_time, in)).rotation.col(2);
+  return axis.z() < -0.5 ? lean_of(axis) : Vec2(Vec2::Zero());
 }
 
 void FiducialSearchMission::update_filter(double t, const Vec2& z) {
@@ -360,6 +387,10 @@ void FiducialSearchMission::next_fiducial(double t, MissionOutputs& out) {
   // belief still describes the same base error (carry_belief_past_miss).
   const bool missed = records_[current_].state == FiducialState::kMissed;
   belief_active_ = belief_active_ && missed && config_.bayesian.carry_belief_past_miss;
+  if (belief_active_ && tilt_belief_) {
+    tilt_belief_->respread_lean();  // the next tube leans on its own
+  }
+  spiral_lean_index_ = 0;
   ++current_;
   observed_waypoints_ = 0;
   stage_ = Stage::kWaitForReach;
@@ -404,7 +435,7 @@ bool FiducialSearchMission::plan_approach(const MissionInputs& in) {
     return false;
   }
   load_waypoints(approach_plan_, approach_point_, t, believed_base_position(t, in), in);
-  if (config_.method == SearchMethod::kBayesian && !belief_active_ && !start_belief(in)) {
+  if (uses_belief() && !belief_active_ && !start_belief(in)) {
     waypoints_.clear();
   }
   return !waypoints_.empty();
@@ -449,6 +480,12 @@ search::SearchStatus FiducialSearchMission::plan_search(const MissionInputs& in)
   if (config_.method == SearchMethod::kBayesian) {
     return plan_bayesian(in);
   }
+  if (config_.method == SearchMethod::kBayesian6dof) {
+    return plan_bayesian_tilt(in);
+  }
+  if (config_.method == SearchMethod::kSpiral6dof) {
+    return plan_spiral_tilt(in);
+  }
   const search::SearchStatus status =
       search::plan_spiral_search(fiducial_in_base(current_, t, in), base_velocity_in_base(in),
                                  config_.spiral, config_.retiming, planner_, spiral_plan_);
@@ -460,9 +497,9 @@ search::SearchStatus FiducialSearchMission::plan_search(const MissionInputs& in)
   return status;
 }
 
-template <std::size_t N>
-void FiducialSearchMission::load_waypoints(const search::RetimedPlan<N>& retimed,
-                                           const FixedVector<Vec2, N>& planned, double t0,
+template <std::size_t N, typename Point>
+void FiducialSearchMission::load_waypoints(const search::RetimedPlan<N, Point>& retimed,
+                                           const FixedVector<Point, N>& planned, double t0,
                                            const Vec2& base_at_t0, const MissionInputs& in,
                                            const FixedVector<double, N>* probability,
                                            const FixedVector<Vec2, N>* hypothesis) {
@@ -480,8 +517,9 @@ void FiducialSearchMission::load_waypoints(const search::RetimedPlan<N>& retimed
       continue;  // cannot happen for points the last pass kept; skip rather than guess
     }
     Waypoint w;
-    w.target_base = retimed.points[k];
-    w.planned_base = planned[retimed.source_index[k]];
+    w.target_base = ground_of(retimed.points[k]);
+    w.lean = lean_of_point(retimed.points[k]);
+    w.planned_base = ground_of(planned[retimed.source_index[k]]);
     w.planned_world = base_at_t0 + rotate(heading, w.planned_base);
     w.joints = planner_.joints();
     w.speed = planner_.last_move().cruise_speed().cwiseMax(kMinJointSpeed);
@@ -558,8 +596,13 @@ bool FiducialSearchMission::start_belief(const MissionInputs& in) {
   }
   const double aim = config_.bayesian.aim_sigma;
   const Mat2 prior = predicted.position_marginal().covariance + aim * aim * Mat2::Identity();
-  belief_active_ = belief_.reset(prior, believed_heading(in), config_.bayesian.grid) ==
-                   search::SearchStatus::kOk;
+  if (tilt_belief_) {
+    belief_active_ = tilt_belief_->reset(prior, believed_heading(in), config_.bayesian.grid,
+                                         config_.tilt.lean) == search::SearchStatus::kOk;
+  } else {
+    belief_active_ = belief_.reset(prior, believed_heading(in), config_.bayesian.grid) ==
+                     search::SearchStatus::kOk;
+  }
   belief_time_ = in.time;
   return belief_active_;
 }
@@ -594,9 +637,16 @@ void FiducialSearchMission::observe_misses(const MissionInputs& in) {
     // beam really was: the tool's ground point from the measured joints, not the plan's target.
     const Vec2 aim =
         believed_base_position(t, in) + rotate(believed_heading(in), ground_point_at(t, in));
-    static_cast<void>(belief_.observe_miss(growth.map(t - filter_time_),
-                                           config_.fiducials[current_] - aim, p.detection_radius,
-                                           p.detection_probability));
+    if (tilt_belief_) {
+      const Vec2 lean = rotate(believed_heading(in), tool_lean_at(t, in));
+      static_cast<void>(tilt_belief_->observe_miss(
+          tilt_belief_->disc_map(growth.map(t - filter_time_)), config_.fiducials[current_] - aim,
+          lean, p.detection_radius, p.detection_probability));
+    } else {
+      static_cast<void>(belief_.observe_miss(growth.map(t - filter_time_),
+                                             config_.fiducials[current_] - aim, p.detection_radius,
+                                             p.detection_probability));
+    }
     ++observed_waypoints_;
     observed = true;
   }
@@ -605,8 +655,12 @@ void FiducialSearchMission::observe_misses(const MissionInputs& in) {
   }
   const Waypoint& next = waypoints_[next_waypoint_];
   const Mat2 g = growth.map(next.settled - filter_time_);
-  const double now =
-      p.detection_probability * belief_.disc_mass(g, g * next.hypothesis, p.detection_radius);
+  const double mass =
+      tilt_belief_ ? tilt_belief_->detection_mass(tilt_belief_->disc_map(g), g * next.hypothesis,
+                                                  rotate(believed_heading(in), next.lean),
+                                                  p.detection_radius)
+                   : belief_.disc_mass(g, g * next.hypothesis, p.detection_radius);
+  const double now = p.detection_probability * mass;
   if (now < config_.bayesian.replan_ratio * next.probability) {
     // The belief has moved away from the plan: end it with the moves already started.
     waypoints_.truncate(next_waypoint_);
@@ -635,6 +689,70 @@ search::SearchStatus FiducialSearchMission::plan_bayesian(const MissionInputs& i
     load_waypoints(bayesian_plan_.retimed, bayesian_plan_.search_points, t, request.base_mean, in,
                    &bayesian_plan_.point_probability, &bayesian_plan_.point_errors);
     last_plan_convergence_ = bayesian_plan_.retimed.iteration_rmse;
+  }
+  return status;
+}
+
+search::SearchStatus FiducialSearchMission::plan_bayesian_tilt(const MissionInputs& in) {
+  const double t = in.time;
+  if (!belief_active_ && !start_belief(in)) {
+    return search::SearchStatus::kCovarianceNotPositive;
+  }
+  observe_misses(in);
+  search::BayesianTiltSearchRequest request;
+  search::BayesianSearchRequest& at = request.position;
+  at.base_mean = believed_base_position(t, in);
+  at.base_heading = believed_heading(in);
+  at.fiducial = config_.fiducials[current_];
+  at.base_velocity = base_velocity_in_base(in);
+  at.tool_ground = ground_point_at(t, in);
+  at.growth = error_growth();
+  at.tau = t - filter_time_;
+  request.tool_lean = tool_lean_at(t, in);
+  search::BayesianTiltSearchParams params;
+  params.position = config_.bayesian.search;
+  params.position.retiming = config_.retiming;
+  params.position.growth_refresh = config_.tilt.growth_refresh;
+  params.lean_step = config_.tilt.lean_step;
+  params.lean_rings = config_.tilt.lean_rings;
+  params.tool_height = config_.planner.search_height;
+  params.wrist_speed = config_.arm.max_speed.minCoeff();
+  params.wrist_acceleration = config_.arm.max_accel.minCoeff();
+  TiltPlanType& plan = *tilt_plan_;
+  const search::SearchStatus status =
+      search::plan_bayesian_tilt_search(request, params, *tilt_belief_, planner_, plan);
+  if (status == search::SearchStatus::kOk) {
+    load_waypoints(plan.retimed, plan.search_points, t, at.base_mean, in, &plan.point_probability,
+                   &plan.point_errors);
+    last_plan_convergence_ = plan.retimed.iteration_rmse;
+  }
+  return status;
+}
+
+search::SearchStatus FiducialSearchMission::plan_spiral_tilt(const MissionInputs& in) {
+  // eq. 1 about the filter's expected fiducial position, at lean 0, then +-a along the track,
+  // then +-a across it (W), one plan each, round again.
+  const double t = in.time;
+  const double a = config_.tilt.spiral_lean;
+  const Vec2 leans[] = {Vec2::Zero(), Vec2(a, 0.0), Vec2(-a, 0.0), Vec2(0.0, a), Vec2(0.0, -a)};
+  const std::size_t count = std::size(leans);
+  const double heading = believed_heading(in);
+  const Vec2 lean = rotate(-heading, rotate(config_.base_heading, leans[spiral_lean_index_]));
+  spiral_lean_index_ = (spiral_lean_index_ + 1) % count;
+  search::SearchStatus status =
+      search::spiral_points(fiducial_in_base(current_, t, in), config_.spiral, spiral_points_);
+  if (status != search::SearchStatus::kOk) {
+    return status;
+  }
+  spiral_aims_.clear();
+  for (const Vec2& p : spiral_points_) {
+    static_cast<void>(spiral_aims_.push_back(ToolAim{p, lean}));
+  }
+  status = search::retime(spiral_aims_, base_velocity_in_base(in), planner_, config_.retiming,
+                          spiral_aim_plan_);
+  if (status == search::SearchStatus::kOk) {
+    load_waypoints(spiral_aim_plan_, spiral_aims_, t, believed_base_position(t, in), in);
+    last_plan_convergence_ = spiral_aim_plan_.iteration_rmse;
   }
   return status;
 }

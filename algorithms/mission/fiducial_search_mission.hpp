@@ -36,6 +36,7 @@
 // deterministic baseline uses no filter).
 
 #include <cstddef>
+#include <memory>
 
 #include "algorithms/common/fixed_vector.hpp"
 #include "algorithms/common/random.hpp"
@@ -76,6 +77,8 @@ struct Waypoint {
   // the base-error hypothesis e it tests (W).
   double probability = 0.0;
   Vec2 hypothesis = Vec2::Zero();
+  // The tool's lean (tool_aim.hpp), B: 0 for the tool-down methods.
+  Vec2 lean = Vec2::Zero();
 };
 
 class FiducialSearchMission {
@@ -110,6 +113,9 @@ class FiducialSearchMission {
   [[nodiscard]] const search::BeliefGrid<search::kBayesianGridSide>& belief() const {
     return belief_;
   }
+  // bayesian-6dof's belief over position error and lean (null for the other methods).
+  using TiltBeliefType = search::TiltBelief<search::kTiltGridSide, search::kTiltLeanSide>;
+  [[nodiscard]] const TiltBeliefType* tilt_belief() const { return tilt_belief_.get(); }
   // RMSE between consecutive retiming iterations of the last search plan (paper fig. 3(c)).
   [[nodiscard]] const FixedVector<double, search::kMaxRetimingIterations>& last_plan_convergence()
       const {
@@ -126,7 +132,10 @@ class FiducialSearchMission {
   [[nodiscard]] bool handle_edges(const MissionInputs& in, MissionOutputs& out);
   // False when the edge is outside the interception gate (another fiducial's reflector).
   [[nodiscard]] bool intercept(double edge_time, const MissionInputs& in, MissionOutputs& out);
+  [[nodiscard]] JointVector joints_at(double edge_time, const MissionInputs& in) const;
   [[nodiscard]] Vec2 ground_point_at(double edge_time, const MissionInputs& in) const;
+  // The tool's lean (B) from the measured joints.
+  [[nodiscard]] Vec2 tool_lean_at(double edge_time, const MissionInputs& in) const;
   void update_filter(double t, const Vec2& z);
   void settle_observation(const MissionInputs& in);
   void wait_for_reach(const MissionInputs& in, MissionOutputs& out);
@@ -141,13 +150,16 @@ class FiducialSearchMission {
   [[nodiscard]] bool plan_approach(const MissionInputs& in);
   [[nodiscard]] search::SearchStatus plan_search(const MissionInputs& in);
   [[nodiscard]] search::SearchStatus plan_bayesian(const MissionInputs& in);
+  [[nodiscard]] search::SearchStatus plan_bayesian_tilt(const MissionInputs& in);
+  [[nodiscard]] search::SearchStatus plan_spiral_tilt(const MissionInputs& in);
+  [[nodiscard]] bool uses_belief() const;
   [[nodiscard]] bool start_belief(const MissionInputs& in);
   [[nodiscard]] search::ErrorGrowth error_growth() const;
   void observe_misses(const MissionInputs& in);
-  template <std::size_t N>
-  void load_waypoints(const search::RetimedPlan<N>& retimed, const FixedVector<Vec2, N>& planned,
-                      double t0, const Vec2& base_at_t0, const MissionInputs& in,
-                      const FixedVector<double, N>* probability = nullptr,
+  template <std::size_t N, typename Point>
+  void load_waypoints(const search::RetimedPlan<N, Point>& retimed,
+                      const FixedVector<Point, N>& planned, double t0, const Vec2& base_at_t0,
+                      const MissionInputs& in, const FixedVector<double, N>* probability = nullptr,
                       const FixedVector<Vec2, N>* hypothesis = nullptr);
 
   MissionConfig config_;
@@ -167,6 +179,16 @@ class FiducialSearchMission {
   search::SpiralPlan<search::kDefaultSpiralCapacity> spiral_plan_;
   search::BayesianPlan<search::kBayesianGridSide, search::kBayesianPointCapacity> bayesian_plan_;
   search::BeliefGrid<search::kBayesianGridSide> belief_;
+  // bayesian-6dof (~9 MB together): allocated once, at construction, for that method only.
+  using TiltPlanType = search::BayesianTiltPlan<search::kTiltGridSide, search::kTiltLeanSide,
+                                                search::kBayesianPointCapacity>;
+  std::unique_ptr<TiltBeliefType> tilt_belief_;
+  std::unique_ptr<TiltPlanType> tilt_plan_;
+  // spiral-6dof: the spiral's points at the present lean, and which lean comes next.
+  FixedVector<Vec2, search::kDefaultSpiralCapacity> spiral_points_;
+  FixedVector<ToolAim, search::kDefaultSpiralCapacity> spiral_aims_;
+  search::RetimedPlan<search::kDefaultSpiralCapacity, ToolAim> spiral_aim_plan_;
+  std::size_t spiral_lean_index_ = 0;
   bool belief_active_ = false;
   double belief_time_ = 0.0;            // when the belief was started (its errors are at that time)
   std::size_t observed_waypoints_ = 0;  // settled waypoints told to the belief

@@ -12,6 +12,7 @@
 #include "algorithms/kinematics/kinematic_motion_planner.hpp"
 #include "algorithms/kinematics/reach.hpp"
 #include "algorithms/search/bayesian_search.hpp"
+#include "algorithms/search/bayesian_tilt_search.hpp"
 #include "algorithms/search/belief_grid.hpp"
 #include "algorithms/search/iterative_retiming.hpp"
 #include "algorithms/search/spiral.hpp"
@@ -37,14 +38,24 @@ enum class SearchMethod : std::uint8_t {
   kSpiral,        // spiral about the dead-reckoned expected position, compensated, retimed
   kBayesian,      // belief with negative information, points by detection per move time
   kSpiralFilter,  // the spiral about the bayesian filter's prediction: a control
+  // The 6DOF search (issue 12): the bayesian search over position and the tube's lean, each
+  // point a ground crossing and a tool lean (bayesian_tilt_search.hpp).
+  kBayesian6dof,
+  // Its deterministic peer: the spiral about the bayesian filter's prediction, repeated at a
+  // few tool leans (TiltConfig::spiral_lean).
+  kSpiral6dof,
 };
 
-inline constexpr SearchMethod kAllSearchMethods[] = {SearchMethod::kStochastic,
-                                                     SearchMethod::kSpiral, SearchMethod::kBayesian,
-                                                     SearchMethod::kSpiralFilter};
+inline constexpr SearchMethod kAllSearchMethods[] = {
+    SearchMethod::kStochastic,   SearchMethod::kSpiral,       SearchMethod::kBayesian,
+    SearchMethod::kSpiralFilter, SearchMethod::kBayesian6dof, SearchMethod::kSpiral6dof};
+// The tool-down methods: the paper's two, ours and its control.
+inline constexpr SearchMethod kToolDownSearchMethods[] = {
+    SearchMethod::kStochastic, SearchMethod::kSpiral, SearchMethod::kBayesian,
+    SearchMethod::kSpiralFilter};
 
-// "stochastic", "spiral", "bayesian", "spiral-filter": the one spelling of each method in the
-// CLI, CSV, firmware configuration and console.
+// "stochastic", "spiral", "bayesian", "spiral-filter", "bayesian-6dof", "spiral-6dof": the one
+// spelling of each method in the CLI, CSV, firmware configuration and console.
 const char* to_string(SearchMethod method);
 // The method of that name; false when there is none.
 [[nodiscard]] bool parse_search_method(const char* name, SearchMethod& method);
@@ -89,6 +100,24 @@ struct BayesianConfig {
   }
 };
 
+// What the 6DOF methods know of the tubes' lean, and how they search it.
+struct TiltConfig {
+  // The lean prior (tilt_belief.hpp): per axis sigma from the robot's configuration, H from the
+  // collimator's drawing.
+  search::LeanPrior lean;
+  // bayesian-6dof candidate leans: lean_step (a, b), |a|, |b| <= lean_rings.
+  double lean_step = 0.086;
+  std::size_t lean_rings = 2;
+  // The plan's clock may run this far before the lattice's masses are recomputed through the
+  // error's growth (s; the bayesian plan's 1 s would cost the 25-lean lattice six passes per
+  // plan, while the base's error grows by ~1 mm/s at most: a 3 % scale at 3 cm/s).
+  double growth_refresh = 3.0;
+  // spiral-6dof: the spiral at lean 0, then at +-spiral_lean along the track and across it,
+  // in that order, one plan each, over again while the fiducial is in reach. 0.1 (5.7 deg)
+  // puts a tube leaning 4 deg within 1.7 deg of one of them.
+  double spiral_lean = 0.1;
+};
+
 struct MissionConfig {
   SearchMethod method = SearchMethod::kStochastic;
   // p_i in W, in the order they are searched (paper table 1).
@@ -107,6 +136,8 @@ struct MissionConfig {
 
   // Bayesian search and the spiral-filter control.
   BayesianConfig bayesian;
+  // The 6DOF methods (with the bayesian configuration above for everything but the lean).
+  TiltConfig tilt;
 
   // Stochastic search (sec. 2.1.2-2.1.3).
   SamplingCovariance sampling = SamplingCovariance::kPredicted;

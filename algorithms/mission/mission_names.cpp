@@ -47,6 +47,10 @@ const char* to_string(SearchMethod method) {
       return "bayesian";
     case SearchMethod::kSpiralFilter:
       return "spiral-filter";
+    case SearchMethod::kBayesian6dof:
+      return "bayesian-6dof";
+    case SearchMethod::kSpiral6dof:
+      return "spiral-6dof";
   }
   return "?";
 }

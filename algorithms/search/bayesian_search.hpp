@@ -106,9 +106,10 @@ namespace detail {
 // the belief's terms by G^-1 and kept where it falls inside the grid. (A belief carried from a
 // missed fiducial describes the error at an earlier time, G > I: a lattice laid in its own
 // terms would open gaps between the discs.)
-template <std::size_t GridSide, std::size_t Capacity>
-void lay_candidates(const BeliefGrid<GridSide>& belief, double pitch, const Mat2& g,
-                    BayesianPlan<GridSide, Capacity>& plan) {
+// Belief: a BeliefGrid or a TiltBelief (heading, half extents, contains).
+template <typename Belief>
+void lay_candidates(const Belief& belief, double pitch, const Mat2& g,
+                    FixedVector<Vec2, kBayesianCandidateCapacity>& candidates) {
   constexpr double kHalfSide = 0.5 * static_cast<double>(kBayesianCandidateSide - 1);
   const double row = 0.5 * std::sqrt(3.0) * pitch;
   const double stretch = std::max(1.0, g.norm());  // Frobenius norm: bounds the operator norm
@@ -120,7 +121,7 @@ void lay_candidates(const BeliefGrid<GridSide>& belief, double pitch, const Mat2
     for (double a = -nu; a <= nu; a += 1.0) {
       const Vec2 e = back * rotate(belief.heading(), Vec2(a * pitch + shift, b * row));
       if (belief.contains(e)) {
-        static_cast<void>(plan.candidates.push_back(e));
+        static_cast<void>(candidates.push_back(e));
       }
     }
   }
@@ -155,7 +156,7 @@ template <std::size_t GridSide, std::size_t Capacity, typename Model>
   if (!g_start.allFinite() || !(std::abs(g_start.determinant()) > 0.0)) {
     return SearchStatus::kNotFinite;
   }
-  detail::lay_candidates(belief, pitch, g_start, plan);
+  detail::lay_candidates(belief, pitch, g_start, plan.candidates);
   const std::size_t n = plan.candidates.size();
   for (std::size_t i = 0; i < n; ++i) {
     static_cast<void>(plan.candidate_mass.push_back(0.0));

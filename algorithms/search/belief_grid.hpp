@@ -174,6 +174,41 @@ class BeliefGrid {
     return before;
   }
 
+  // A lens: the hypotheses the map carries within `radius` of both `centre` and `second` (a
+  // tilted beam and a tilted tube, tilt_belief.hpp: the beam must cross the reflector's and the
+  // opening's discs).
+  [[nodiscard]] double lens_mass(const DiscMap& map, const Vec2& centre, const Vec2& second,
+                                 double radius) const {
+    double mass = 0.0;
+    for_lens(map, centre, second, radius, [&](std::size_t k) { mass += weights_[k]; });
+    return mass;
+  }
+  // The same update; when `sum` is given (a grid holding the sum of a joint belief's layers)
+  // the weight taken from each cell is taken from the sum's cell too.
+  double observe_miss_lens_unnormalised(const DiscMap& map, const Vec2& centre, const Vec2& second,
+                                        double radius, double detection_probability,
+                                        BeliefGrid* sum = nullptr) {
+    double before = 0.0;
+    const double keep = 1.0 - detection_probability;
+    for_lens(map, centre, second, radius, [&](std::size_t k) {
+      before += weights_[k];
+      if (sum != nullptr) {
+        sum->weights_[k] -= weights_[k] * detection_probability;
+      }
+      weights_[k] *= keep;
+    });
+    return before;
+  }
+  // Every weight times `factor` (a layer of a joint belief takes its prior share this way).
+  void scale_by(double factor) { scale(factor); }
+  // Adds another grid's weights cell by cell; both must come from the same reset (the layers
+  // of a joint belief, tilt_belief.hpp).
+  void accumulate(const BeliefGrid& other) {
+    for (std::size_t k = 0; k < N * N; ++k) {
+      weights_[k] += other.weights_[k];
+    }
+  }
+
   // Mass of the hypotheses within `radius` of `centre` (an error e in W).
   [[nodiscard]] double disc_mass(const Vec2& centre, double radius) const {
     return disc_mass(Mat2::Identity(), centre, radius);
@@ -217,7 +252,7 @@ class BeliefGrid {
     }
     return sum;
   }
-  // The belief's mean and covariance (W), for reports.
+  // The belief's mean (W), for reports: sum of w e (the mean itself while the total is 1).
   [[nodiscard]] Vec2 mean() const {
     Vec2 m = Vec2::Zero();
     for (std::size_t i = 0; i < N; ++i) {
@@ -256,6 +291,23 @@ class BeliefGrid {
   // of that ellipse, {G^-1 (centre + radius n) : ||n|| <= 1}.
   template <typename F>
   void for_disc(const DiscMap& map, const Vec2& centre, double radius, F&& f) const {
+    for_region(
+        map, centre, radius, [](const Vec2&) { return true; }, f);
+  }
+  // The cells of the disc whose mapped error is also within radius of `second`.
+  template <typename F>
+  void for_lens(const DiscMap& map, const Vec2& centre, const Vec2& second, double radius,
+                F&& f) const {
+    if (!second.allFinite()) {
+      return;
+    }
+    const double r2 = radius * radius;
+    for_region(
+        map, centre, radius, [&](const Vec2& e) { return (e - second).squaredNorm() <= r2; }, f);
+  }
+  template <typename Accept, typename F>
+  void for_region(const DiscMap& map, const Vec2& centre, double radius, Accept&& accept,
+                  F&& f) const {
     if (!map.valid || !centre.allFinite() || !(radius > 0.0)) {
       return;
     }
@@ -281,7 +333,7 @@ class BeliefGrid {
       for (double dj = j0; dj <= j1; dj += 1.0) {
         const auto j = static_cast<std::size_t>(dj);
         const Vec2 e = track_map * Vec2(u, centre_w(j));
-        if ((e - centre).squaredNorm() <= r2) {
+        if ((e - centre).squaredNorm() <= r2 && accept(e)) {
           f(i * N + j);
         }
       }

@@ -7,6 +7,7 @@ add_executable(fidseek-sim
   command_sweep.cpp
   command_paper.cpp
   command_ladder.cpp
+  command_tilt.cpp
   command_samples.cpp
   command_serve.cpp
   command_replay.cpp

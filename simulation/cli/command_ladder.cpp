@@ -49,24 +49,26 @@ void add_ladder_command(CLI::App& app, const CommonOptions& common) {
     const Scenario hard = load_scenario(options->hard);
     std::ofstream csv(options->csv);
     std::cout << "| difficulty |";
-    for (const mission::SearchMethod m : mission::kAllSearchMethods) {
+    for (const mission::SearchMethod m : mission::kToolDownSearchMethods) {
       std::cout << ' ' << mission::to_string(m) << " n_f |";
     }
     std::cout << "\n|---|";
-    for (std::size_t k = 0; k < std::size(mission::kAllSearchMethods); ++k) {
+    for (std::size_t k = 0; k < std::size(mission::kToolDownSearchMethods); ++k) {
       std::cout << "---|";
     }
     std::cout << '\n';
     for (const double lambda : options->rungs) {
       const Scenario rung = interpolate_worlds(easy, hard, lambda);
       SweepSpec spec = sweep_from_scenario(rung);
+      spec.methods.assign(std::begin(mission::kToolDownSearchMethods),
+                          std::end(mission::kToolDownSearchMethods));
       spec.repetitions = options->repetitions;
       spec.threads = options->threads;
       const std::vector<RunResult> results = run_sweep(rung, spec);
       csv << "# difficulty " << lambda << '\n';
       write_runs_csv(csv, results);
       std::cout << "| " << lambda << " |";
-      for (const mission::SearchMethod m : mission::kAllSearchMethods) {
+      for (const mission::SearchMethod m : mission::kToolDownSearchMethods) {
         const MeanInterval nf = mean_interval(run_values(results, m, RunMetric::kIntercepted));
         char text[48];
         std::snprintf(text, sizeof text, " %.2f +- %.2f |", nf.mean, nf.half_width);

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <thread>
 
@@ -30,6 +31,9 @@ struct PaperOptionsCli {
 WorldRuns run_world(const std::string& name, const Scenario& scenario, int repetitions,
                     unsigned threads, const std::string& folder, bool plots) {
   SweepSpec spec = sweep_from_scenario(scenario);
+  // Upright tubes: the tool-down methods (the 6DOF ones have their own study, `tilt`).
+  spec.methods.assign(std::begin(mission::kToolDownSearchMethods),
+                      std::end(mission::kToolDownSearchMethods));
   spec.threads = threads;
   spec.repetitions = repetitions;
   ProgressBar bar(std::cerr, name);

@@ -15,6 +15,8 @@ void add_run_command(CLI::App& app, const CommonOptions& common);
 void add_sweep_command(CLI::App& app, const CommonOptions& common);
 void add_paper_command(CLI::App& app, const CommonOptions& common);
 void add_ladder_command(CLI::App& app, const CommonOptions& common);
+// fidseek-sim tilt: the 6DOF study (its own scenario option).
+void add_tilt_command(CLI::App& app);
 void add_samples_command(CLI::App& app, const CommonOptions& common);
 void add_serve_command(CLI::App& app, const CommonOptions& common);
 // fidseek-sim report RUN_DIR... : calibration reports of firmware run logs (no scenario).

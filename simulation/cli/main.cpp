@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   add_sweep_command(app, common);
   add_paper_command(app, common);
   add_ladder_command(app, common);
+  add_tilt_command(app);
   add_samples_command(app, common);
   add_serve_command(app, common);
   add_report_command(app);

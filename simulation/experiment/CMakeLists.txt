@@ -10,7 +10,8 @@ add_library(fidseek_experiment STATIC
   report_files.cpp
   results.cpp
   statistics.cpp
-  sweep.cpp)
+  sweep.cpp
+  tilt_study.cpp)
 target_include_directories(fidseek_experiment PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(fidseek_experiment PUBLIC fidseek::world fidseek::algorithms Threads::Threads

@@ -43,11 +43,14 @@ void write_method_comparison(std::ostream& out, const std::vector<WorldRuns>& wo
   }
   // a - b on the same worlds: what each comparison isolates.
   const std::pair<SearchMethod, SearchMethod> pairs[] = {
-      {SearchMethod::kStochastic, SearchMethod::kSpiral},      // the paper's claim
-      {SearchMethod::kBayesian, SearchMethod::kSpiral},        // ours against the baseline
-      {SearchMethod::kBayesian, SearchMethod::kStochastic},    // ours against the paper's
-      {SearchMethod::kSpiralFilter, SearchMethod::kSpiral},    // what the estimation buys
-      {SearchMethod::kBayesian, SearchMethod::kSpiralFilter},  // what the search buys
+      {SearchMethod::kStochastic, SearchMethod::kSpiral},        // the paper's claim
+      {SearchMethod::kBayesian, SearchMethod::kSpiral},          // ours against the baseline
+      {SearchMethod::kBayesian, SearchMethod::kStochastic},      // ours against the paper's
+      {SearchMethod::kSpiralFilter, SearchMethod::kSpiral},      // what the estimation buys
+      {SearchMethod::kBayesian, SearchMethod::kSpiralFilter},    // what the search buys
+      {SearchMethod::kBayesian6dof, SearchMethod::kBayesian},    // what the tilt buys
+      {SearchMethod::kBayesian6dof, SearchMethod::kSpiral6dof},  // the paper's 6DOF claim
+      {SearchMethod::kSpiral6dof, SearchMethod::kSpiralFilter},  // tilting the spiral
   };
   out << "\nPaired differences (a - b over the runs both made on the same world, 95 % CI; an "
          "interval that excludes 0 is a difference the experiment resolves):\n\n"

@@ -38,6 +38,9 @@ mission::MissionConfig mission_config_from_scenario(const Scenario& scenario,
                                             scenario.world.beam.radius -
                                             0.5 * scenario.world.collimator.height * std::tan(tilt);
   config.bayesian.search.settle_time = scenario.arm.settle_time;
+  // The 6DOF methods' lean prior: the robot's figure for the tubes, H from the drawing.
+  config.tilt.lean.sigma = std::tan(robot.tube_tilt_sigma);
+  config.tilt.lean.tube_height = scenario.world.collimator.height;
   // The ordering's move-time estimate: the planner's joint limits on a 0.25 m lever (the
   // Cyton's shoulder-to-tool distance at the search height is 0.2 to 0.35 m).
   config.bayesian.search.tool_speed = 0.25 * scenario.arm.joint_speed;

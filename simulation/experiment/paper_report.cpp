@@ -58,7 +58,7 @@ void write_convergence_data(std::ostream& out, const SweepSummary& s) {
 void write_gnuplot_figures(std::ostream& out, const SweepSummary& s, const char* ext) {
   out << "ext = \"" << ext << "\"\n";
   out << "methods = \"";
-  for (const mission::SearchMethod m : mission::kAllSearchMethods) {
+  for (const mission::SearchMethod m : mission::kToolDownSearchMethods) {
     out << mission::to_string(m) << ' ';
   }
   out << "\"\n";
@@ -97,7 +97,7 @@ void write_gnuplot_figures(std::ostream& out, const SweepSummary& s, const char*
   set multiplot layout 2,2
 )gp";
   // One line per speed, a panel per method.
-  for (const mission::SearchMethod m : mission::kAllSearchMethods) {
+  for (const mission::SearchMethod m : mission::kToolDownSearchMethods) {
     out << "  set title \"" << mission::to_string(m) << "\"\n  plot ";
     bool first = true;
     int index = 0;

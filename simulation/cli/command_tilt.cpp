@@ -1,0 +1,52 @@
+// fidseek-sim tilt: the 6DOF study (simulation/experiment/tilt_study.hpp): every method in the
+// tilted world and on a ladder of tube tilt, with its report, CSVs and figures.
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "simulation/cli/commands.hpp"
+#include "simulation/cli/output_check.hpp"
+#include "simulation/experiment/tilt_study.hpp"
+
+namespace fidseek::sim::cli {
+
+namespace {
+
+struct TiltOptionsCli {
+  std::string scenario = "simulation/scenarios/tilted.toml";
+  std::string output = "out/tilt";
+  TiltStudyOptions study;
+};
+
+}  // namespace
+
+void add_tilt_command(CLI::App& app) {
+  auto options = std::make_shared<TiltOptionsCli>();
+  CLI::App* tilt = app.add_subcommand(
+      "tilt", "Every method in the tilted world and against tube tilt: the 6DOF study");
+  tilt->add_option("--tilted-scenario", options->scenario, "the tilted world")
+      ->capture_default_str();
+  tilt->add_option("--output", options->output, "output folder")->capture_default_str();
+  tilt->add_option("--repetitions", options->study.repetitions,
+                   "runs per method and speed in the tilted world")
+      ->check(CLI::Range(2, 1000))
+      ->capture_default_str();
+  tilt->add_option("--ladder-repetitions", options->study.ladder_repetitions,
+                   "runs per method, speed and rung")
+      ->check(CLI::Range(2, 1000))
+      ->capture_default_str();
+  tilt->add_option("--sigmas", options->study.sigmas_deg, "the ladder's tube tilts (deg per axis)")
+      ->check(CLI::Range(0.0, 20.0));
+  tilt->add_option("--threads", options->study.threads, "worker threads (default: one per core)");
+  tilt->add_flag("!--no-plots", options->study.plots, "skip running gnuplot");
+  tilt->callback([options] {
+    check_output_folder(options->output, "--output");
+    const Scenario tilted = load_scenario(options->scenario);
+    const TiltStudy study = run_tilt_study(tilted, options->study);
+    write_tilt_study(options->output, tilted, study, options->study, "fidseek-sim tilt");
+    std::cerr << "wrote " << options->output << "/report.md\n";
+  });
+}
+
+}  // namespace fidseek::sim::cli

@@ -1,0 +1,49 @@
+#pragma once
+// The 6DOF study (issue 12): every method in the tilted world, and a ladder of tube tilt from
+// upright to 8 deg per axis, on paired seeds, with a report, CSVs and gnuplot figures.
+//
+// A rung of the ladder is the tilted scenario with the tubes' lean sigma set to the rung's and
+// the artifact's roll and pitch scaled in proportion (sigma 0: every tube upright, the plate
+// level, the hard world exactly). What the robot knows ([robot]) is the same on every rung.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "simulation/experiment/mission_run.hpp"
+#include "simulation/world/scenario.hpp"
+
+namespace fidseek::sim {
+
+struct TiltStudyOptions {
+  int repetitions = 30;         // per method and speed in the tilted world
+  int ladder_repetitions = 10;  // per method, speed and rung
+  std::vector<double> sigmas_deg{0.0, 2.0, 4.0, 6.0, 8.0};
+  unsigned threads = 0;
+  bool plots = true;
+};
+
+struct TiltRung {
+  double sigma_deg = 0.0;
+  std::vector<RunResult> results;
+};
+
+struct TiltStudy {
+  std::vector<RunResult> tilted;  // the tilted world, every method
+  std::vector<TiltRung> ladder;
+};
+
+// The tilted scenario with the tubes' lean sigma `sigma_rad` and the artifact's tilt scaled by
+// sigma_rad / (the scenario's own sigma). Throws ScenarioError when the scenario's own sigma is
+// 0 and the artifact is tilted (no proportion to scale by).
+[[nodiscard]] Scenario tilt_rung(const Scenario& tilted, double sigma_rad);
+
+// Runs the study (progress lines on stderr).
+[[nodiscard]] TiltStudy run_tilt_study(const Scenario& tilted, const TiltStudyOptions& options);
+
+// report.md, runs.csv, ladder.csv, ladder.dat, tilt.gp in `folder` (created), the figures drawn
+// when options.plots. Throws std::runtime_error on a file or gnuplot that fails.
+void write_tilt_study(const std::string& folder, const Scenario& tilted, const TiltStudy& study,
+                      const TiltStudyOptions& options, const std::string& command);
+
+}  // namespace fidseek::sim

@@ -1,0 +1,263 @@
+// The `bayesian-6dof` belief and plan (issue 12) against hand-computed cases: the lean prior's
+// shares, the lens of a tilted beam over a tilted tube (closed forms and an independent
+// quadrature), negative information in all four dimensions, the plan reducing to the tested
+// `bayesian` plan when the lean is known, and no heap while planning.
+
+#include "algorithms/search/bayesian_search.hpp"
+#include "algorithms/search/bayesian_tilt_search.hpp"
+#include "algorithms/search/constant_speed_motion.hpp"
+#include "algorithms/search/tilt_belief.hpp"
+#include "tests/support/allocation_counter.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstddef>
+#include <memory>
+
+using fidseek::Mat2;
+using fidseek::ToolAim;
+using fidseek::Vec2;
+using fidseek::search::BayesianPlan;
+using fidseek::search::BayesianSearchParams;
+using fidseek::search::BayesianSearchRequest;
+using fidseek::search::BayesianTiltPlan;
+using fidseek::search::BayesianTiltSearchParams;
+using fidseek::search::BayesianTiltSearchRequest;
+using fidseek::search::BeliefGrid;
+using fidseek::search::BeliefGridParams;
+using fidseek::search::ConstantSpeedMotion;
+using fidseek::search::ConstantSpeedParams;
+using fidseek::search::LeanPrior;
+using fidseek::search::SearchStatus;
+using fidseek::search::TiltBelief;
+
+namespace {
+
+constexpr double kHeight = 0.0667;  // H (m)
+constexpr double kRadius = 0.005;   // c (m)
+constexpr double kSigma = 0.01;     // position sigma per axis (m)
+
+// sigma 10 mm, no tail, 64 cells of 1 mm (6 sigma / 64 = 0.94 mm is finer): +-32 mm.
+BeliefGridParams no_tail() {
+  BeliefGridParams p;
+  p.tail_weight = 0.0;
+  return p;
+}
+
+// 3 x 3 lean classes 0.2 apart (H 0.2 = 13.3 mm > 2c: a beam sees one class, or two halfway).
+using Small = TiltBelief<64, 3>;
+std::unique_ptr<Small> small_belief() {
+  auto belief = std::make_unique<Small>();
+  LeanPrior prior;
+  prior.sigma = 0.2;
+  prior.step = 0.2;
+  prior.tube_height = kHeight;
+  REQUIRE(belief->reset(kSigma * kSigma * Mat2::Identity(), 0.0, no_tail(), prior) ==
+          SearchStatus::kOk);
+  return belief;
+}
+
+// The N(0, sigma^2 I) mass of {||e|| <= c, ||e - b|| <= c} by a 0.02 mm midpoint rule, over the
+// box the first disc spans, normalised over the +-32 mm square the grid holds.
+double gaussian_lens_mass(const Vec2& b, double c) {
+  constexpr double h = 2e-5;
+  double sum = 0.0;
+  for (double x = -c + 0.5 * h; x < c; x += h) {
+    for (double y = -c + 0.5 * h; y < c; y += h) {
+      const Vec2 e(x, y);
+      if (e.squaredNorm() <= c * c && (e - b).squaredNorm() <= c * c) {
+        sum += std::exp(-0.5 * e.squaredNorm() / (kSigma * kSigma));
+      }
+    }
+  }
+  const double density = sum * h * h / (2.0 * 3.14159265358979323846 * kSigma * kSigma);
+  const double box = std::erf(0.032 / (kSigma * std::sqrt(2.0)));
+  return density / (box * box);
+}
+
+}  // namespace
+
+SCENARIO("the lean prior's shares are the Gaussian's at the class centres") {
+  const auto belief = small_belief();
+  // sigma = step: centre e^0, edges e^-1/2, corners e^-1, normalised.
+  const double z = 1.0 + 4.0 * std::exp(-0.5) + 4.0 * std::exp(-1.0);
+  CHECK(belief->total() == Approx(1.0));
+  CHECK(belief->layer_mass(4) == Approx(1.0 / z));
+  CHECK(belief->layer_mass(1) == Approx(std::exp(-0.5) / z));
+  CHECK(belief->layer_mass(0) == Approx(std::exp(-1.0) / z));
+  // Class k: lean (k / 3 - 1, k % 3 - 1) 0.2.
+  CHECK(belief->lean(7).x() == Approx(0.2));
+  CHECK(belief->lean(7).y() == Approx(0.0).margin(1e-15));
+  CHECK(belief->mean_lean().norm() < 1e-12);
+}
+
+SCENARIO("a beam sees the disc of the class it leans with, a lens between two, nothing beyond") {
+  const auto belief = small_belief();
+  const auto map = belief->disc_map(Mat2::Identity());
+  const double z = 1.0 + 4.0 * std::exp(-0.5) + 4.0 * std::exp(-1.0);
+  // The continuous disc: 1 - exp(-c^2 / (2 sigma^2)), over the grid's square.
+  const double box = std::erf(0.032 / (kSigma * std::sqrt(2.0)));
+  const double disc = (1.0 - std::exp(-0.125)) / (box * box);
+  GIVEN("a tool-down beam at e = 0") {
+    THEN("only the upright class is in view, its whole disc") {
+      CHECK(belief->detection_mass(map, Vec2::Zero(), Vec2::Zero(), kRadius) ==
+            Approx(disc / z).epsilon(0.03));
+    }
+  }
+  GIVEN("a beam leaning 0.2 along x, with the class of tubes leaning so") {
+    THEN("that class's whole disc") {
+      CHECK(belief->detection_mass(map, Vec2::Zero(), Vec2(0.2, 0.0), kRadius) ==
+            Approx(std::exp(-0.5) / z * disc).epsilon(0.03));
+    }
+  }
+  GIVEN("a beam leaning 0.1, halfway between the upright and the leaning class") {
+    // Each is H 0.1 = 6.67 mm off: a lens of two discs of 5 mm that far apart, one toward -x,
+    // one toward +x; the same Gaussian mass by symmetry.
+    const double lens = gaussian_lens_mass(Vec2(kHeight * 0.1, 0.0), kRadius);
+    THEN("the two lenses, and no more") {
+      CHECK(belief->detection_mass(map, Vec2::Zero(), Vec2(0.1, 0.0), kRadius) ==
+            Approx((1.0 + std::exp(-0.5)) / z * lens).epsilon(0.06));
+      // The lens is 17.2 mm^2 of the disc's 78.5 mm^2: the lens formula
+      // 2 c^2 acos(d / 2c) - (d / 2) sqrt(4 c^2 - d^2).
+      const double d = kHeight * 0.1;
+      const double area = 2.0 * kRadius * kRadius * std::acos(d / (2.0 * kRadius)) -
+                          0.5 * d * std::sqrt(4.0 * kRadius * kRadius - d * d);
+      CHECK(area == Approx(17.2e-6).epsilon(0.01));
+      CHECK(lens < 0.3 * disc);
+    }
+  }
+  GIVEN("a beam leaning 0.35, past every class's acceptance") {
+    THEN("it sees nothing") {
+      CHECK(belief->detection_mass(map, Vec2::Zero(), Vec2(0.35, 0.0), kRadius) == 0.0);
+    }
+  }
+}
+
+SCENARIO("a miss removes its lenses' mass in every class it saw and leaves the rest") {
+  auto belief = small_belief();
+  const auto map = belief->disc_map(Mat2::Identity());
+  const Vec2 lean(0.1, 0.0);
+  const double before = belief->detection_mass(map, Vec2::Zero(), lean, kRadius);
+  const double far_before = belief->layer_mass(0);  // a class the beam cannot see
+  REQUIRE(before > 0.0);
+  const double seen = belief->observe_miss(map, Vec2::Zero(), lean, kRadius, 1.0);
+  CHECK(seen == Approx(before));
+  CHECK(belief->total() == Approx(1.0));
+  CHECK(belief->detection_mass(map, Vec2::Zero(), lean, kRadius) == Approx(0.0).margin(1e-15));
+  // Unseen classes only renormalise: w / (1 - m).
+  CHECK(belief->layer_mass(0) == Approx(far_before / (1.0 - before)));
+  // The upright class's full disc kept what lay outside the lens.
+  CHECK(belief->detection_mass(map, Vec2::Zero(), Vec2::Zero(), kRadius) > 0.0);
+  WHEN("the lean is taken afresh for the next tube") {
+    const auto position_before = [&] {
+      double m = 0.0;
+      for (std::size_t k = 0; k < Small::kLayers; ++k) {
+        m += belief->layer(k).disc_mass(Vec2(0.003, 0.0), kRadius);
+      }
+      return m;
+    }();
+    belief->respread_lean();
+    const double z = 1.0 + 4.0 * std::exp(-0.5) + 4.0 * std::exp(-1.0);
+    THEN("the shares are the prior's, the position marginal is kept") {
+      CHECK(belief->layer_mass(4) == Approx(1.0 / z));
+      CHECK(belief->layer_mass(0) == Approx(std::exp(-1.0) / z));
+      double m = 0.0;
+      for (std::size_t k = 0; k < Small::kLayers; ++k) {
+        m += belief->layer(k).disc_mass(Vec2(0.003, 0.0), kRadius);
+      }
+      CHECK(m == Approx(position_before));
+    }
+  }
+}
+
+SCENARIO("with the lean known the 6DOF plan is the bayesian plan") {
+  // One lean class, no lean candidates but it: every lens is its disc, every move is the
+  // bayesian plan's, so the points must be the tested plan's, one for one.
+  BeliefGrid<64> grid;
+  const Mat2 cov = Vec2(4e-4, 1e-4).asDiagonal();
+  REQUIRE(grid.reset(cov, 0.0, BeliefGridParams{}) == SearchStatus::kOk);
+  auto tilt = std::make_unique<TiltBelief<64, 1>>();
+  LeanPrior prior;
+  prior.sigma = 0.05;
+  REQUIRE(tilt->reset(cov, 0.0, BeliefGridParams{}, prior) == SearchStatus::kOk);
+
+  BayesianSearchRequest request;
+  request.base_mean = Vec2(0.5, 0.0);
+  request.fiducial = Vec2(0.5, 0.34);
+  request.tool_ground = request.fiducial - request.base_mean;
+  request.base_velocity = Vec2(0.02, 0.0);
+  BayesianSearchParams params;
+  ConstantSpeedParams motion;
+  motion.start = Vec2(0.0, 0.34);
+  motion.speed = 0.25;
+  motion.settle_time = 0.05;
+  motion.reach_radius = 10.0;
+
+  auto flat = std::make_unique<BayesianPlan<64, 32>>();
+  ConstantSpeedMotion flat_model(motion);
+  REQUIRE(fidseek::search::plan_bayesian_search(request, params, grid, flat_model, *flat) ==
+          SearchStatus::kOk);
+
+  BayesianTiltSearchRequest tilted_request;
+  tilted_request.position = request;
+  BayesianTiltSearchParams tilted_params;
+  tilted_params.position = params;
+  tilted_params.lean_rings = 0;
+  auto tilted = std::make_unique<BayesianTiltPlan<64, 1, 32>>();
+  ConstantSpeedMotion tilted_model(motion);
+  REQUIRE(fidseek::search::plan_bayesian_tilt_search(tilted_request, tilted_params, *tilt,
+                                                     tilted_model, *tilted) == SearchStatus::kOk);
+  REQUIRE(tilted->search_points.size() == flat->search_points.size());
+  for (std::size_t k = 0; k < flat->search_points.size(); ++k) {
+    CHECK((tilted->search_points[k].ground - flat->search_points[k]).norm() < 1e-12);
+    CHECK(tilted->search_points[k].lean.norm() == 0.0);
+    CHECK(tilted->point_probability[k] == Approx(flat->point_probability[k]));
+    CHECK((tilted->retimed.points[k].ground - flat->retimed.points[k]).norm() < 1e-12);
+  }
+}
+
+SCENARIO("the 6DOF plan leans once the upright hypotheses are searched, and never repeats") {
+  auto belief = std::make_unique<TiltBelief<64, 11>>();
+  LeanPrior prior;
+  prior.sigma = 0.07;                          // 4 deg per axis: a third of the tubes beyond 5 deg
+  const Mat2 cov = 2.5e-5 * Mat2::Identity();  // 5 mm per axis: a second fiducial's belief
+  REQUIRE(belief->reset(cov, 0.0, BeliefGridParams{}, prior) == SearchStatus::kOk);
+  BayesianTiltSearchRequest request;
+  request.position.base_mean = Vec2(0.5, 0.0);
+  request.position.fiducial = Vec2(0.5, 0.34);
+  request.position.tool_ground = request.position.fiducial - request.position.base_mean;
+  BayesianTiltSearchParams params;
+  params.position.detection_probability = 1.0;
+  params.position.max_points = 32;
+  ConstantSpeedParams motion;
+  motion.start = Vec2(0.0, 0.34);
+  motion.reach_radius = 10.0;
+  ConstantSpeedMotion model(motion);
+  auto plan = std::make_unique<BayesianTiltPlan<64, 11, 32>>();
+  std::size_t allocations = 0;
+  SearchStatus status = SearchStatus::kOk;
+  allocations = fidseek::test::count_allocations([&] {
+    status = fidseek::search::plan_bayesian_tilt_search(request, params, *belief, model, *plan);
+  });
+  REQUIRE(status == SearchStatus::kOk);
+  CHECK(allocations == 0);
+  REQUIRE(plan->search_points.size() == 32);
+  THEN("the first point is the present aim, tool down") {
+    CHECK(plan->point_errors[0].norm() < 1e-12);
+    CHECK(plan->point_leans[0].norm() < 1e-12);
+  }
+  THEN("later points lean, and no point is tried twice (p_d = 1 empties a tried lens)") {
+    std::size_t leaning = 0;
+    for (std::size_t k = 0; k < plan->search_points.size(); ++k) {
+      leaning += plan->point_leans[k].norm() > 1e-9 ? 1 : 0;
+      for (std::size_t j = 0; j < k; ++j) {
+        const bool same = (plan->point_errors[k] - plan->point_errors[j]).norm() < 1e-12 &&
+                          (plan->point_leans[k] - plan->point_leans[j]).norm() < 1e-12;
+        CHECK_FALSE(same);
+      }
+      CHECK(plan->point_probability[k] > 0.0);
+      CHECK(plan->point_probability[k] <= 1.0);
+    }
+    CHECK(leaning > 0);
+  }
+}

@@ -111,7 +111,7 @@ struct TiltConfig {
   // The plan's clock may run this far before the lattice's masses are recomputed through the
   // error's growth (s; the bayesian plan's 1 s would cost the 25-lean lattice six passes per
   // plan, while the base's error grows by ~1 mm/s at most: a 3 % scale at 3 cm/s).
-  double growth_refresh = 3.0;
+  double growth_refresh = 1.0;
   // spiral-6dof: the spiral at lean 0, then at +-spiral_lean along the track and across it,
   // in that order, one plan each, over again while the fiducial is in reach. 0.1 (5.7 deg)
   // puts a tube leaning 4 deg within 1.7 deg of one of them.

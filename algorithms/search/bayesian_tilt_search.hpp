@@ -37,7 +37,7 @@
 
 namespace fidseek::search {
 
-inline constexpr std::size_t kTiltGridSide = 64;
+inline constexpr std::size_t kTiltGridSide = 80;
 inline constexpr std::size_t kTiltLeanSide = 7;
 inline constexpr std::size_t kMaxLeanRings = 2;
 inline constexpr std::size_t kLeanCandidateCapacity =

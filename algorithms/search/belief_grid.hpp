@@ -180,22 +180,24 @@ class BeliefGrid {
   [[nodiscard]] double lens_mass(const DiscMap& map, const Vec2& centre, const Vec2& second,
                                  double radius) const {
     double mass = 0.0;
-    for_lens(map, centre, second, radius, [&](std::size_t k) { mass += weights_[k]; });
+    for_lens(map, centre, second, radius,
+             [&](std::size_t k, double share) { mass += share * weights_[k]; });
     return mass;
   }
   // The same update; when `sum` is given (a grid holding the sum of a joint belief's layers)
   // the weight taken from each cell is taken from the sum's cell too.
-  double observe_miss_lens_unnormalised(const DiscMap& map, const Vec2& centre, const Vec2& second,
-                                        double radius, double detection_probability,
+  double observe_miss_lens_unnormalised(const DiscMap& map, const Vec2& centre,
+                                        const Vec2& second, double radius,
+                                        double detection_probability,
                                         BeliefGrid* sum = nullptr) {
     double before = 0.0;
-    const double keep = 1.0 - detection_probability;
-    for_lens(map, centre, second, radius, [&](std::size_t k) {
-      before += weights_[k];
+    for_lens(map, centre, second, radius, [&](std::size_t k, double share) {
+      before += share * weights_[k];
+      const double taken = weights_[k] * detection_probability * share;
       if (sum != nullptr) {
-        sum->weights_[k] -= weights_[k] * detection_probability;
+        sum->weights_[k] -= taken;
       }
-      weights_[k] *= keep;
+      weights_[k] -= taken;
     });
     return before;
   }
@@ -286,15 +288,9 @@ class BeliefGrid {
       w *= factor;
     }
   }
-  // Calls f(k) for every cell whose centre e (W) the map carries within radius of centre:
-  // ||G e - centre|| <= radius. The cells searched are the bounding box, in track coordinates,
-  // of that ellipse, {G^-1 (centre + radius n) : ||n|| <= 1}.
-  template <typename F>
-  void for_disc(const DiscMap& map, const Vec2& centre, double radius, F&& f) const {
-    for_region(
-        map, centre, radius, [](const Vec2&) { return true; }, f);
-  }
-  // The cells of the disc whose mapped error is also within radius of `second`.
+  // The cells of the lens {||G e - centre|| <= r, ||G e - second|| <= r}: f(k, 1) for every
+  // cell whose centre lies in both discs (the cell-centre rule of for_disc; a cell-share rule
+  // was measured and searched worse: 3.18 against 3.84 fiducials in the tilted world).
   template <typename F>
   void for_lens(const DiscMap& map, const Vec2& centre, const Vec2& second, double radius,
                 F&& f) const {
@@ -302,12 +298,17 @@ class BeliefGrid {
       return;
     }
     const double r2 = radius * radius;
-    for_region(
-        map, centre, radius, [&](const Vec2& e) { return (e - second).squaredNorm() <= r2; }, f);
+    for_disc(map, centre, radius, [&](std::size_t k) {
+      if ((map.track_map * Vec2(centre_u(k / N), centre_w(k % N)) - second).squaredNorm() <= r2) {
+        f(k, 1.0);
+      }
+    });
   }
-  template <typename Accept, typename F>
-  void for_region(const DiscMap& map, const Vec2& centre, double radius, Accept&& accept,
-                  F&& f) const {
+  // Calls f(k) for every cell whose centre e (W) the map carries within radius of centre:
+  // ||G e - centre|| <= radius. The cells searched are the bounding box, in track coordinates,
+  // of that ellipse, {G^-1 (centre + radius n) : ||n|| <= 1}.
+  template <typename F>
+  void for_disc(const DiscMap& map, const Vec2& centre, double radius, F&& f) const {
     if (!map.valid || !centre.allFinite() || !(radius > 0.0)) {
       return;
     }
@@ -333,7 +334,7 @@ class BeliefGrid {
       for (double dj = j0; dj <= j1; dj += 1.0) {
         const auto j = static_cast<std::size_t>(dj);
         const Vec2 e = track_map * Vec2(u, centre_w(j));
-        if ((e - centre).squaredNorm() <= r2 && accept(e)) {
+        if ((e - centre).squaredNorm() <= r2) {
           f(i * N + j);
         }
       }

@@ -72,6 +72,10 @@ RunResult run_mission(const Scenario& scenario, const RunSpec& spec,
   RunResult result;
   result.spec = spec;
   result.fiducials.resize(config.fiducials.size());
+  for (std::size_t i = 0; i < result.fiducials.size() && i < world.tubes().size(); ++i) {
+    const double up = world.tubes()[i].world_to_tube(2, 2);  // the axis's z
+    result.fiducials[i].tube_tilt = std::acos(std::clamp(up, -1.0, 1.0));
+  }
 
   mission::MissionInputs in;
   mission::MissionOutputs out;

@@ -35,6 +35,8 @@ struct FiducialOutcome {
   // Ground truth the mission never sees: the beam's true ground point at interception minus
   // p_i (m, W), and the true base position error then (true minus believed).
   double true_miss_distance = 0.0;
+  // The tube's true tilt from vertical in this run (rad; tilted worlds).
+  double tube_tilt = 0.0;
 };
 
 struct RunResult {

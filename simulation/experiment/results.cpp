@@ -167,6 +167,7 @@ void write_run_json(JsonWriter& json, const RunResult& result,
     json.key("search_time_s").value(f.record.search_time);
     json.key("position_error_m").value(f.record.position_error);
     json.key("true_miss_m").value(f.true_miss_distance);
+    json.key("tube_tilt_deg").value(f.tube_tilt * 57.29577951308232);
     json.key("points_tried").value(f.record.points_tried);
     json.key("plans").value(f.record.plans);
     json.key("approach_time_s").value(f.record.approach_time);

@@ -151,3 +151,62 @@ SCENARIO("beams that cannot reach the reflector") {
     }
   }
 }
+
+SCENARIO("a leaning tube is seen through a lens by a vertical beam, whole by a beam leaning with it") {
+  // Tube at the origin leaning 0.1 (tan) toward +x: its opening's centre stands H 0.1 =
+  // 6.67 mm to +x of the reflector's. c = R - r_b = 5.35 mm.
+  const Collimator collimator(CollimatorGeometry{}, BeamModel{});
+  const double h = 0.0667;
+  const auto tube = fidseek::sim::TubePose::tilted(Vec3::Zero(), Vec3(0.1, 0.0, 1.0));
+  const auto vertical_at = [](double x, double y) {
+    Beam b;
+    b.origin = Vec3(x, y, 0.1);
+    b.direction = Vec3(0.0, 0.0, -1.0);
+    return b;
+  };
+  GIVEN("a vertical beam") {
+    THEN("it fires halfway between the two discs' centres, at x = 3.33 mm") {
+      CHECK(collimator.sees(tube, vertical_at(0.5 * h * 0.1, 0.0)));
+    }
+    THEN("it misses over the reflector's centre's far side, x = -3.33 mm (10 mm from the top)") {
+      CHECK_FALSE(collimator.sees(tube, vertical_at(-0.5 * h * 0.1, 0.0)));
+    }
+    THEN("the lens is 2c - H 0.1 = 4.0 mm wide along x: inside at +-1.9 mm about its centre") {
+      // In the tube's frame the axis is tilted: the planes are H apart along it, so the lens
+      // is a little narrower than the horizontal estimate; test well inside and outside.
+      CHECK(collimator.sees(tube, vertical_at(0.5 * h * 0.1 + 1.5e-3, 0.0)));
+      CHECK(collimator.sees(tube, vertical_at(0.5 * h * 0.1 - 1.5e-3, 0.0)));
+      CHECK_FALSE(collimator.sees(tube, vertical_at(0.5 * h * 0.1 + 2.6e-3, 0.0)));
+      CHECK_FALSE(collimator.sees(tube, vertical_at(0.5 * h * 0.1 - 2.6e-3, 0.0)));
+    }
+  }
+  GIVEN("a beam leaning with the tube, aimed at the reflector's centre") {
+    // Tool 0.1 m up, 0.1 * 0.1 m to +x, pointing along -(0.1, 0, 1).
+    Beam b;
+    b.origin = Vec3(0.01, 0.0, 0.1);
+    b.direction = Vec3(-0.1, 0.0, -1.0);
+    THEN("it fires, and 5 mm off across the lean it still does (the whole disc)") {
+      CHECK(collimator.sees(tube, b));
+      b.origin.y() = 0.005;
+      CHECK(collimator.sees(tube, b));
+    }
+  }
+  GIVEN("a tube leaning 0.2 (11.3 deg), past the 9.1 deg acceptance") {
+    const auto steep = fidseek::sim::TubePose::tilted(Vec3::Zero(), Vec3(0.2, 0.0, 1.0));
+    THEN("no vertical beam sees it") {
+      bool any = false;
+      for (double x = -0.01; x <= 0.02; x += 1e-4) {
+        any = any || collimator.sees(steep, vertical_at(x, 0.0));
+      }
+      CHECK_FALSE(any);
+    }
+  }
+  GIVEN("an upright pose") {
+    const auto upright = fidseek::sim::TubePose::tilted(Vec3::Zero(), Vec3(0.0, 0.0, 2.0));
+    THEN("it takes the plain test") {
+      CHECK(upright.upright);
+      CHECK(collimator.sees(upright, vertical_at(0.005, 0.0)) ==
+            collimator.sees(Vec2::Zero(), vertical_at(0.005, 0.0)));
+    }
+  }
+}

@@ -183,6 +183,43 @@ class BeliefGrid {
     return before;
   }
 
+  // A lens: the hypotheses the map carries within `radius` of both `centre` and `second` (a
+  // tilted beam and a tilted tube, tilt_belief.hpp: the beam must cross the reflector's and the
+  // opening's discs).
+  [[nodiscard]] double lens_mass(const DiscMap& map, const Vec2& centre, const Vec2& second,
+                                 double radius) const {
+    double mass = 0.0;
+    for_lens(map, centre, second, radius,
+             [&](std::size_t k, double share) { mass += share * weights_[k]; });
+    return mass;
+  }
+  // The same update; when `sum` is given (a grid holding the sum of a joint belief's layers)
+  // the weight taken from each cell is taken from the sum's cell too.
+  double observe_miss_lens_unnormalised(const DiscMap& map, const Vec2& centre,
+                                        const Vec2& second, double radius,
+                                        double detection_probability,
+                                        BeliefGrid* sum = nullptr) {
+    double before = 0.0;
+    for_lens(map, centre, second, radius, [&](std::size_t k, double share) {
+      before += share * weights_[k];
+      const double taken = weights_[k] * detection_probability * share;
+      if (sum != nullptr) {
+        sum->weights_[k] -= taken;
+      }
+      weights_[k] -= taken;
+    });
+    return before;
+  }
+  // Every weight times `factor` (a layer of a joint belief takes its prior share this way).
+  void scale_by(double factor) { scale(factor); }
+  // Adds another grid's weights cell by cell; both must come from the same reset (the layers
+  // of a joint belief, tilt_belief.hpp).
+  void accumulate(const BeliefGrid& other) {
+    for (std::size_t k = 0; k < N * N; ++k) {
+      weights_[k] += other.weights_[k];
+    }
+  }
+
   // Mass of the hypotheses within `radius` of `centre` (an error e in W).
   [[nodiscard]] double disc_mass(const Vec2& centre, double radius) const {
     return disc_mass(Mat2::Identity(), centre, radius);
@@ -226,7 +263,7 @@ class BeliefGrid {
     }
     return sum;
   }
-  // The belief's mean and covariance (W), for reports.
+  // The belief's mean (W), for reports: sum of w e (the mean itself while the total is 1).
   [[nodiscard]] Vec2 mean() const {
     Vec2 m = Vec2::Zero();
     for (std::size_t i = 0; i < N; ++i) {
@@ -259,6 +296,22 @@ class BeliefGrid {
     for (double& w : weights_) {
       w *= factor;
     }
+  }
+  // The cells of the lens {||G e - centre|| <= r, ||G e - second|| <= r}: f(k, 1) for every
+  // cell whose centre lies in both discs (the cell-centre rule of for_disc; a cell-share rule
+  // was measured and searched worse: 3.18 against 3.84 fiducials in the tilted world).
+  template <typename F>
+  void for_lens(const DiscMap& map, const Vec2& centre, const Vec2& second, double radius,
+                F&& f) const {
+    if (!second.allFinite()) {
+      return;
+    }
+    const double r2 = radius * radius;
+    for_disc(map, centre, radius, [&](std::size_t k) {
+      if ((map.track_map * Vec2(centre_u(k / N), centre_w(k % N)) - second).squaredNorm() <= r2) {
+        f(k, 1.0);
+      }
+    });
   }
   // Calls f(k) for every cell whose centre e (W) the map carries within radius of centre:
   // ||G e - centre|| <= radius. The cells searched are the bounding box, in track coordinates,

@@ -13,7 +13,8 @@ add_library(fidseek_experiment STATIC
   search_belief.cpp
   shard_file.cpp
   statistics.cpp
-  sweep.cpp)
+  sweep.cpp
+  tilt_study.cpp)
 target_include_directories(fidseek_experiment PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(fidseek_experiment PUBLIC fidseek::world fidseek::algorithms Threads::Threads

@@ -16,6 +16,7 @@
 #include <memory>
 
 #include "simulation/cli/commands.hpp"
+#include "simulation/cli/readable_range.hpp"
 #include "simulation/cli/scenario_option.hpp"
 #include "simulation/experiment/json_writer.hpp"
 #include "simulation/experiment/mission_run.hpp"
@@ -88,7 +89,7 @@ void add_samples_command(CLI::App& app, const CommonOptions& common) {
       ->check(CLI::Range(0.1, 20.0))
       ->capture_default_str();
   samples->add_option("--fiducial", options->fiducial, "fiducial number (1-based)")
-      ->check(CLI::PositiveNumber)
+      ->check(readable_at_least(1))
       ->capture_default_str();
   samples->add_option("--seed", options->seed, "world seed")->capture_default_str();
   samples->callback([options, &common] {

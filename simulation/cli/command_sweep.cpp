@@ -20,7 +20,7 @@ namespace fidseek::sim::cli {
 namespace {
 
 struct SweepOptionsCli {
-  std::vector<std::string> methods = method_names();
+  std::vector<std::string> methods = tool_down_method_names();
   std::vector<double> speeds_cm_s;  // empty: the scenario's
   int repetitions = -1;             // -1: the scenario's
   std::uint64_t seed = 0;           // 0: the scenario's

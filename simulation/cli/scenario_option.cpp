@@ -16,6 +16,14 @@ std::vector<std::string> method_names() {
   return names;
 }
 
+std::vector<std::string> tool_down_method_names() {
+  std::vector<std::string> names;
+  for (const mission::SearchMethod m : mission::kToolDownSearchMethods) {
+    names.emplace_back(mission::to_string(m));
+  }
+  return names;
+}
+
 mission::SearchMethod parse_method(const std::string& name) {
   mission::SearchMethod method = mission::SearchMethod::kStochastic;
   if (!mission::parse_search_method(name.c_str(), method)) {

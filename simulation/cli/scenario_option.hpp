@@ -14,5 +14,8 @@ namespace fidseek::sim::cli {
 [[nodiscard]] mission::SearchMethod parse_method(const std::string& name);
 // Every method's name, for CLI::IsMember and help texts.
 [[nodiscard]] std::vector<std::string> method_names();
+// The tool-down methods' names: a sweep's default (the 6DOF ones are asked for by name, or run
+// by `fidseek-sim tilt`).
+[[nodiscard]] std::vector<std::string> tool_down_method_names();
 
 }  // namespace fidseek::sim::cli

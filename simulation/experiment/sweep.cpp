@@ -42,7 +42,9 @@ SweepShard parse_shard(const std::string& text) {
 
 SweepSpec sweep_from_scenario(const Scenario& scenario) {
   SweepSpec spec;
-  spec.methods.assign(std::begin(mission::kAllSearchMethods), std::end(mission::kAllSearchMethods));
+  // The tool-down methods: the 6DOF ones only where tubes lean (tilt_study.hpp).
+  spec.methods.assign(std::begin(mission::kToolDownSearchMethods),
+                      std::end(mission::kToolDownSearchMethods));
   spec.speeds = scenario.experiment.speeds;
   spec.repetitions = scenario.experiment.repetitions;
   spec.base_seed = scenario.experiment.seed;

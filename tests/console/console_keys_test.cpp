@@ -129,12 +129,16 @@ SCENARIO("Starting a run with the selected method and speed") {
         CHECK(model.selected_method() == SearchMethod::kBayesian);
       }
     }
-    WHEN("m is pressed three and four times") {
+    WHEN("m is pressed three to six times") {
       for (int k = 0; k < 3; ++k) {
         model.handle_key('m');
       }
-      THEN("three give the spiral-filter control, the fourth wraps to stochastic") {
+      THEN("three give the spiral-filter control, then the two 6DOF methods, the sixth wraps") {
         CHECK(model.selected_method() == SearchMethod::kSpiralFilter);
+        model.handle_key('m');
+        CHECK(model.selected_method() == SearchMethod::kBayesian6dof);
+        model.handle_key('m');
+        CHECK(model.selected_method() == SearchMethod::kSpiral6dof);
         model.handle_key('m');
         CHECK(model.selected_method() == SearchMethod::kStochastic);
       }

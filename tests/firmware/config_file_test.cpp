@@ -80,8 +80,7 @@ SCENARIO("each kind of bad input names file:line:column, the key and the expecta
   GIVEN("a method that does not exist") {
     CHECK(error_for(kLayout + "[mission]\nmethod = \"random\"\n") ==
           "bad.toml:5:10: key 'mission.method': expected \"stochastic\" or \"spiral\" or "
-          "\"bayesian\" or "
-          "\"spiral-filter\", found "
+          "\"bayesian\" or \"spiral-filter\" or \"bayesian-6dof\" or \"spiral-6dof\", found "
           "\"random\"");
   }
   GIVEN("a negative speed") {
@@ -146,8 +145,8 @@ SCENARIO("the command line's device paths and run choices override the file") {
   ConfigOverrides bad;
   bad.method = "random";
   CHECK_THROWS_WITH(apply_overrides(bad, c),
-                    "--method: expected \"stochastic\", \"spiral\", \"bayesian\" or "
-                    "\"spiral-filter\", found \"random\"");
+                    "--method: expected \"stochastic\", \"spiral\", \"bayesian\", "
+                    "\"spiral-filter\", \"bayesian-6dof\" or \"spiral-6dof\", found \"random\"");
 }
 
 // [realtime] and pioneer.host_stall_s

@@ -56,6 +56,27 @@ void write_gnuplot(std::ostream& out) {
   }
 }
 
+// One row per rung, one column per method: the metric's mean and 95 % interval.
+void write_ladder_table(std::ostream& md, const TiltStudy& study, RunMetric metric,
+                        const char* label) {
+  md << "| tilt sigma (deg) |";
+  for (const mission::SearchMethod m : mission::kAllSearchMethods) {
+    md << ' ' << mission::to_string(m) << ' ' << label << " |";
+  }
+  md << "\n|---|";
+  for (std::size_t k = 0; k < std::size(mission::kAllSearchMethods); ++k) {
+    md << "---|";
+  }
+  md << '\n';
+  for (const TiltRung& rung : study.ladder) {
+    md << "| " << fixed(rung.sigma_deg, 1) << " |";
+    for (const mission::SearchMethod m : mission::kAllSearchMethods) {
+      md << ' ' << interval(mean_interval(run_values(rung.results, m, metric)), 2) << " |";
+    }
+    md << '\n';
+  }
+}
+
 }  // namespace
 
 Scenario tilt_rung(const Scenario& tilted, double sigma_rad) {
@@ -134,41 +155,10 @@ void write_tilt_study(const std::string& folder, const Scenario& tilted, const T
         "and pitch in proportion (0 deg is the hard world, every tube upright), "
      << options.ladder_repetitions
      << " repetitions per method and speed. Figures: tilt-intercepted.png, "
-        "tilt-search-time.png (and .svg).\n\n| tilt sigma (deg) |";
-  for (const mission::SearchMethod m : mission::kAllSearchMethods) {
-    md << ' ' << mission::to_string(m) << " n_f |";
-  }
-  md << "\n|---|";
-  for (std::size_t k = 0; k < std::size(mission::kAllSearchMethods); ++k) {
-    md << "---|";
-  }
+        "tilt-search-time.png (and .svg).\n\n";
+  write_ladder_table(md, study, RunMetric::kIntercepted, "n_f");
   md << '\n';
-  for (const TiltRung& rung : study.ladder) {
-    md << "| " << fixed(rung.sigma_deg, 1) << " |";
-    for (const mission::SearchMethod m : mission::kAllSearchMethods) {
-      md << ' ' << interval(mean_interval(run_values(rung.results, m, RunMetric::kIntercepted)), 2)
-         << " |";
-    }
-    md << '\n';
-  }
-  md << "\n| tilt sigma (deg) |";
-  for (const mission::SearchMethod m : mission::kAllSearchMethods) {
-    md << ' ' << mission::to_string(m) << " t_i (s) |";
-  }
-  md << "\n|---|";
-  for (std::size_t k = 0; k < std::size(mission::kAllSearchMethods); ++k) {
-    md << "---|";
-  }
-  md << '\n';
-  for (const TiltRung& rung : study.ladder) {
-    md << "| " << fixed(rung.sigma_deg, 1) << " |";
-    for (const mission::SearchMethod m : mission::kAllSearchMethods) {
-      md << ' '
-         << interval(mean_interval(run_values(rung.results, m, RunMetric::kMeanSearchTime)), 2)
-         << " |";
-    }
-    md << '\n';
-  }
+  write_ladder_table(md, study, RunMetric::kMeanSearchTime, "t_i (s)");
   md << "\nPaired differences per rung (bayesian-6dof - bayesian, n_f; an interval that holds 0 "
         "is no difference the experiment resolves):\n\n| tilt sigma (deg) | n_f | t_i (s) |\n"
         "|---|---|---|\n";

@@ -3,6 +3,7 @@
 
 #include "algorithms/estimation/constant_velocity_filter.hpp"
 #include "algorithms/search/bayesian_search.hpp"
+#include "algorithms/search/bayesian_tilt_search.hpp"
 #include "algorithms/search/search_plan.hpp"
 #include "tests/benchmarks/benchmark_scenario.hpp"
 #include "tests/benchmarks/naive_reference.hpp"
@@ -223,5 +224,45 @@ void BM_BayesianPlan(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(points), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_BayesianPlan)->Unit(benchmark::kMicrosecond);
+
+// The bayesian-6dof plan (bayesian_tilt_search.hpp): the same prior and model as
+// BM_BayesianPlan times the robot's lean prior (3.2 deg per axis, 7 x 7 classes), 25 candidate
+// leans, 24 points. Zero allocations while planning: tilt_search_test.cpp.
+void BM_BayesianTiltPlan(benchmark::State& state) {
+  const bench::Scenario s = bench::make_scenario();
+  using Belief = search_b::TiltBelief<search_b::kTiltGridSide, search_b::kTiltLeanSide>;
+  auto belief = std::make_unique<Belief>();
+  const fidseek::Mat2 prior = Vec2(0.020 * 0.020, 0.009 * 0.009).asDiagonal().toDenseMatrix();
+  search_b::LeanPrior lean;
+  lean.sigma = 0.056;
+  if (belief->reset(prior, 0.0, search_b::BeliefGridParams(), lean) !=
+      search_b::SearchStatus::kOk) {
+    state.SkipWithError("belief reset failed");
+    return;
+  }
+  search_b::BayesianTiltSearchRequest request;
+  request.position.base_mean = s.base_mean;
+  request.position.fiducial = s.fiducial;
+  request.position.base_velocity = s.base_velocity;
+  request.position.tool_ground = s.fiducial - s.base_mean;
+  search_b::BayesianTiltSearchParams params;  // 24 points, 25 leans
+  search_b::ConstantSpeedMotion model(bench::tool_model());
+  auto plan = std::make_unique<
+      search_b::BayesianTiltPlan<search_b::kTiltGridSide, search_b::kTiltLeanSide, 32>>();
+  std::size_t points = 0;
+  for (auto _ : state) {
+    const search_b::SearchStatus status =
+        search_b::plan_bayesian_tilt_search(request, params, *belief, model, *plan);
+    if (status != search_b::SearchStatus::kOk) {
+      state.SkipWithError(search_b::to_string(status));
+      break;
+    }
+    points += plan->retimed.points.size();
+    benchmark::DoNotOptimize(plan->retimed.arrival_times.data());
+  }
+  state.counters["points"] =
+      benchmark::Counter(static_cast<double>(points), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_BayesianTiltPlan)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

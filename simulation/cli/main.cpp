@@ -8,6 +8,7 @@
 #include "algorithms/common/version.hpp"
 #include "simulation/cli/commands.hpp"
 #include "simulation/cli/output_check.hpp"
+#include "simulation/world/scenario.hpp"
 
 int main(int argc, char** argv) {
   using namespace fidseek::sim::cli;
@@ -37,6 +38,9 @@ int main(int argc, char** argv) {
   } catch (const OutputError& e) {
     std::cerr << "fidseek-sim: " << e.what() << '\n';
     return 5;  // as fidseek's run-log folder error
+  } catch (const fidseek::sim::ScenarioError& e) {
+    std::cerr << "fidseek-sim: " << e.what() << '\n';
+    return 3;  // a bad scenario file is a bad configuration, as fidseek's exit 3
   } catch (const std::exception& e) {
     std::cerr << "fidseek-sim: " << e.what() << '\n';
     return 1;

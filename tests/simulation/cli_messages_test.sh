@@ -35,7 +35,10 @@ expect_usage "--rungs: 1.5 is not in range 0 to 1" ladder --rungs 1.5
 
 # planning_iterations = 100 on line 3 of a scenario.
 printf '# line 1\n[search]\nplanning_iterations = 100\n' >"$work/iterations.toml"
-"$sim" --scenario "$work/iterations.toml" run >"$work/out" 2>"$work/err" && fail "planning_iterations = 100 was accepted"
+rc=0
+"$sim" --scenario "$work/iterations.toml" run >"$work/out" 2>"$work/err" || rc=$?
+[[ $rc -ne 0 ]] || fail "planning_iterations = 100 was accepted"
+[[ $rc -eq 3 ]] || fail "planning_iterations = 100: exit $rc, expected 3 (a configuration error)"
 grep -q "iterations.toml:3:.*key 'search.planning_iterations': expected an integer from 1 to 16, found 100" "$work/err" ||
   fail "planning_iterations = 100: $(cat "$work/err")"
 [[ ! -s "$work/out" ]] || fail "planning_iterations = 100 ran a mission"

@@ -1,5 +1,6 @@
 // fidseek: the onboard firmware (DESIGN.md "One binary on the robot").
 #include <cstdio>
+#include <cstring>
 #include <exception>
 
 #include "firmware/command_line.hpp"
@@ -59,7 +60,9 @@ int main(int argc, char** argv) {
     config = load(command);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fidseek: %s\n", e.what());
-    if (command.config_path == kDefaultConfigPath) {  // a bare fidseek: say what it looked for
+    // A bare fidseek: say what it looked for (the strings, not the pointers: identical literals
+    // are merged in optimised builds only).
+    if (std::strcmp(command.config_path, kDefaultConfigPath) == 0) {
       std::fprintf(stderr,
                    "fidseek: that is the installed default (cmake --install puts it there); "
                    "give another with --config FILE, e.g. --config firmware/fidseek.sim.toml "

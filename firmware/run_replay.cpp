@@ -100,6 +100,10 @@ std::size_t replay_end(const std::vector<std::string>& lines, std::size_t& fault
 // kinematics through libm's cos and sin, whose last bit differs between x86-64 and armhf
 // (measured: 0.46118070469092409 against ...398 m in the committed run).
 constexpr double kPositionTolerance = 1e-12;  // m
+// The event's time (field 2) may differ by as little: a point's arrival comes from the IK's
+// joints through the same libm (measured: 6.9274016407674575 against ...583 s on armhf).
+constexpr double kTimeTolerance = 1e-12;  // s
+constexpr std::size_t kTimeField = 2;
 
 bool same_event(const std::string& a, const std::string& b) {
   if (a == b) {
@@ -119,7 +123,12 @@ bool same_event(const std::string& a, const std::string& b) {
     return false;
   }
   for (std::size_t i = 0; i + 2 < ta.size(); ++i) {
-    if (ta[i] != tb[i]) {
+    if (i == kTimeField) {
+      if (!(std::abs(std::strtod(ta[i].c_str(), nullptr) - std::strtod(tb[i].c_str(), nullptr)) <=
+            kTimeTolerance)) {
+        return false;
+      }
+    } else if (ta[i] != tb[i]) {
       return false;
     }
   }

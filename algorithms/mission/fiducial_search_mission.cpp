@@ -676,12 +676,9 @@ void FiducialSearchMission::observe_misses(const MissionInputs& in) {
   }
 }
 
-search::SearchStatus FiducialSearchMission::plan_bayesian(const MissionInputs& in) {
+search::BayesianSearchRequest FiducialSearchMission::bayesian_request(
+    const MissionInputs& in) const {
   const double t = in.time;
-  if (!belief_active_ && !start_belief(in)) {
-    return search::SearchStatus::kCovarianceNotPositive;
-  }
-  observe_misses(in);
   search::BayesianSearchRequest request;
   request.base_mean = believed_base_position(t, in);
   request.base_heading = believed_heading(in);
@@ -690,6 +687,16 @@ search::SearchStatus FiducialSearchMission::plan_bayesian(const MissionInputs& i
   request.tool_ground = ground_point_at(t, in);
   request.growth = error_growth();
   request.tau = t - filter_time_;
+  return request;
+}
+
+search::SearchStatus FiducialSearchMission::plan_bayesian(const MissionInputs& in) {
+  const double t = in.time;
+  if (!belief_active_ && !start_belief(in)) {
+    return search::SearchStatus::kCovarianceNotPositive;
+  }
+  observe_misses(in);
+  const search::BayesianSearchRequest request = bayesian_request(in);
   search::BayesianSearchParams params = config_.bayesian.search;
   params.retiming = config_.retiming;
   const search::SearchStatus status =
@@ -709,14 +716,8 @@ search::SearchStatus FiducialSearchMission::plan_bayesian_tilt(const MissionInpu
   }
   observe_misses(in);
   search::BayesianTiltSearchRequest request;
-  search::BayesianSearchRequest& at = request.position;
-  at.base_mean = believed_base_position(t, in);
-  at.base_heading = believed_heading(in);
-  at.fiducial = config_.fiducials[current_];
-  at.base_velocity = base_velocity_in_base(in);
-  at.tool_ground = ground_point_at(t, in);
-  at.growth = error_growth();
-  at.tau = t - filter_time_;
+  request.position = bayesian_request(in);
+  const search::BayesianSearchRequest& at = request.position;
   request.tool_lean = tool_lean_at(t, in);
   search::BayesianTiltSearchParams params;
   params.position = config_.bayesian.search;

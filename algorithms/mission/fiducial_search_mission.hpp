@@ -149,6 +149,8 @@ class FiducialSearchMission {
   [[nodiscard]] Vec2 base_velocity_in_base(const MissionInputs& in) const;
   [[nodiscard]] search::SearchStatus plan_approach(const MissionInputs& in);
   [[nodiscard]] search::SearchStatus plan_search(const MissionInputs& in);
+  // Both bayesian plans' request: the believed base, the fiducial, the aim and the growth now.
+  [[nodiscard]] search::BayesianSearchRequest bayesian_request(const MissionInputs& in) const;
   [[nodiscard]] search::SearchStatus plan_bayesian(const MissionInputs& in);
   [[nodiscard]] search::SearchStatus plan_bayesian_tilt(const MissionInputs& in);
   [[nodiscard]] search::SearchStatus plan_spiral_tilt(const MissionInputs& in);

@@ -100,7 +100,11 @@ RunOutcome ControlCycle::step(double now_s, OperatorIntent intent) {
   if (e_stop_failed) {
     return fault(now_s, "base", devices_.base.message());
   }
-  if (base.fault) {
+  // The controller's e-stop flag in a SIP that came back within this very cycle is the answer
+  // to the operator's E_STOP, not a device fault: the mission still hears the abort and the run
+  // ends as an emergency stop (a slow host, the e2e console test under ASan, saw it).
+  const bool e_stop_answered = intent == OperatorIntent::kEmergencyStop && base.e_stopped;
+  if (base.fault && !e_stop_answered) {
     return fault(now_s, "base", devices_.base.message());
   }
   if (!arm_ok) {

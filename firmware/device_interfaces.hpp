@@ -17,6 +17,7 @@ enum class DeviceStatus { kOk, kFault };
 // Odometry of the base in its own odometric frame (after the SETO of start-up), SI.
 struct BaseReading {
   bool fault = false;             // link lost, port error, controller e-stop, wheel stall
+  bool e_stopped = false;         // the fault is the controller's e-stop (its flag in the SIP)
   bool has_odometry = false;      // at least one SIP since start-up
   bool odometry_updated = false;  // a new SIP in this cycle
   double x = 0.0;                 // m

@@ -118,6 +118,7 @@ BaseReading PioneerBase::update(double now_s) {
                    "%s: the client sent STOP because the control loop stalled", port);
   } else if (odo.e_stop) {
     reading.fault = true;
+    reading.e_stopped = true;
     format_message(message_.data(), message_.size(), "%s: the controller reports its e-stop", port);
   } else if (odo.left_stalled || odo.right_stalled) {
     reading.fault = true;

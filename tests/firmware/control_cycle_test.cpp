@@ -201,6 +201,29 @@ SCENARIO("the operator's e-stop reaches the base before anything else") {
   }
 }
 
+SCENARIO("the controller's e-stop flag in the cycle that sent E_STOP is the e-stop's answer") {
+  Rig rig;
+  REQUIRE(rig.run(0, 50) == RunOutcome::kRunning);
+  rig.base.answer_e_stop_at_once = true;  // a SIP with the flag arrived during update()
+  CHECK(rig.cycle.step(kEpoch + 0.5, OperatorIntent::kEmergencyStop) == RunOutcome::kEmergencyStop);
+  CHECK(std::string(rig.cycle.stop_reason()) == "operator: emergency stop");
+  CHECK(rig.mission.phase() == mission::MissionPhase::kAborted);
+  CHECK(rig.log.text().find("run_aborted") != std::string::npos);
+  CHECK(rig.base.speed() == 0.0);
+}
+
+SCENARIO("the controller's e-stop without the operator's is a device fault") {
+  Rig rig;
+  REQUIRE(rig.run(0, 50) == RunOutcome::kRunning);
+  rig.base.controller_e_stop = true;  // someone pressed the red button on the robot
+  const int stops_before = rig.base.stops;
+  CHECK(rig.cycle.step(kEpoch + 0.5, OperatorIntent::kNone) == RunOutcome::kDeviceFault);
+  CHECK(std::string(rig.cycle.stop_reason()) ==
+        "base: fake base: the controller reports its e-stop");
+  CHECK(rig.base.stops == stops_before + 1);                      // the safe stop's STOP
+  CHECK(rig.mission.phase() == mission::MissionPhase::kRunning);  // the mission never stepped
+}
+
 SCENARIO("an operator abort ends the run as aborted") {
   Rig rig;
   REQUIRE(rig.run(0, 10) == RunOutcome::kRunning);

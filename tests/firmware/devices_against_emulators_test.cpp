@@ -90,6 +90,20 @@ SCENARIO("start-up, control cycles and a safe stop against the device emulators"
         CHECK(log.text().find("arm held at its present position") != std::string::npos);
       }
     }
+    AND_WHEN("the base is sent E_STOP") {
+      REQUIRE(base.emergency_stop() == DeviceStatus::kOk);
+      BaseReading reading;
+      for (int k = 0; k < 100 && !reading.fault; ++k) {  // the next SIPs (10 Hz) carry the flag
+        clock.sleep_until(clock.now() + 0.01);
+        reading = base.update(clock.now());
+      }
+      THEN("its reading is a fault that says it is the controller's e-stop") {
+        CHECK(reading.fault);
+        CHECK(reading.e_stopped);
+        CHECK(std::string(base.message()).find("the controller reports its e-stop") !=
+              std::string::npos);
+      }
+    }
     base.shutdown();
   }
   pioneer.stop();

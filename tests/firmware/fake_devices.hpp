@@ -51,7 +51,9 @@ class FakeBase final : public firmware::BaseDevice {
     reading_.speed = speed_;
     reading_.heading = heading_;
     reading_.has_odometry = true;
-    reading_.fault = fail_update;
+    // The controller's e-stop flag: its button, or a SIP that answers our E_STOP at once.
+    reading_.e_stopped = controller_e_stop || (answer_e_stop_at_once && emergency_stops > 0);
+    reading_.fault = fail_update || reading_.e_stopped;
     return reading_;
   }
   DeviceStatus drive(double speed_m_s, double heading_rad) override {
@@ -78,7 +80,11 @@ class FakeBase final : public firmware::BaseDevice {
     speed_ = 0.0;
     return DeviceStatus::kOk;
   }
-  const char* message() const override { return fail_update ? "fake base: link lost" : ""; }
+  const char* message() const override {
+    return fail_update          ? "fake base: link lost"
+           : reading_.e_stopped ? "fake base: the controller reports its e-stop"
+                                : "";
+  }
   bool stopped_at_link_loss() const override { return stop_sent_at_link_loss; }
 
   // Puts the base at a pose of its odometric frame.
@@ -90,6 +96,8 @@ class FakeBase final : public firmware::BaseDevice {
 
   bool fail_update = false;
   bool fail_stop = false;               // stop() cannot reach the base (its port is closed)
+  bool controller_e_stop = false;       // the e-stop button on the robot is pressed
+  bool answer_e_stop_at_once = false;   // the SIP saying so comes in the cycle that sent E_STOP
   bool stop_sent_at_link_loss = false;  // the client sent STOP + CLOSE before closing the port
   int drives = 0;
   int stops = 0;

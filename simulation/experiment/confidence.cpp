@@ -1,5 +1,6 @@
 #include "simulation/experiment/confidence.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -10,6 +11,16 @@ namespace fidseek::sim {
 double student_t_975(std::size_t dof) {
   if (dof == 0) {
     return std::numeric_limits<double>::infinity();
+  }
+  // dof 1..30: the table (6 decimals; Student's t, two-sided 95 %). The expansion below is 3.0
+  // short at dof 1 and 0.023 at dof 3, so few-repetition intervals need the table.
+  static constexpr std::array<double, 30> kTable{
+      12.706205, 4.302653, 3.182446, 2.776445, 2.570582, 2.446912, 2.364624, 2.306004,
+      2.262157,  2.228139, 2.200985, 2.178813, 2.160369, 2.144787, 2.131450, 2.119905,
+      2.109816,  2.100922, 2.093024, 2.085963, 2.079614, 2.073873, 2.068658, 2.063899,
+      2.059539,  2.055529, 2.051831, 2.048407, 2.045230, 2.042272};
+  if (dof <= kTable.size()) {
+    return kTable[dof - 1];
   }
   const double z = 1.959963984540054;
   const double z3 = z * z * z;

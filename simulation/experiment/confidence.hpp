@@ -16,9 +16,9 @@ struct MeanInterval {
   double half_width = 0.0;  // mean +- half_width covers the true mean 95 % of the time
 };
 
-// t_{0.975, dof}: Student's t quantile by the Cornish-Fisher expansion about the normal
-// quantile z = 1.959964 (Abramowitz and Stegun 26.7.5), within 2e-3 of the table for dof >= 3
-// and within 1e-5 for dof >= 30. Infinity for dof = 0.
+// t_{0.975, dof}: Student's t quantile, from the table for dof <= 30 and beyond by the
+// Cornish-Fisher expansion about the normal quantile z = 1.959964 (Abramowitz and Stegun
+// 26.7.5), within 2e-6 of the exact value there. Infinity for dof = 0.
 [[nodiscard]] double student_t_975(std::size_t dof);
 
 // mean +- t_{0.975, n-1} s / sqrt(n), s the sample standard deviation. Half width 0 for n < 2.

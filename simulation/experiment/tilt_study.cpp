@@ -108,6 +108,46 @@ TiltStudy run_tilt_study(const Scenario& tilted, const TiltStudyOptions& options
   return study;
 }
 
+void write_tilt_sections(std::ostream& md, const Scenario& tilted, const TiltStudy& study,
+                         const TiltStudyOptions& options, const std::string& heading,
+                         const std::string& figures) {
+  md << "The world: `" << tilted.source << "` (tubes leaning "
+     << fixed(tilted.world.tube_tilt_sigma / kDegree, 1) << " deg per axis, the plate rolled "
+     << fixed(tilted.world.artifact_roll / kDegree, 1) << " deg and pitched "
+     << fixed(tilted.world.artifact_pitch / kDegree, 1) << " deg), " << options.repetitions
+     << " repetitions per method and speed, paired seeds.\n\n"
+     << "A beam must cross a tube's opening and its reflector, 66.7 mm below, within 5.35 mm "
+        "of the axis; a tube leaning by theta puts those two discs H tan(theta) apart, so a "
+        "tool-down beam sees a lens (4.9 mm wide at 5 deg) and nothing past 9.1 deg. "
+        "`bayesian-6dof` searches position and the tube's lean together, tilting the tool; "
+        "`spiral-6dof` is the filter's spiral repeated at five tool leans.\n\n"
+     << heading << " The tilted world\n\n";
+  write_method_comparison(md, {WorldRuns{"tilted", tilted.source, study.tilted}});
+  md << "\n"
+     << heading
+     << " Against tube tilt\n\nEach rung: the tubes' lean sigma per axis, the plate's roll "
+        "and pitch in proportion (0 deg is the hard world, every tube upright), "
+     << options.ladder_repetitions << " repetitions per method and speed. Figures: " << figures
+     << "tilt-intercepted.png, " << figures << "tilt-search-time.png (and .svg).\n\n";
+  write_ladder_table(md, study, RunMetric::kIntercepted, "n_f");
+  md << '\n';
+  write_ladder_table(md, study, RunMetric::kMeanSearchTime, "t_i (s)");
+  md << "\nPaired differences per rung (bayesian-6dof - bayesian; an interval that holds 0 "
+        "is no difference the experiment resolves):\n\n| tilt sigma (deg) | n_f | t_i (s) |\n"
+        "|---|---|---|\n";
+  for (const TiltRung& rung : study.ladder) {
+    md << "| " << fixed(rung.sigma_deg, 1) << " | "
+       << interval(paired_difference(rung.results, mission::SearchMethod::kBayesian6dof,
+                                     mission::SearchMethod::kBayesian, RunMetric::kIntercepted),
+                   2)
+       << " | "
+       << interval(paired_difference(rung.results, mission::SearchMethod::kBayesian6dof,
+                                     mission::SearchMethod::kBayesian, RunMetric::kMeanSearchTime),
+                   2)
+       << " |\n";
+  }
+}
+
 void write_tilt_study(const std::string& folder, const Scenario& tilted, const TiltStudy& study,
                       const TiltStudyOptions& options, const std::string& command) {
   make_folder(folder);
@@ -139,40 +179,8 @@ void write_tilt_study(const std::string& folder, const Scenario& tilted, const T
   }
   std::ofstream md = open_file(folder + "/report.md");
   md << "# Search in position and tilt: the paper's future work\n\n"
-     << "Written by `" << command << "` from `" << tilted.source << "` (tubes leaning "
-     << fixed(tilted.world.tube_tilt_sigma / kDegree, 1) << " deg per axis, the plate rolled "
-     << fixed(tilted.world.artifact_roll / kDegree, 1) << " deg and pitched "
-     << fixed(tilted.world.artifact_pitch / kDegree, 1) << " deg), " << options.repetitions
-     << " repetitions per method and speed, paired seeds.\n\n"
-     << "A beam must cross a tube's opening and its reflector, 66.7 mm below, within 5.35 mm "
-        "of the axis; a tube leaning by theta puts those two discs H tan(theta) apart, so a "
-        "tool-down beam sees a lens (4.9 mm wide at 5 deg) and nothing past 9.1 deg. "
-        "`bayesian-6dof` searches position and the tube's lean together, tilting the tool; "
-        "`spiral-6dof` is the filter's spiral repeated at five tool leans.\n\n"
-     << "## The tilted world\n\n";
-  write_method_comparison(md, {WorldRuns{"tilted", tilted.source, study.tilted}});
-  md << "\n## Against tube tilt\n\nEach rung: the tubes' lean sigma per axis, the plate's roll "
-        "and pitch in proportion (0 deg is the hard world, every tube upright), "
-     << options.ladder_repetitions
-     << " repetitions per method and speed. Figures: tilt-intercepted.png, "
-        "tilt-search-time.png (and .svg).\n\n";
-  write_ladder_table(md, study, RunMetric::kIntercepted, "n_f");
-  md << '\n';
-  write_ladder_table(md, study, RunMetric::kMeanSearchTime, "t_i (s)");
-  md << "\nPaired differences per rung (bayesian-6dof - bayesian, n_f; an interval that holds 0 "
-        "is no difference the experiment resolves):\n\n| tilt sigma (deg) | n_f | t_i (s) |\n"
-        "|---|---|---|\n";
-  for (const TiltRung& rung : study.ladder) {
-    md << "| " << fixed(rung.sigma_deg, 1) << " | "
-       << interval(paired_difference(rung.results, mission::SearchMethod::kBayesian6dof,
-                                     mission::SearchMethod::kBayesian, RunMetric::kIntercepted),
-                   2)
-       << " | "
-       << interval(paired_difference(rung.results, mission::SearchMethod::kBayesian6dof,
-                                     mission::SearchMethod::kBayesian, RunMetric::kMeanSearchTime),
-                   2)
-       << " |\n";
-  }
+     << "Written by `" << command << "`. ";
+  write_tilt_sections(md, tilted, study, options, "##", "");
   if (!md) {
     throw std::runtime_error("cannot write " + folder + "/report.md");
   }

@@ -6,6 +6,7 @@
 // the artifact's roll and pitch scaled in proportion (sigma 0: every tube upright, the plate
 // level, the hard world exactly). What the robot knows ([robot]) is the same on every rung.
 
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,6 +41,14 @@ struct TiltStudy {
 
 // Runs the study (progress lines on stderr).
 [[nodiscard]] TiltStudy run_tilt_study(const Scenario& tilted, const TiltStudyOptions& options);
+
+// The study's findings as markdown: the tilted world's method comparison, the ladder's n_f and
+// t_i tables and the bayesian-6dof - bayesian paired differences, under `heading`-level titles
+// ("##", "###"), the figures named under the folder `figures` ("" or "tilt/"). report.md holds
+// them; so does fidseek-sim paper's comparison.md.
+void write_tilt_sections(std::ostream& md, const Scenario& tilted, const TiltStudy& study,
+                         const TiltStudyOptions& options, const std::string& heading,
+                         const std::string& figures);
 
 // report.md, runs.csv, ladder.csv, ladder.dat, tilt.gp in `folder` (created), the figures drawn
 // when options.plots. Throws std::runtime_error on a file or gnuplot that fails.

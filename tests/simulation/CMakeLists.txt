@@ -34,9 +34,11 @@ add_test(NAME "fidseek-sim messages: readable ranges, refused iterations, why no
 set_tests_properties("fidseek-sim messages: readable ranges, refused iterations, why nothing was planned"
   PROPERTIES TIMEOUT 30)
 
-# fidseek-sim's experiment code (simulation/experiment): the bayesian belief `samples` prints,
-# against closed forms.
-fidseek_add_test(NAME experiment_tests SOURCES search_belief_test.cpp LIBS fidseek_experiment)
+# fidseek-sim's experiment code (simulation/experiment) against closed forms: the bayesian
+# belief `samples` prints; the reports' t intervals and paired differences, and the 6DOF
+# study's tables built from runs of known figures.
+fidseek_add_test(NAME experiment_tests SOURCES search_belief_test.cpp confidence_test.cpp
+  LIBS fidseek_experiment)
 
 # Under ASan + UBSan at -O0 every fidseek-sim process spends ~13 s building the arm's reach and
 # a mission takes ~60 times as long: the bounds below scale (as tests/firmware's do).

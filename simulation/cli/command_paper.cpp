@@ -1,5 +1,7 @@
-// fidseek-sim paper: the paper's simulated experiment (1 to 3 cm/s in 0.25 cm/s steps, 10
-// repetitions, both methods, n_i = 5) with its figures and a report beside the paper's numbers.
+// fidseek-sim paper: the paper's simulated experiment (1 to 3 cm/s in 0.25 cm/s steps, 30
+// repetitions, every tool-down method, n_i = 5) in the paper's world and the hard one, with its
+// figures and a report beside the paper's numbers; then the paper's future work, the 6DOF study
+// (tilted tubes, every method, simulation/experiment/tilt_study.hpp) in tilt/.
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -14,6 +16,7 @@
 #include "simulation/experiment/method_comparison.hpp"
 #include "simulation/experiment/paper_report.hpp"
 #include "simulation/experiment/sweep.hpp"
+#include "simulation/experiment/tilt_study.hpp"
 
 namespace fidseek::sim::cli {
 
@@ -25,6 +28,9 @@ struct PaperOptionsCli {
   int repetitions = 30;
   unsigned threads = 0;
   bool plots = true;
+  std::string tilted = "simulation/scenarios/tilted.toml";
+  bool tilt = true;
+  TiltStudyOptions tilt_study;
 };
 
 // One world's sweep, its report files in `folder`, and its runs for the comparison.
@@ -74,15 +80,46 @@ void add_paper_command(CLI::App& app, const CommonOptions& common) {
   paper->add_option("--repetitions", options->repetitions, "runs per method, speed and world")
       ->check(CLI::Range(2, 1000))
       ->capture_default_str();
+  paper->add_option("--tilted-scenario", options->tilted, "the 6DOF study's tilted world")
+      ->capture_default_str();
+  paper
+      ->add_option("--tilt-repetitions", options->tilt_study.repetitions,
+                   "6DOF study: runs per method and speed in the tilted world")
+      ->check(CLI::Range(2, 1000))
+      ->capture_default_str();
+  paper
+      ->add_option("--tilt-ladder-repetitions", options->tilt_study.ladder_repetitions,
+                   "6DOF study: runs per method, speed and rung of the tilt ladder")
+      ->check(CLI::Range(2, 1000))
+      ->capture_default_str();
+  paper
+      ->add_option("--tilt-sigmas", options->tilt_study.sigmas_deg,
+                   "6DOF study: the ladder's tube tilts (deg per axis)")
+      ->check(CLI::Range(0.0, 20.0));
+  paper->add_flag("!--no-tilt", options->tilt, "skip the 6DOF study (tilt/)");
   paper->callback([options, &common] {
     // The paper's world (the --scenario file or the built-in paper.toml) and the hard world,
     // each with every method on the same seeds; then the methods compared across both.
     check_output_folder(options->output, "--output");  // before the first mission
+    // The 6DOF study's world is read before the first mission too: a bad file fails at once.
+    std::unique_ptr<Scenario> tilted;
+    if (options->tilt) {
+      tilted = std::make_unique<Scenario>(load_scenario(options->tilted));
+    }
     std::vector<WorldRuns> worlds;
     worlds.push_back(run_world("paper", load_scenario_option(common.scenario), options->repetitions,
                                options->threads, options->output, options->plots));
     worlds.push_back(run_world("hard", load_scenario(options->hard), options->repetitions,
                                options->threads, options->output + "/hard", options->plots));
+    TiltStudy study;
+    if (tilted) {
+      options->tilt_study.threads = options->threads;
+      options->tilt_study.plots = options->plots;
+      study = run_tilt_study(*tilted, options->tilt_study);
+      write_tilt_study(options->output + "/tilt", *tilted, study, options->tilt_study,
+                       "fidseek-sim paper");
+      std::cerr << "wrote " << options->output << "/tilt/report.md\n";
+    }
     const std::string path = options->output + "/comparison.md";
     std::ofstream out(path);
     out << "# The methods compared, paper world and hard world\n\n"
@@ -90,6 +127,10 @@ void add_paper_command(CLI::App& app, const CommonOptions& common) {
         << "seeds: every method meets the same worlds. Per-world reports: report.md (paper) and "
            "hard/report.md.\n\n";
     write_method_comparison(out, worlds);
+    if (tilted) {
+      out << "\n## The paper's future work: search in position and tilt (tilt/report.md)\n\n";
+      write_tilt_sections(out, *tilted, study, options->tilt_study, "###", "tilt/");
+    }
     if (!out) {
       throw std::runtime_error("cannot write " + path);
     }

@@ -6,7 +6,8 @@
 #     refused with file:line:column, the key and the range, before any mission;
 #   - a mission where nothing could be planned says why: fiducials 0.70 m beside the track
 #     (the short scenario's arm reaches 0.356 m about its mount, simulation/scenarios/short.toml)
-#     are never within reach: "why" in the JSON and one line per fiducial on stderr.
+#     are never within reach: "why" in the JSON and one line per fiducial on stderr;
+#   - paper with a tilted world that is not there fails before its first mission, exit 3.
 # usage: cli_messages_test.sh FIDSEEK_SIM SOURCE_DIR
 set -u
 sim="$1"
@@ -58,3 +59,13 @@ PY
 [[ "$(grep -c "^fidseek-sim run: fiducial [1-3] missed: never within the arm's reach" "$work/err")" == 3 ]] ||
   fail "stderr does not say why per fiducial: $(cat "$work/err")"
 echo "ok: out of reach: $(head -n 1 "$work/err")"
+
+# paper's 6DOF study reads its tilted world before the first mission: a missing file fails at
+# once (exit 3), names the file, and writes no report.
+rc=0
+timeout 20 "$sim" paper --tilted-scenario "$work/no-such-tilted.toml" --output "$work/paper" \
+  >"$work/out" 2>"$work/err" || rc=$?
+[[ $rc -eq 3 ]] || fail "paper with a missing tilted world: exit $rc, expected 3: $(cat "$work/err")"
+grep -q "no-such-tilted.toml" "$work/err" || fail "paper does not name the tilted world: $(cat "$work/err")"
+[[ ! -e "$work/paper/comparison.md" ]] || fail "paper wrote a comparison before it failed"
+echo "ok: paper, missing tilted world: $(head -n 1 "$work/err")"

@@ -4,6 +4,11 @@ add_library(fidseek_test_support STATIC support/allocation_counter.cpp support/c
 target_include_directories(fidseek_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fidseek_test_support PUBLIC Catch2::Catch2 Eigen3::Eigen PRIVATE fidseek::warnings)
 target_compile_definitions(fidseek_test_support PUBLIC EIGEN_RUNTIME_NO_MALLOC)
+# Catch2's runner pulls in libstdc++'s <regex>; GCC 12 at -O1 with ASan (host-debug) reports a
+# std::function member inside it as maybe-uninitialized: a known GCC 12 false positive in the
+# system header, not in our code. Only this file, only that warning.
+set_source_files_properties(support/catch_main.cpp PROPERTIES
+  COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 
 # fidseek_add_test(NAME name SOURCES ... LIBS ...): one Catch2 binary, its cases discovered by ctest.
 function(fidseek_add_test)

@@ -405,8 +405,12 @@ void PioneerClient::fail(PioneerFault fault, double now, const char* format, ...
   if (length < 0) {
     detail[0] = '\0';
   }
-  std::snprintf(error_.data(), error_.size(), "pioneer on %s: %s: %s", config_.device.data(),
-                to_string(fault), detail);
+  // A message longer than error_ is cut at its end (the port and the fault come first).
+  const int written = std::snprintf(error_.data(), error_.size(), "pioneer on %s: %s: %s",
+                                    config_.device.data(), to_string(fault), detail);
+  if (written < 0) {
+    error_[0] = '\0';
+  }
   stop_sent_at_fault_ = false;
   if (port_->is_open() && fault != PioneerFault::kPortIoError &&
       (state_ == PioneerState::kConnected || state_ == PioneerState::kOpening)) {

@@ -1,5 +1,6 @@
 # The time bounds of the whole-program tests below are the release build's; the sanitizer
-# build (ASan + UBSan at -O0) runs the same code ~20 times slower, so they scale with it.
+# build (ASan + UBSan at -O1) runs the same code 3 to 14 times slower (device_errors_test.sh
+# 4.4 s against 0.31 s on the 2-core VM), so they scale with it, with room for a loaded host.
 if(FIDSEEK_SANITIZE)
   set(FIDSEEK_TIME_SCALE 20)
 else()

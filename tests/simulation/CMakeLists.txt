@@ -40,8 +40,9 @@ set_tests_properties("fidseek-sim messages: readable ranges, refused iterations,
 fidseek_add_test(NAME experiment_tests SOURCES search_belief_test.cpp confidence_test.cpp
   LIBS fidseek_experiment)
 
-# Under ASan + UBSan at -O0 every fidseek-sim process spends ~13 s building the arm's reach and
-# a mission takes ~60 times as long: the bounds below scale (as tests/firmware's do).
+# Under ASan + UBSan (host-debug, -O1) every fidseek-sim process builds the arm's reach and runs
+# its missions about 10 times slower (the shard test: 4.6 s against 0.46 s): the bounds below
+# scale (as tests/firmware's do). They were set at -O0, ~60 times slower, and are time-outs only.
 if(FIDSEEK_SANITIZE)
   set(FIDSEEK_SIM_TEST_TIMEOUT 900)
 else()

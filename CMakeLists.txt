@@ -27,7 +27,6 @@ include(FidseekWarnings)
 include(FidseekDependencies)
 
 add_subdirectory(algorithms)
-add_subdirectory(toml_input)
 add_subdirectory(drivers)
 add_subdirectory(console)
 add_subdirectory(firmware)

@@ -4,6 +4,9 @@
 add_library(fidseek_drivers INTERFACE)
 add_library(fidseek::drivers ALIAS fidseek_drivers)
 
+# The check every TOML text passes before toml++ parses it: a pure codec-like boundary in front
+# of the library, used by both TOML readers (firmware and simulation may use drivers' codecs).
+add_subdirectory(toml_input)
 add_subdirectory(serial)
 add_subdirectory(pioneer)
 add_subdirectory(cyton)

@@ -14,9 +14,9 @@
 
 #include "algorithms/mission/fiducial_search_mission.hpp"
 #include "drivers/cyton/joint_calibration.hpp"
+#include "drivers/toml_input/toml_input_check.hpp"
 #include "firmware/config_limits.hpp"
 #include "firmware/config_source.hpp"
-#include "toml_input/toml_input_check.hpp"
 
 namespace fidseek::firmware {
 

@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "algorithms/search/iterative_retiming.hpp"
-#include "toml_input/toml_input_check.hpp"
+#include "drivers/toml_input/toml_input_check.hpp"
 
 namespace fidseek::sim {
 

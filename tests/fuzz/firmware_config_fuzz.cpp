@@ -1,6 +1,6 @@
 // Fuzz target: the firmware's TOML configuration reader (firmware/config_file.cpp) behind the
-// TOML boundary (toml_input/). Invariants: the only exception is ConfigError, and every refusal
-// starts with "fuzz.toml:LINE:COLUMN: " (or names a key at fuzz.toml:LINE:COLUMN); text the
+// TOML boundary (drivers/toml_input/). Invariants: the only exception is ConfigError, and every
+// refusal starts with "fuzz.toml:LINE:COLUMN: " (or names a key at fuzz.toml:LINE:COLUMN); text the
 // boundary refuses is never given to toml++ (the reader reports the boundary's own position).
 #include <cstddef>
 #include <cstdint>
@@ -8,10 +8,10 @@
 #include <string>
 #include <string_view>
 
+#include "drivers/toml_input/toml_input_check.hpp"
 #include "firmware/config_file.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
 #include "tests/fuzz/toml_message_check.hpp"
-#include "toml_input/toml_input_check.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -9,10 +9,10 @@
 #include <string>
 #include <string_view>
 
+#include "drivers/toml_input/toml_input_check.hpp"
 #include "simulation/world/scenario.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
 #include "tests/fuzz/toml_message_check.hpp"
-#include "toml_input/toml_input_check.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -1,8 +1,8 @@
-// Fuzz target: the TOML boundary itself in front of the raw library (toml_input/ + toml++ 3.3.0,
-// with its assertions on in the fuzz preset). Invariants: every text check_toml_input() lets
-// through parses or throws toml::parse_error naming a line, with no UBSan report or assertion.
-// (toml++'s formatter is not used by fidseek and has UB of its own on some floats, so no
-// format round trip here.)
+// Fuzz target: the TOML boundary itself in front of the raw library (drivers/toml_input/ +
+// toml++ 3.3.0, with its assertions on in the fuzz preset). Invariants: every text
+// check_toml_input() lets through parses or throws toml::parse_error naming a line, with no UBSan
+// report or assertion. (toml++'s formatter is not used by fidseek and has UB of its own on some
+// floats, so no format round trip here.)
 #include <toml++/toml.h>
 #include <cstddef>
 #include <cstdint>
@@ -10,8 +10,8 @@
 #include <string>
 #include <string_view>
 
+#include "drivers/toml_input/toml_input_check.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
-#include "toml_input/toml_input_check.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

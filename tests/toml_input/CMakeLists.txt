@@ -1,4 +1,4 @@
-# The TOML boundary (toml_input/) and both readers behind it.
+# The TOML boundary (drivers/toml_input/) and both readers behind it.
 fidseek_add_test(NAME toml_input_tests
   SOURCES toml_input_check_test.cpp config_boundary_test.cpp
   LIBS fidseek::toml_input fidseek_firmware_config)

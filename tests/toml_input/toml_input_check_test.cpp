@@ -1,7 +1,7 @@
 // The boundary in front of toml++ (toml_input/): what it rejects, where it says, and that it lets
 // ordinary TOML through. The regression inputs come from issue 10; the code-point boundaries were
 // measured by running toml++ 3.3.0 under UBSan on "a = 1 <c>\n" for each boundary character.
-#include "toml_input/toml_input_check.hpp"
+#include "drivers/toml_input/toml_input_check.hpp"
 
 #include <catch2/catch.hpp>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "toml_input/toml_input_check.hpp"
+#include "drivers/toml_input/toml_input_check.hpp"
 
 #include <cstddef>
 #include <cstdio>

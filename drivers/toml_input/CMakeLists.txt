@@ -1,4 +1,4 @@
-# toml_input/: the check every TOML text passes before toml++ parses it. Standard library only,
+# drivers/toml_input/: the check every TOML text passes before toml++ parses it. Standard library only,
 # so both TOML readers (firmware/config_file.cpp, simulation/world/scenario.cpp) can link it
 # without either depending on the other.
 add_library(fidseek_toml_input STATIC toml_input_check.cpp)

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <iterator>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "simulation/cli/commands.hpp"
@@ -82,29 +83,16 @@ void add_paper_command(CLI::App& app, const CommonOptions& common) {
       ->capture_default_str();
   paper->add_option("--tilted-scenario", options->tilted, "the 6DOF study's tilted world")
       ->capture_default_str();
-  paper
-      ->add_option("--tilt-repetitions", options->tilt_study.repetitions,
-                   "6DOF study: runs per method and speed in the tilted world")
-      ->check(CLI::Range(2, 1000))
-      ->capture_default_str();
-  paper
-      ->add_option("--tilt-ladder-repetitions", options->tilt_study.ladder_repetitions,
-                   "6DOF study: runs per method, speed and rung of the tilt ladder")
-      ->check(CLI::Range(2, 1000))
-      ->capture_default_str();
-  paper
-      ->add_option("--tilt-sigmas", options->tilt_study.sigmas_deg,
-                   "6DOF study: the ladder's tube tilts (deg per axis)")
-      ->check(CLI::Range(0.0, 20.0));
+  add_tilt_study_options(*paper, options->tilt_study, "tilt-");
   paper->add_flag("!--no-tilt", options->tilt, "skip the 6DOF study (tilt/)");
   paper->callback([options, &common] {
     // The paper's world (the --scenario file or the built-in paper.toml) and the hard world,
     // each with every method on the same seeds; then the methods compared across both.
     check_output_folder(options->output, "--output");  // before the first mission
     // The 6DOF study's world is read before the first mission too: a bad file fails at once.
-    std::unique_ptr<Scenario> tilted;
+    std::optional<Scenario> tilted;
     if (options->tilt) {
-      tilted = std::make_unique<Scenario>(load_scenario(options->tilted));
+      tilted = load_scenario(options->tilted);
     }
     std::vector<WorldRuns> worlds;
     worlds.push_back(run_world("paper", load_scenario_option(common.scenario), options->repetitions,

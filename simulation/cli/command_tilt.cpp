@@ -21,6 +21,24 @@ struct TiltOptionsCli {
 
 }  // namespace
 
+void add_tilt_study_options(CLI::App& command, TiltStudyOptions& study, const std::string& prefix) {
+  const std::string lead = prefix.empty() ? "" : "6DOF study: ";
+  command
+      .add_option("--" + prefix + "repetitions", study.repetitions,
+                  lead + "runs per method and speed in the tilted world")
+      ->check(CLI::Range(2, 1000))
+      ->capture_default_str();
+  command
+      .add_option("--" + prefix + "ladder-repetitions", study.ladder_repetitions,
+                  lead + "runs per method, speed and rung of the tilt ladder")
+      ->check(CLI::Range(2, 1000))
+      ->capture_default_str();
+  command
+      .add_option("--" + prefix + "sigmas", study.sigmas_deg,
+                  lead + "the ladder's tube tilts (deg per axis)")
+      ->check(CLI::Range(0.0, 20.0));
+}
+
 void add_tilt_command(CLI::App& app) {
   auto options = std::make_shared<TiltOptionsCli>();
   CLI::App* tilt = app.add_subcommand(
@@ -28,16 +46,7 @@ void add_tilt_command(CLI::App& app) {
   tilt->add_option("--tilted-scenario", options->scenario, "the tilted world")
       ->capture_default_str();
   tilt->add_option("--output", options->output, "output folder")->capture_default_str();
-  tilt->add_option("--repetitions", options->study.repetitions,
-                   "runs per method and speed in the tilted world")
-      ->check(CLI::Range(2, 1000))
-      ->capture_default_str();
-  tilt->add_option("--ladder-repetitions", options->study.ladder_repetitions,
-                   "runs per method, speed and rung")
-      ->check(CLI::Range(2, 1000))
-      ->capture_default_str();
-  tilt->add_option("--sigmas", options->study.sigmas_deg, "the ladder's tube tilts (deg per axis)")
-      ->check(CLI::Range(0.0, 20.0));
+  add_tilt_study_options(*tilt, options->study, "");
   tilt->add_option("--threads", options->study.threads, "worker threads (default: one per core)");
   tilt->add_flag("!--no-plots", options->study.plots, "skip running gnuplot");
   tilt->callback([options] {

@@ -4,6 +4,10 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+namespace fidseek::sim {
+struct TiltStudyOptions;  // simulation/experiment/tilt_study.hpp
+}
+
 namespace fidseek::sim::cli {
 
 // Options every experiment command shares.
@@ -19,6 +23,9 @@ void add_paper_command(CLI::App& app, const CommonOptions& common);
 void add_ladder_command(CLI::App& app, const CommonOptions& common);
 // fidseek-sim tilt: the 6DOF study (its own scenario option).
 void add_tilt_command(CLI::App& app);
+// The 6DOF study's sizes on `command`: --<prefix>repetitions, --<prefix>ladder-repetitions and
+// --<prefix>sigmas (tilt: no prefix; paper: "tilt-"), with their ranges. command_tilt.cpp.
+void add_tilt_study_options(CLI::App& command, TiltStudyOptions& study, const std::string& prefix);
 void add_samples_command(CLI::App& app, const CommonOptions& common);
 void add_serve_command(CLI::App& app, const CommonOptions& common);
 // fidseek-sim report RUN_DIR... : calibration reports of firmware run logs (no scenario).

@@ -88,6 +88,17 @@ struct BayesianConfig {
   // covered what the next one was meant to).
   double replan_ratio = 0.5;
 
+  // Where a hit puts the beam, per axis (m): the observation is the midpoint of the chord the
+  // beam crossed the opening along (fiducial_search_mission.cpp settle_observation), on the
+  // tube's axis along the beam's path and anywhere within c = R - r_b across it; with no
+  // falling edge it is the rising edge, on the rim. sigma = c / sqrt(2), the rim's (the wider of
+  // the two; the chord's across-path offset, uniform on +-c, is c / sqrt(3)): 3.8 mm for the
+  // 12.7 mm tube and a 1 mm beam. The paper's Sigma_vv (13.4 mm) is 3.5 times wider than the
+  // optics allow, and a filter told so learns the run's error from a hit only slowly: measured
+  // in hard.toml (bayesian, 30 repetitions), the mean search time falls from 2.66 s to 1.85 s.
+  static constexpr double kHitSigma = 0.00535 / 1.4142135623730951;
+  static Mat2 hit_noise(double sigma) { return sigma * sigma * Mat2::Identity(); }
+
   static estimation::FilterParams distance_driven_filter() {
     estimation::FilterParams f;
     f.noise_model = estimation::ProcessNoiseModel::kDistanceDriven;
@@ -96,6 +107,7 @@ struct BayesianConfig {
     // random walk of 0.25 deg per sqrt(m), a 0.2 % left/right rolling-radius wander).
     f.per_metre.position = Vec2(1.0e-6, 1.0e-6);
     f.per_metre.velocity = Vec2(1.0e-6, 1.9e-5);
+    f.measurement_noise = hit_noise(kHitSigma);
     return f;
   }
 };

@@ -26,7 +26,6 @@ mission::MissionConfig mission_config_from_scenario(const Scenario& scenario,
   config.bayesian.speed_scale_sigma = robot.speed_scale_sigma;
   config.bayesian.heading_sigma = robot.heading_sigma;
   config.bayesian.aim_sigma = robot.aim_sigma;
-  config.bayesian.filter.measurement_noise = scenario.search.observation_noise.asDiagonal();
   config.bayesian.filter.per_metre.position = robot.position_noise_per_m;
   config.bayesian.filter.per_metre.velocity = robot.velocity_noise_per_m;
   config.bayesian.search.detection_probability = robot.detection_probability;
@@ -37,6 +36,10 @@ mission::MissionConfig mission_config_from_scenario(const Scenario& scenario,
   config.bayesian.search.detection_radius = 0.5 * scenario.world.collimator.inner_diameter -
                                             scenario.world.beam.radius -
                                             0.5 * scenario.world.collimator.height * std::tan(tilt);
+  // Where a hit puts the beam (BayesianConfig::kHitSigma): c / sqrt(2), c = R - r_b.
+  config.bayesian.filter.measurement_noise = mission::BayesianConfig::hit_noise(
+      (0.5 * scenario.world.collimator.inner_diameter - scenario.world.beam.radius) /
+      std::sqrt(2.0));
   config.bayesian.search.settle_time = scenario.arm.settle_time;
   // The 6DOF methods' lean prior: the robot's figure for the tubes, H from the drawing.
   config.tilt.lean.sigma = std::tan(robot.tube_tilt_sigma);

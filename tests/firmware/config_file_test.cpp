@@ -256,3 +256,30 @@ SCENARIO("[cyton] models names the Model Number each servo must report") {
           "bad.toml:2:10: key 'cyton.models': expected an array of 8 integers, found 7 entries");
   }
 }
+
+SCENARIO("[mission] hit_sigma_m sets the bayesian filter's observation noise") {
+  GIVEN("the default") {
+    const FirmwareConfig c = load_config_text(kLayout, "t.toml");
+    // c / sqrt(2) for c = 6.35 mm - 1 mm: (5.35e-3)^2 / 2 = 1.431125e-5 m^2 per axis.
+    CHECK(c.mission.bayesian.filter.measurement_noise(0, 0) == Approx(1.431125e-5).epsilon(1e-12));
+    CHECK(c.mission.bayesian.filter.measurement_noise(1, 1) == Approx(1.431125e-5).epsilon(1e-12));
+    CHECK(c.mission.bayesian.filter.measurement_noise(0, 1) == 0.0);
+    // The paper's filter keeps the paper's Sigma_vv.
+    CHECK(c.mission.filter.measurement_noise(0, 0) == 1.8e-4);
+  }
+  GIVEN("the example file") {
+    const FirmwareConfig c = load_config_file(FIDSEEK_SOURCE_DIR "/firmware/fidseek.example.toml");
+    CHECK(c.mission.bayesian.filter.measurement_noise(0, 0) == Approx(0.0038 * 0.0038));
+  }
+  GIVEN("a 2 mm figure") {
+    const FirmwareConfig c =
+        load_config_text("[mission]\nhit_sigma_m = 0.002\n" + kLayout, "t.toml");
+    CHECK(c.mission.bayesian.filter.measurement_noise(0, 0) == Approx(4.0e-6));
+    CHECK(c.mission.bayesian.filter.measurement_noise(1, 1) == Approx(4.0e-6));
+  }
+  GIVEN("zero, which would make a hit certain") {
+    // 'hit_sigma_m = ' is 14 characters: the value starts in column 15.
+    const std::string e = error_for("[mission]\nhit_sigma_m = 0\n" + kLayout);
+    CHECK(e.rfind("bad.toml:2:15: key 'mission.hit_sigma_m': expected a number", 0) == 0);
+  }
+}

@@ -55,6 +55,7 @@ WorldRuns run_world(const std::string& name, const Scenario& scenario, int repet
   inputs.scenario_name = scenario.source;
   inputs.summary = summarize(inputs.results);
   inputs.command = "fidseek-sim paper";
+  inputs.planning_iterations = scenario.search.planning_iterations;
   write_paper_files(folder, inputs);
   if (plots) {
     std::string error;

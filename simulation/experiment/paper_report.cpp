@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "simulation/experiment/report_files.hpp"
 
@@ -161,6 +164,30 @@ int count_poor_runs(const std::vector<RunResult>& results, mission::SearchMethod
   return n;
 }
 
+// The sweep's speeds and repetitions as the runs hold them: "1 to 3 cm/s in 0.25 cm/s steps,
+// 30 repetitions each" (the most repetitions any method ran at any speed).
+std::string sweep_grid(const std::vector<RunResult>& results) {
+  std::vector<double> speeds;
+  int repetitions = 0;
+  for (const RunResult& r : results) {
+    speeds.push_back(r.spec.speed);
+    repetitions = std::max(repetitions, r.spec.repetition + 1);
+  }
+  std::sort(speeds.begin(), speeds.end());
+  speeds.erase(std::unique(speeds.begin(), speeds.end()), speeds.end());
+  std::ostringstream text;
+  const auto cm = [](double v) { return fixed(100.0 * v, 2); };
+  if (speeds.size() == 1) {
+    text << cm(speeds.front()) << " cm/s";
+  } else if (!speeds.empty()) {
+    text << cm(speeds.front()) << " to " << cm(speeds.back()) << " cm/s in "
+         << cm((speeds.back() - speeds.front()) / static_cast<double>(speeds.size() - 1))
+         << " cm/s steps";
+  }
+  text << ", " << repetitions << (repetitions == 1 ? " repetition" : " repetitions") << " each";
+  return text.str();
+}
+
 void write_report(std::ostream& out, const PaperReportInputs& in) {
   const GroupSummary* st = find_method(in.summary, mission::SearchMethod::kStochastic);
   const GroupSummary* sp = find_method(in.summary, mission::SearchMethod::kSpiral);
@@ -169,8 +196,8 @@ void write_report(std::ostream& out, const PaperReportInputs& in) {
       << "`: " << in.results.size() << " missions in " << fixed(in.wall_seconds, 1) << " s wall on "
       << in.threads << " threads. Every run is reproducible from its seed (runs.csv).\n\n"
       << "## Our figures beside the paper's\n\n"
-      << "Means over all speeds (1 to 3 cm/s in 0.25 cm/s steps, 10 repetitions each, n_i = "
-         "5).\n\n"
+      << "Means over all speeds (" << sweep_grid(in.results) << ", n_i = " << in.planning_iterations
+      << ").\n\n"
       << "| | intercepted fiducials (of 6) | search time t_i (s) |\n|---|---|---|\n";
   if (st != nullptr) {
     out << "| **fidseek simulation, stochastic** | **" << fixed(st->intercepted.mean, 2)

@@ -18,7 +18,8 @@ struct PaperReportInputs {
   SweepSummary summary;
   double wall_seconds = 0.0;  // how long the sweep took
   unsigned threads = 0;
-  std::string command;  // the command line that produced it
+  std::string command;          // the command line that produced it
+  int planning_iterations = 5;  // n_i of alg. 2 ([search] planning_iterations)
 };
 
 // Writes into `folder` (created if needed): runs.csv, summary.json, fig4-*.dat,

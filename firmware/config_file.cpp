@@ -426,6 +426,7 @@ void read_bayesian_keys(Section& s, mission::BayesianConfig& b) {
   s.number("detection_probability", b.search.detection_probability, Bounds{0.0, 1.0, true});
   double hit_sigma = std::sqrt(b.filter.measurement_noise(0, 0));
   s.number("hit_sigma_m", hit_sigma, Bounds{0.0, 0.05, true});
+  s.number("path_observation_spacing", b.path_observation_spacing, Bounds{0.0, 5.0});
   b.filter.measurement_noise = mission::BayesianConfig::hit_noise(hit_sigma);
   if (const auto q = s.numbers("position_noise_per_m", 2, kNonNegative)) {
     b.filter.per_metre.position = Vec2((*q)[0], (*q)[1]);

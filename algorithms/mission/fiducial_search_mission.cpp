@@ -46,7 +46,8 @@ void check_config(const MissionConfig& config) {
   }
   if (!search::valid(config.bayesian.search, search::kBayesianPointCapacity) ||
       !(config.bayesian.speed_scale_sigma >= 0.0) || !(config.bayesian.heading_sigma >= 0.0) ||
-      !(config.bayesian.replan_ratio >= 0.0) || !(config.bayesian.aim_sigma >= 0.0)) {
+      !(config.bayesian.replan_ratio >= 0.0) || !(config.bayesian.aim_sigma >= 0.0) ||
+      !(config.bayesian.path_observation_spacing >= 0.0)) {
     throw std::invalid_argument(
         "mission: bayesian parameters out of range (detection radius > 0, probability in (0, 1], "
         "1 .. 32 points, sigmas and replan ratio >= 0)");
@@ -212,6 +213,7 @@ void FiducialSearchMission::start(const MissionInputs& in, MissionOutputs& out) 
   }
   filter_ = estimation::ConstantVelocityFilter(x0, p0, filter_params(config_));
   belief_active_ = false;
+  path_observed_ = false;
   filter_time_ = in.time;
   pending_ = PendingObservation{};
   start_time_ = in.time;
@@ -393,6 +395,7 @@ void FiducialSearchMission::next_fiducial(double t, MissionOutputs& out) {
     tilt_belief_->respread_lean();  // the next tube leans on its own
   }
   spiral_lean_index_ = 0;
+  path_observed_ = false;
   ++current_;
   observed_waypoints_ = 0;
   stage_ = Stage::kWaitForReach;
@@ -639,9 +642,14 @@ void FiducialSearchMission::observe_misses(const MissionInputs& in) {
   const double t = in.time;
   const search::BayesianSearchParams& p = config_.bayesian.search;
   const search::ErrorGrowth growth = error_growth();
-  bool observed = false;
+  const bool along_path = config_.bayesian.path_observation_spacing > 0.0 && !tilt_belief_;
+  bool observed = along_path && stage_ == Stage::kSearch && in.arm.valid && observe_path(in);
   while (observed_waypoints_ < waypoints_.size() && observed_waypoints_ < next_waypoint_ &&
          t >= waypoints_[observed_waypoints_].settled) {
+    if (along_path) {
+      ++observed_waypoints_;  // its aim is on the path, observed there
+      continue;
+    }
     // The point settled without a hit (a hit ends the search first). Tell the belief where the
     // beam really was: the tool's ground point from the measured joints, not the plan's target.
     const Vec2 aim =
@@ -674,6 +682,29 @@ void FiducialSearchMission::observe_misses(const MissionInputs& in) {
     // The belief has moved away from the plan: end it with the moves already started.
     waypoints_.truncate(next_waypoint_);
   }
+}
+
+bool FiducialSearchMission::observe_path(const MissionInputs& in) {
+  // The tool's aim now, from the measured joints; a miss there once it has moved far enough
+  // from the last one observed (BayesianConfig::path_observation_spacing).
+  const double t = in.time;
+  const search::BayesianSearchParams& p = config_.bayesian.search;
+  const Vec2 aim =
+      believed_base_position(t, in) + rotate(believed_heading(in), ground_point_at(t, in));
+  const double spacing = config_.bayesian.path_observation_spacing * p.detection_radius;
+  if (path_observed_ && (aim - last_path_aim_).norm() < spacing) {
+    return false;
+  }
+  const bool first = !path_observed_;
+  path_observed_ = true;
+  last_path_aim_ = aim;
+  if (first) {
+    return false;  // the plan's first point is observed when the tool has left it
+  }
+  static_cast<void>(belief_.observe_miss(error_growth().map(t - filter_time_),
+                                         config_.fiducials[current_] - aim, p.detection_radius,
+                                         p.detection_probability));
+  return true;
 }
 
 search::BayesianSearchRequest FiducialSearchMission::bayesian_request(

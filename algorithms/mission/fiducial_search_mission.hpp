@@ -157,6 +157,8 @@ class FiducialSearchMission {
   [[nodiscard]] bool uses_belief() const;
   [[nodiscard]] bool start_belief(const MissionInputs& in);
   [[nodiscard]] search::ErrorGrowth error_growth() const;
+  // A miss along the tool's path (BayesianConfig::path_observation_spacing); true if observed.
+  [[nodiscard]] bool observe_path(const MissionInputs& in);
   void observe_misses(const MissionInputs& in);
   template <std::size_t N, typename Point>
   void load_waypoints(const search::RetimedPlan<N, Point>& retimed,
@@ -194,6 +196,8 @@ class FiducialSearchMission {
   bool belief_active_ = false;
   double belief_time_ = 0.0;            // when the belief was started (its errors are at that time)
   std::size_t observed_waypoints_ = 0;  // settled waypoints told to the belief
+  bool path_observed_ = false;          // the tool's path has an observed aim this fiducial
+  Vec2 last_path_aim_ = Vec2::Zero();   // W, the last aim observed along the path
   FixedVector<double, kMaxPlanPoints> cell_shares_;  // stochastic: cell count / n_s
   FixedVector<Vec2, 1> approach_point_;
   search::RetimedPlan<1> approach_plan_;

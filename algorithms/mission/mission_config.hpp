@@ -87,6 +87,13 @@ struct BayesianConfig {
   // this share of what the plan expected (the arm did not go where it was sent, or a point
   // covered what the next one was meant to).
   double replan_ratio = 0.5;
+  // Negative information along the path the tool really took (the sensor sees a crossing while
+  // the tool moves; bayesian_search.hpp "Row sweeps"): a miss is observed at the measured aim
+  // each time it has moved this many detection radii since the last one, and the settled points
+  // are not observed again. 0.7 c apart, consecutive discs leave no gap in a band 2 x 0.94 c
+  // wide. Consecutive discs overlap, and the overlap is taken as missed twice, as two settled
+  // points would be. 0: the settled points only.
+  double path_observation_spacing = 0.7;
 
   // Where a hit puts the beam, per axis (m): the observation is the midpoint of the chord the
   // beam crossed the opening along (fiducial_search_mission.cpp settle_observation), on the

@@ -17,10 +17,19 @@
 //   m_c = belief mass within c of e_c after misses at points 0 .. k-1,
 //   tau(d) = settle + trapezoid(d; tool speed, tool acceleration),
 // stopping after max_points or when the best point's detection probability p_d m_c / Z (Z the
-// belief's remaining mass) falls below min_detection_probability. The aim points differ by
-// exactly the hypotheses' differences (g = p_i - e), so tau is a straight-line tool-move
-// estimate; the kinematic planner then times the chosen points (alg. 2).
-// Nothing here allocates.
+// belief's remaining mass) falls below min_detection_probability.
+// Row sweeps (row_sweeps): the sensor sees a crossing while the tool moves (a central chord of
+// the 10.7 mm band lasts 43 ms at 0.25 m/s, the response 1 ms), so a move along a lattice row
+// tests every hypothesis it passes over. For a candidate in the previous point's row, m_c is the
+// sum of the discs' masses from the one after the previous point to the candidate (the discs
+// overlap by a lens each, counted twice: an ordering score, not a probability), and the plan
+// takes all of them as missed. Rows run along the track, the belief's long axis, so a sweep
+// covers the along-track tail a point at a time cannot reach in the search window: hard.toml,
+// 30 repetitions, paired, with the mission's negative information along the executed path
+// (fiducial_search_mission.cpp): +0.44 +- 0.18 fiducials; worn.toml (untuned) +0.47 +- 0.18. The
+// aim points differ by exactly the hypotheses' differences (g = p_i - e), so tau is a straight-line
+// tool-move estimate; the kinematic planner then times the chosen points (alg. 2). Nothing here
+// allocates.
 
 #include "algorithms/common/fixed_vector.hpp"
 #include "algorithms/common/geometry.hpp"
@@ -31,6 +40,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <utility>
 
 namespace fidseek::search {
 
@@ -67,6 +77,7 @@ struct BayesianSearchParams {
   // How far the plan's estimated clock may run before the lattice's masses are recomputed
   // through the new G (s).
   double growth_refresh = 1.0;
+  bool row_sweeps = true;  // score and miss a move along a row by every disc it passes
   RetimingParams retiming;
 };
 
@@ -75,10 +86,14 @@ struct BayesianPlan {
   BeliefGrid<GridSide> scratch;  // the belief if every point of the plan misses (unnormalised)
   FixedVector<Vec2, kBayesianCandidateCapacity> candidates;        // e_c, W
   FixedVector<double, kBayesianCandidateCapacity> candidate_mass;  // m_c (unnormalised)
-  FixedVector<Vec2, Capacity> point_errors;                        // e_k of each chosen point, W
-  FixedVector<double, Capacity> point_probability;                 // p_d m_k / Z when chosen
-  FixedVector<Vec2, Capacity> search_points;  // fiducial offsets s_k, B(t0), in order
-  RetimedPlan<Capacity> retimed;              // compensated, retimed arm targets, B
+  // The lattice row of each candidate (rows hold consecutive candidates, along-track order),
+  // and the running sum of candidate_mass over the candidates before each (row sweeps).
+  FixedVector<int, kBayesianCandidateCapacity> candidate_row;
+  FixedVector<double, kBayesianCandidateCapacity + 1> mass_before;
+  FixedVector<Vec2, Capacity> point_errors;         // e_k of each chosen point, W
+  FixedVector<double, Capacity> point_probability;  // p_d m_k / Z when chosen
+  FixedVector<Vec2, Capacity> search_points;        // fiducial offsets s_k, B(t0), in order
+  RetimedPlan<Capacity> retimed;                    // compensated, retimed arm targets, B
 };
 
 // tau(d): straight-line move of length d at the tool's speed and acceleration, plus settle.
@@ -109,7 +124,8 @@ namespace detail {
 // Belief: a BeliefGrid or a TiltBelief (heading, half extents, contains).
 template <typename Belief>
 void lay_candidates(const Belief& belief, double pitch, const Mat2& g,
-                    FixedVector<Vec2, kBayesianCandidateCapacity>& candidates) {
+                    FixedVector<Vec2, kBayesianCandidateCapacity>& candidates,
+                    FixedVector<int, kBayesianCandidateCapacity>* rows = nullptr) {
   constexpr double kHalfSide = 0.5 * static_cast<double>(kBayesianCandidateSide - 1);
   const double row = 0.5 * std::sqrt(3.0) * pitch;
   const double stretch = std::max(1.0, g.norm());  // Frobenius norm: bounds the operator norm
@@ -122,6 +138,9 @@ void lay_candidates(const Belief& belief, double pitch, const Mat2& g,
       const Vec2 e = back * rotate(belief.heading(), Vec2(a * pitch + shift, b * row));
       if (belief.contains(e)) {
         static_cast<void>(candidates.push_back(e));
+        if (rows != nullptr) {
+          static_cast<void>(rows->push_back(static_cast<int>(b)));
+        }
       }
     }
   }
@@ -136,6 +155,8 @@ template <std::size_t GridSide, std::size_t Capacity, typename Model>
                                                 BayesianPlan<GridSide, Capacity>& plan) {
   plan.candidates.clear();
   plan.candidate_mass.clear();
+  plan.candidate_row.clear();
+  plan.mass_before.clear();
   plan.point_errors.clear();
   plan.point_probability.clear();
   plan.search_points.clear();
@@ -156,11 +177,23 @@ template <std::size_t GridSide, std::size_t Capacity, typename Model>
   if (!g_start.allFinite() || !(std::abs(g_start.determinant()) > 0.0)) {
     return SearchStatus::kNotFinite;
   }
-  detail::lay_candidates(belief, pitch, g_start, plan.candidates);
+  detail::lay_candidates(belief, pitch, g_start, plan.candidates, &plan.candidate_row);
   const std::size_t n = plan.candidates.size();
   for (std::size_t i = 0; i < n; ++i) {
     static_cast<void>(plan.candidate_mass.push_back(0.0));
+    static_cast<void>(plan.mass_before.push_back(0.0));
   }
+  static_cast<void>(plan.mass_before.push_back(0.0));
+  // The candidates a move from `from` to `to` tests: `to` alone, or with row sweeps every one
+  // after `from` along their common row up to `to`, as the index range [first, last].
+  const auto swept = [&](std::size_t from, std::size_t to) {
+    if (!params.row_sweeps || from >= n || from == to ||
+        plan.candidate_row[from] != plan.candidate_row[to]) {
+      return std::pair<std::size_t, std::size_t>{to, to};
+    }
+    return to > from ? std::pair<std::size_t, std::size_t>{from + 1, to}
+                     : std::pair<std::size_t, std::size_t>{to, from - 1};
+  };
   // G at the time the k-th point is tested; the masses are recomputed for the whole lattice
   // whenever the plan's estimated clock has moved growth_refresh on since the last time.
   double elapsed = 0.0;
@@ -179,6 +212,7 @@ template <std::size_t GridSide, std::size_t Capacity, typename Model>
   const Vec2 aim_error =
       request.fiducial - request.base_mean - rotate(request.base_heading, request.tool_ground);
   Vec2 previous = g_start.inverse() * aim_error;
+  std::size_t previous_index = n;           // the previous point's candidate (n: the present aim)
   double remaining = plan.scratch.total();  // Z
   // Candidates whose discs overlap a chosen one's: within 2c (plus rounding), through G.
   const double overlap2 = (2.0 * c + 1e-9) * (2.0 * c + 1e-9);
@@ -186,14 +220,18 @@ template <std::size_t GridSide, std::size_t Capacity, typename Model>
     if (refreshed_at < 0.0 || elapsed - refreshed_at >= params.growth_refresh) {
       refresh();
     }
+    for (std::size_t i = 0; i < n; ++i) {
+      plan.mass_before[i + 1] = plan.mass_before[i] + plan.candidate_mass[i];
+    }
     std::size_t best = n;
     double best_score = 0.0;
     double best_time = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      const double m = plan.candidate_mass[i];
-      if (m <= 0.0) {
+      if (plan.candidate_mass[i] <= 0.0) {
         continue;
       }
+      const auto [first, last] = swept(previous_index, i);
+      const double m = plan.mass_before[last + 1] - plan.mass_before[first];
       const double time = estimated_move_time((g * (plan.candidates[i] - previous)).norm(), params);
       const double score = m / time;
       if (score > best_score) {
@@ -213,14 +251,19 @@ template <std::size_t GridSide, std::size_t Capacity, typename Model>
     // Where the fiducial is relative to a base at b_hat + G e: R(-theta) (p_i - b_hat - G e).
     static_cast<void>(plan.search_points.push_back(
         rotate(-request.base_heading, request.fiducial - request.base_mean - moved)));
-    // Plan as if it missed (unnormalised: Z carries the normalisation).
-    remaining -= pd * plan.candidate_mass[best];
-    plan.scratch.observe_miss_unnormalised(through_g, moved, c, pd);
-    for (std::size_t i = 0; i < n; ++i) {
-      if ((g * plan.candidates[i] - moved).squaredNorm() <= overlap2) {
-        plan.candidate_mass[i] = plan.scratch.disc_mass(through_g, g * plan.candidates[i], c);
+    // Plan as if it missed, at every candidate the move passes (unnormalised: Z carries the
+    // normalisation).
+    const auto [first, last] = swept(previous_index, best);
+    for (std::size_t j = first; j <= last; ++j) {
+      const Vec2 passed = g * plan.candidates[j];
+      remaining -= pd * plan.scratch.observe_miss_unnormalised(through_g, passed, c, pd);
+      for (std::size_t i = 0; i < n; ++i) {
+        if ((g * plan.candidates[i] - passed).squaredNorm() <= overlap2) {
+          plan.candidate_mass[i] = plan.scratch.disc_mass(through_g, g * plan.candidates[i], c);
+        }
       }
     }
+    previous_index = best;
     previous = e;
     elapsed += best_time;
   }

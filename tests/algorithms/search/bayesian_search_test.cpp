@@ -75,7 +75,8 @@ SCENARIO("the first point is the aim's own hypothesis, the second a lattice neig
   GIVEN("an isotropic prior, no error growth, the tool aimed at e = 0") {
     const BeliefGrid<80> belief = isotropic_prior(0.0);
     const BayesianSearchRequest request = aimed_request(0.0);
-    const BayesianSearchParams params;  // c = 4.77 mm, p_d = 0.95, 24 points
+    BayesianSearchParams params;  // c = 4.77 mm, p_d = 0.95, 24 points
+    params.row_sweeps = false;    // points one at a time (the next scenario sweeps rows)
     ConstantSpeedMotion model = wide_reach_model();
     auto plan = std::make_unique<Plan>();
     REQUIRE(fidseek::search::plan_bayesian_search(request, params, belief, model, *plan) ==
@@ -141,6 +142,75 @@ SCENARIO("the first point is the aim's own hypothesis, the second a lattice neig
   }
 }
 
+SCENARIO("a move along a lattice row is scored and missed by every disc it passes") {
+  GIVEN("an isotropic prior, no error growth, the tool aimed at e = 0, row sweeps on") {
+    const BeliefGrid<80> belief = isotropic_prior(0.0);
+    const BayesianSearchRequest request = aimed_request(0.0);
+    const BayesianSearchParams params;
+    REQUIRE(params.row_sweeps);
+    ConstantSpeedMotion model = wide_reach_model();
+    auto plan = std::make_unique<Plan>();
+    REQUIRE(fidseek::search::plan_bayesian_search(request, params, belief, model, *plan) ==
+            SearchStatus::kOk);
+    const double c = params.detection_radius;
+    const double q = std::sqrt(3.0) * c;
+    // The belief if point 0 (e = 0) missed: the masses the planner holds for point 1.
+    BeliefGrid<80> missed = belief;
+    const Mat2 identity = Mat2::Identity();
+    const double m0 = missed.observe_miss_unnormalised(identity, Vec2::Zero(), c, 0.95);
+    const auto score = [&](const Vec2& end, int discs_passed) {
+      // discs_passed > 0: a sweep along row 0 (the track, heading 0) from e = 0 through the
+      // discs at q, 2q, .. to `end`; otherwise `end` alone.
+      double m = 0.0;
+      if (discs_passed > 0) {
+        const double step = end.x() > 0.0 ? q : -q;
+        for (int j = 1; j <= discs_passed; ++j) {
+          m += missed.disc_mass(Vec2(j * step, 0.0), c);
+        }
+      } else {
+        m = missed.disc_mass(end, c);
+      }
+      return m / fidseek::search::estimated_move_time(end.norm(), params);
+    };
+    THEN("point 0 is e = 0, as without sweeps") { CHECK(plan->point_errors[0].norm() < 1e-12); }
+    THEN("point 1 is the best of the row's sweeps and the other rows' neighbours") {
+      Vec2 expected = Vec2::Zero();
+      double best = 0.0;
+      for (int k = 1; k <= 8; ++k) {
+        for (const double sign : {1.0, -1.0}) {
+          const Vec2 end(sign * k * q, 0.0);
+          if (score(end, k) > best) {
+            best = score(end, k);
+            expected = end;
+          }
+        }
+      }
+      for (const double angle : {kPi / 3.0, 2.0 * kPi / 3.0, 4.0 * kPi / 3.0, 5.0 * kPi / 3.0}) {
+        const Vec2 end(q * std::cos(angle), q * std::sin(angle));
+        if (score(end, 0) > best) {
+          best = score(end, 0);
+          expected = end;
+        }
+      }
+      // Two discs for 0.05 + 2 sqrt(16.5 mm / 1 m/s^2) = 0.307 s beat one for 0.232 s: the
+      // sweep is longer than one pitch.
+      CHECK(std::abs(expected.y()) < 1e-12);
+      CHECK(std::abs(expected.x()) > 1.5 * q);
+      CHECK((plan->point_errors[1] - expected).norm() < 1e-9);
+      // Its probability is the end disc's, given the miss at point 0.
+      CHECK(plan->point_probability[1] ==
+            Approx(0.95 * missed.disc_mass(expected, c) / (1.0 - 0.95 * m0)));
+    }
+    THEN("the discs the sweep passed are not planned again next") {
+      const double step = plan->point_errors[1].x() > 0.0 ? q : -q;
+      const int passed = static_cast<int>(std::lround(plan->point_errors[1].x() / step));
+      for (int j = 1; j <= passed; ++j) {
+        CHECK((plan->point_errors[2] - Vec2(j * step, 0.0)).norm() > 1e-6);
+      }
+    }
+  }
+}
+
 SCENARIO("search points are the fiducial relative to the hypothesised base, in B") {
   GIVEN("a base heading 90 deg") {
     const double heading = 0.5 * kPi;
@@ -156,8 +226,8 @@ SCENARIO("search points are the fiducial relative to the hypothesised base, in B
       CHECK(plan->search_points[0].y() == Approx(0.0).margin(1e-12));
       const Vec2 e = plan->point_errors[1];
       const Vec2 rel(0.0 - e.x(), 0.34 - e.y());
-      CHECK(plan->search_points[1].x() == Approx(rel.y()));
-      CHECK(plan->search_points[1].y() == Approx(-rel.x()));
+      CHECK(plan->search_points[1].x() == Approx(rel.y()).margin(1e-12));
+      CHECK(plan->search_points[1].y() == Approx(-rel.x()).margin(1e-12));
     }
   }
 }

@@ -187,6 +187,7 @@ SCENARIO("with the lean known the 6DOF plan is the bayesian plan") {
   request.tool_ground = request.fiducial - request.base_mean;
   request.base_velocity = Vec2(0.02, 0.0);
   BayesianSearchParams params;
+  params.row_sweeps = false;  // the 6DOF plan moves a point at a time
   ConstantSpeedParams motion;
   motion.start = Vec2(0.0, 0.34);
   motion.speed = 0.25;

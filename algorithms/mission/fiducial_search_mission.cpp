@@ -643,7 +643,8 @@ void FiducialSearchMission::observe_misses(const MissionInputs& in) {
   const search::BayesianSearchParams& p = config_.bayesian.search;
   const search::ErrorGrowth growth = error_growth();
   const bool along_path = config_.bayesian.path_observation_spacing > 0.0 && !tilt_belief_;
-  bool observed = along_path && stage_ == Stage::kSearch && in.arm.valid && observe_path(in);
+  bool observed =
+      along_path && stage_ == Stage::kSearch && in.arm.valid && observe_path(in, growth);
   while (observed_waypoints_ < waypoints_.size() && observed_waypoints_ < next_waypoint_ &&
          t >= waypoints_[observed_waypoints_].settled) {
     if (along_path) {
@@ -684,7 +685,8 @@ void FiducialSearchMission::observe_misses(const MissionInputs& in) {
   }
 }
 
-bool FiducialSearchMission::observe_path(const MissionInputs& in) {
+bool FiducialSearchMission::observe_path(const MissionInputs& in,
+                                         const search::ErrorGrowth& growth) {
   // The tool's aim now, from the measured joints; a miss there once it has moved far enough
   // from the last one observed (BayesianConfig::path_observation_spacing).
   const double t = in.time;
@@ -701,7 +703,7 @@ bool FiducialSearchMission::observe_path(const MissionInputs& in) {
   if (first) {
     return false;  // the plan's first point is observed when the tool has left it
   }
-  static_cast<void>(belief_.observe_miss(error_growth().map(t - filter_time_),
+  static_cast<void>(belief_.observe_miss(growth.map(t - filter_time_),
                                          config_.fiducials[current_] - aim, p.detection_radius,
                                          p.detection_probability));
   return true;

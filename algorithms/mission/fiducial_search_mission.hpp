@@ -157,8 +157,9 @@ class FiducialSearchMission {
   [[nodiscard]] bool uses_belief() const;
   [[nodiscard]] bool start_belief(const MissionInputs& in);
   [[nodiscard]] search::ErrorGrowth error_growth() const;
-  // A miss along the tool's path (BayesianConfig::path_observation_spacing); true if observed.
-  [[nodiscard]] bool observe_path(const MissionInputs& in);
+  // A miss along the tool's path (BayesianConfig::path_observation_spacing) through the
+  // error's growth observe_misses already holds; true if observed.
+  [[nodiscard]] bool observe_path(const MissionInputs& in, const search::ErrorGrowth& growth);
   void observe_misses(const MissionInputs& in);
   template <std::size_t N, typename Point>
   void load_waypoints(const search::RetimedPlan<N, Point>& retimed,

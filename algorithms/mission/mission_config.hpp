@@ -102,7 +102,7 @@ struct BayesianConfig {
   // the two; the chord's across-path offset, uniform on +-c, is c / sqrt(3)): 3.8 mm for the
   // 12.7 mm tube and a 1 mm beam. The paper's Sigma_vv (13.4 mm) is 3.5 times wider than the
   // optics allow, and a filter told so learns the run's error from a hit only slowly: measured
-  // in hard.toml (bayesian, 30 repetitions), the mean search time falls from 2.66 s to 1.85 s.
+  // in hard.toml (bayesian, 30 repetitions x 9 speeds), t_i per run falls from 2.71 s to 1.90 s.
   static constexpr double kHitSigma = 0.00535 / 1.4142135623730951;
   static Mat2 hit_noise(double sigma) { return sigma * sigma * Mat2::Identity(); }
 

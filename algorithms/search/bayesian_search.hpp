@@ -26,7 +26,7 @@
 // takes all of them as missed. Rows run along the track, the belief's long axis, so a sweep
 // covers the along-track tail a point at a time cannot reach in the search window: hard.toml,
 // 30 repetitions, paired, with the mission's negative information along the executed path
-// (fiducial_search_mission.cpp): +0.44 +- 0.18 fiducials; worn.toml (untuned) +0.47 +- 0.18. The
+// (fiducial_search_mission.cpp): +0.39 +- 0.16 fiducials; worn.toml (untuned) +0.36 +- 0.16. The
 // aim points differ by exactly the hypotheses' differences (g = p_i - e), so tau is a straight-line
 // tool-move estimate; the kinematic planner then times the chosen points (alg. 2). Nothing here
 // allocates.

@@ -30,6 +30,13 @@
 // aim points differ by exactly the hypotheses' differences (g = p_i - e), so tau is a straight-line
 // tool-move estimate; the kinematic planner then times the chosen points (alg. 2). Nothing here
 // allocates.
+// The argmax is exact but lazy: each candidate holds its mass or an upper bound on it (the
+// disc's box of cells from a summed-area table, belief_grid.hpp, or its mass before a miss
+// took weight from it), and a candidate is scored only where its bound could still beat the
+// best score so far; tests/algorithms/search checks the choices against the exhaustive argmax
+// (exhaustive_bayesian_plan.hpp). Medians on the project's 2-core VM, G growing as in hard.toml
+// (tests/benchmarks): 24 points 69 us where the exhaustive plan took 631 us; the default 8
+// points 31 us, the stochastic plan 19 us (BM_BayesianPlan, BM_StochasticPlan).
 
 #include "algorithms/common/fixed_vector.hpp"
 #include "algorithms/common/geometry.hpp"
@@ -38,6 +45,7 @@
 #include "algorithms/search/search_status.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <utility>
@@ -68,7 +76,12 @@ struct BayesianSearchParams {
   double detection_radius = 0.00477;
   double detection_probability = 0.95;  // p_d
   double point_pitch = 0.0;             // q (m); 0: sqrt(3) c
-  std::size_t max_points = 24;          // at most the plan's capacity
+  // At most the plan's capacity. A mission re-plans long before most plans run out: over a
+  // hard.toml sweep (bayesian, 3 repetitions x 9 speeds, 411 plans of up to 24 points) a plan
+  // reached a mean of 2.3 points, 399 of them at most 8. Plans of 8 found as many fiducials as
+  // plans of 24 (hard.toml, 270 paired runs: +0.05 +- 0.06, t_i +0.01 +- 0.02 s; worn.toml
+  // -0.01 +- 0.14) for a third of the planning.
+  std::size_t max_points = 8;
   double min_detection_probability = 1e-3;
   // Move-time estimate for the ordering.
   double tool_speed = 0.25;        // m/s: 1 rad/s joints on a ~0.25 m lever
@@ -84,12 +97,16 @@ struct BayesianSearchParams {
 template <std::size_t GridSide = kBayesianGridSide, std::size_t Capacity = kBayesianPointCapacity>
 struct BayesianPlan {
   BeliefGrid<GridSide> scratch;  // the belief if every point of the plan misses (unnormalised)
-  FixedVector<Vec2, kBayesianCandidateCapacity> candidates;        // e_c, W
-  FixedVector<double, kBayesianCandidateCapacity> candidate_mass;  // m_c (unnormalised)
-  // The lattice row of each candidate (rows hold consecutive candidates, along-track order),
-  // and the running sum of candidate_mass over the candidates before each (row sweeps).
+  typename BeliefGrid<GridSide>::AreaTable area{};  // the belief's summed areas (the bounds)
+  FixedVector<Vec2, kBayesianCandidateCapacity> candidates;  // e_c, W
+  // m_c (unnormalised) where mass_known, else an upper bound on it (see plan_bayesian_search).
+  FixedVector<double, kBayesianCandidateCapacity> candidate_mass;
+  std::array<bool, kBayesianCandidateCapacity> mass_known{};
+  // Each candidate's place in the lattice, (column a, row b); rows hold consecutive candidates
+  // in along-track order. lattice_index maps (a, b) back to the candidate, -1 where none is.
   FixedVector<int, kBayesianCandidateCapacity> candidate_row;
-  FixedVector<double, kBayesianCandidateCapacity + 1> mass_before;
+  FixedVector<int, kBayesianCandidateCapacity> candidate_column;
+  std::array<int, kBayesianCandidateCapacity> lattice_index{};
   FixedVector<Vec2, Capacity> point_errors;         // e_k of each chosen point, W
   FixedVector<double, Capacity> point_probability;  // p_d m_k / Z when chosen
   FixedVector<Vec2, Capacity> search_points;        // fiducial offsets s_k, B(t0), in order
@@ -120,30 +137,78 @@ namespace detail {
 // rows across the track sqrt(3)/2 q apart, every other row shifted by q / 2, mapped back into
 // the belief's terms by G^-1 and kept where it falls inside the grid. (A belief carried from a
 // missed fiducial describes the error at an earlier time, G > I: a lattice laid in its own
-// terms would open gaps between the discs.)
+// terms would open gaps between the discs.) Each kept candidate's lattice column a and row b,
+// |a|, |b| <= kLatticeHalfSide, go to `places` when it is given.
 // Belief: a BeliefGrid or a TiltBelief (heading, half extents, contains).
+inline constexpr int kLatticeHalfSide = static_cast<int>(kBayesianCandidateSide / 2);
+struct LatticePlaces {
+  FixedVector<int, kBayesianCandidateCapacity>& rows;
+  FixedVector<int, kBayesianCandidateCapacity>& columns;
+};
 template <typename Belief>
 void lay_candidates(const Belief& belief, double pitch, const Mat2& g,
                     FixedVector<Vec2, kBayesianCandidateCapacity>& candidates,
-                    FixedVector<int, kBayesianCandidateCapacity>* rows = nullptr) {
-  constexpr double kHalfSide = 0.5 * static_cast<double>(kBayesianCandidateSide - 1);
+                    const LatticePlaces* places = nullptr) {
+  constexpr double kHalfSide = static_cast<double>(kLatticeHalfSide);
   const double row = 0.5 * std::sqrt(3.0) * pitch;
   const double stretch = std::max(1.0, g.norm());  // Frobenius norm: bounds the operator norm
-  const double nu = std::min(kHalfSide, std::floor(stretch * belief.half_extent_u() / pitch));
-  const double nw = std::min(kHalfSide, std::floor(stretch * belief.half_extent_w() / row));
-  const Mat2 back = g.inverse();
+  const double half_u = belief.half_extent_u();
+  const double half_w = belief.half_extent_w();
+  const double nu = std::min(kHalfSide, std::floor(stretch * half_u / pitch));
+  const double nw = std::min(kHalfSide, std::floor(stretch * half_w / row));
+  // G^-1 R(theta) takes a lattice point into the belief's terms, R(-theta) those into the
+  // grid's track axes (the rotations of geometry.hpp and BeliefGrid::contains, computed once).
+  const double c = std::cos(belief.heading());
+  const double s = std::sin(belief.heading());
+  Mat2 to_world;
+  to_world << c, -s, s, c;
+  const Mat2 back = g.inverse() * to_world;
   for (double b = -nw; b <= nw; b += 1.0) {
     const double shift = std::fmod(std::abs(b), 2.0) == 1.0 ? 0.5 * pitch : 0.0;
     for (double a = -nu; a <= nu; a += 1.0) {
-      const Vec2 e = back * rotate(belief.heading(), Vec2(a * pitch + shift, b * row));
-      if (belief.contains(e)) {
+      const Vec2 e = back * Vec2(a * pitch + shift, b * row);
+      const double u = c * e.x() + s * e.y();
+      const double w = -s * e.x() + c * e.y();
+      if (std::abs(u) <= half_u && std::abs(w) <= half_w) {
         static_cast<void>(candidates.push_back(e));
-        if (rows != nullptr) {
-          static_cast<void>(rows->push_back(static_cast<int>(b)));
+        if (places != nullptr) {
+          static_cast<void>(places->rows.push_back(static_cast<int>(b)));
+          static_cast<void>(places->columns.push_back(static_cast<int>(a)));
         }
       }
     }
   }
+}
+
+// The slot of lattice place (a, b) in BayesianPlan::lattice_index.
+[[nodiscard]] inline std::size_t lattice_slot(int a, int b) {
+  constexpr int kSide = static_cast<int>(kBayesianCandidateSide);
+  const int slot = (b + kLatticeHalfSide) * kSide + a + kLatticeHalfSide;
+  return static_cast<std::size_t>(slot);
+}
+
+// The lattice place nearest the lattice coordinates l (pitch q, rows row_spacing apart, odd
+// rows shifted by q / 2); false outside the lattice's +- kLatticeHalfSide.
+[[nodiscard]] inline bool nearest_lattice_place(const Vec2& l, double pitch, double row_spacing,
+                                                int& a, int& b) {
+  const double row = std::round(l.y() / row_spacing);
+  const double shift = std::fmod(std::abs(row), 2.0) == 1.0 ? 0.5 * pitch : 0.0;
+  const double column = std::round((l.x() - shift) / pitch);
+  const auto side = static_cast<double>(kLatticeHalfSide);
+  if (!(std::abs(column) <= side && std::abs(row) <= side)) {
+    return false;
+  }
+  a = static_cast<int>(column);
+  b = static_cast<int>(row);
+  return true;
+}
+
+// sigma_max and sigma_min of a 2 x 2 matrix, from its Frobenius norm and determinant.
+[[nodiscard]] inline std::pair<double, double> singular_values(const Mat2& m) {
+  const double f2 = m.squaredNorm();
+  const double d = std::abs(m.determinant());
+  const double root = std::sqrt(std::max(0.0, f2 * f2 - 4.0 * d * d));
+  return {std::sqrt(0.5 * (f2 + root)), std::sqrt(std::max(0.0, 0.5 * (f2 - root)))};
 }
 
 }  // namespace detail
@@ -153,10 +218,11 @@ template <std::size_t GridSide, std::size_t Capacity, typename Model>
                                                 const BayesianSearchParams& params,
                                                 const BeliefGrid<GridSide>& belief, Model& model,
                                                 BayesianPlan<GridSide, Capacity>& plan) {
+  using Grid = BeliefGrid<GridSide>;
   plan.candidates.clear();
   plan.candidate_mass.clear();
   plan.candidate_row.clear();
-  plan.mass_before.clear();
+  plan.candidate_column.clear();
   plan.point_errors.clear();
   plan.point_probability.clear();
   plan.search_points.clear();
@@ -172,76 +238,187 @@ template <std::size_t GridSide, std::size_t Capacity, typename Model>
   const double c = params.detection_radius;
   const double pd = params.detection_probability;
   const double pitch = params.point_pitch > 0.0 ? params.point_pitch : std::sqrt(3.0) * c;
+  const double row_spacing = 0.5 * std::sqrt(3.0) * pitch;
   plan.scratch = belief;
+  belief.fill_area_table(plan.area);
   const Mat2 g_start = request.growth.map(request.tau);
   if (!g_start.allFinite() || !(std::abs(g_start.determinant()) > 0.0)) {
     return SearchStatus::kNotFinite;
   }
-  detail::lay_candidates(belief, pitch, g_start, plan.candidates, &plan.candidate_row);
+  const Mat2 start_inverse = g_start.inverse();
+  const detail::LatticePlaces places{plan.candidate_row, plan.candidate_column};
+  detail::lay_candidates(belief, pitch, g_start, plan.candidates, &places);
   const std::size_t n = plan.candidates.size();
+  plan.lattice_index.fill(-1);
+  using detail::lattice_slot;
+  using detail::singular_values;
   for (std::size_t i = 0; i < n; ++i) {
+    plan.lattice_index[lattice_slot(plan.candidate_column[i], plan.candidate_row[i])] =
+        static_cast<int>(i);
     static_cast<void>(plan.candidate_mass.push_back(0.0));
-    static_cast<void>(plan.mass_before.push_back(0.0));
   }
-  static_cast<void>(plan.mass_before.push_back(0.0));
-  // The candidates a move from `from` to `to` tests: `to` alone, or with row sweeps every one
-  // after `from` along their common row up to `to`, as the index range [first, last].
-  const auto swept = [&](std::size_t from, std::size_t to) {
-    if (!params.row_sweeps || from >= n || from == to ||
-        plan.candidate_row[from] != plan.candidate_row[to]) {
-      return std::pair<std::size_t, std::size_t>{to, to};
-    }
-    return to > from ? std::pair<std::size_t, std::size_t>{from + 1, to}
-                     : std::pair<std::size_t, std::size_t>{to, from - 1};
-  };
-  // G at the time the k-th point is tested; the masses are recomputed for the whole lattice
-  // whenever the plan's estimated clock has moved growth_refresh on since the last time.
+  // The masses are kept lazily, each either known (m_c exactly) or an upper bound on m_c; a
+  // point is scored exactly only where its bound could still beat the best score so far, which
+  // chooses the points the exhaustive argmax would (tests/algorithms/search: the plan against
+  // the exhaustive one). Bounds: a disc's cell box read from the summed-area table of the
+  // belief the plan started from (weights only fall while the plan assumes misses), or a mass
+  // the candidate had before a miss took weight from its disc or before G shrank it.
+  // A bound with a few ulps of slack for the table's rounding.
+  const auto slack = [](double bound) { return bound * (1.0 + 1e-9) + 1e-15; };
   double elapsed = 0.0;
   double refreshed_at = -1.0;
   Mat2 g = Mat2::Identity();
-  typename BeliefGrid<GridSide>::DiscMap through_g;
+  Mat2 lattice_map = Mat2::Identity();  // G G_start^-1: lattice point (start terms) -> now
+  double lattice_shrink = 1.0;          // its smallest singular value
+  typename Grid::DiscMap through_g;
+  const auto known_mass = [&](std::size_t i) {
+    if (!plan.mass_known[i]) {
+      plan.candidate_mass[i] = plan.scratch.disc_mass(through_g, g * plan.candidates[i], c);
+      plan.mass_known[i] = true;
+    }
+    return plan.candidate_mass[i];
+  };
+  // G at the time the k-th point is tested, moved on whenever the plan's estimated clock has
+  // run growth_refresh since the last time. Where every disc through the new G lies inside its
+  // disc through the old (sigma_max(G_old G_new^-1) <= 1) the old masses stay bounds;
+  // elsewhere the bounds are read from the table again.
+  const double cos_h = std::cos(belief.heading());  // R(-theta) e: a candidate's track axes
+  const double sin_h = std::sin(belief.heading());
   const auto refresh = [&] {
+    const Mat2 g_old = g;
+    const bool first = refreshed_at < 0.0;
     g = request.growth.map(request.tau + elapsed);
     through_g = plan.scratch.disc_map(g);
+    lattice_map = g * start_inverse;
+    lattice_shrink = singular_values(lattice_map).second;
+    const bool shrunk = !first && singular_values(g_old * g.inverse()).first <= 1.0;
     for (std::size_t i = 0; i < n; ++i) {
-      plan.candidate_mass[i] = plan.scratch.disc_mass(through_g, g * plan.candidates[i], c);
+      if (!shrunk) {
+        const Vec2& e = plan.candidates[i];
+        plan.candidate_mass[i] = plan.scratch.disc_mass_bound(
+            plan.area, through_g,
+            Vec2(cos_h * e.x() + sin_h * e.y(), cos_h * e.y() - sin_h * e.x()), c);
+      }
+      plan.mass_known[i] = false;
     }
     refreshed_at = elapsed;
   };
   // The error the present aim covers, in the lattice's terms: G e_0 = p_i - b_hat - R g_B.
   const Vec2 aim_error =
       request.fiducial - request.base_mean - rotate(request.base_heading, request.tool_ground);
-  Vec2 previous = g_start.inverse() * aim_error;
-  std::size_t previous_index = n;           // the previous point's candidate (n: the present aim)
+  Vec2 previous = start_inverse * aim_error;
+  // The candidate whose row a sweep starts along: the previous point's, and for the first point
+  // the lattice place nearest the present aim (the aim lies in its disc), so that a plan begun
+  // where the last one ended sweeps on (n: none, the aim outside the lattice).
+  std::size_t previous_index = n;
+  int seed_a = 0;
+  int seed_b = 0;
+  if (detail::nearest_lattice_place(rotate(-belief.heading(), aim_error), pitch, row_spacing,
+                                    seed_a, seed_b)) {
+    const int seed = plan.lattice_index[lattice_slot(seed_a, seed_b)];
+    previous_index = seed >= 0 ? static_cast<std::size_t>(seed) : n;
+  }
   double remaining = plan.scratch.total();  // Z
   // Candidates whose discs overlap a chosen one's: within 2c (plus rounding), through G.
-  const double overlap2 = (2.0 * c + 1e-9) * (2.0 * c + 1e-9);
+  const double overlap = 2.0 * c + 1e-9;
+  const double overlap2 = overlap * overlap;
   for (std::size_t k = 0; k < params.max_points && remaining > 0.0; ++k) {
     if (refreshed_at < 0.0 || elapsed - refreshed_at >= params.growth_refresh) {
       refresh();
     }
-    for (std::size_t i = 0; i < n; ++i) {
-      plan.mass_before[i + 1] = plan.mass_before[i] + plan.candidate_mass[i];
-    }
     std::size_t best = n;
     double best_score = 0.0;
     double best_time = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (plan.candidate_mass[i] <= 0.0) {
-        continue;
-      }
-      const auto [first, last] = swept(previous_index, i);
-      const double m = plan.mass_before[last + 1] - plan.mass_before[first];
-      const double time = estimated_move_time((g * (plan.candidates[i] - previous)).norm(), params);
+    // The exhaustive argmax's choice: the first index of the highest score.
+    const auto consider = [&](std::size_t i, double m, double time) {
       const double score = m / time;
-      if (score > best_score) {
+      if (score > best_score || (score == best_score && score > 0.0 && i < best)) {
         best_score = score;
         best = i;
         best_time = time;
       }
+    };
+    const auto move_time = [&](std::size_t i) {
+      return estimated_move_time((g * (plan.candidates[i] - previous)).norm(), params);
+    };
+    // Row sweeps: from the previous point outward along its row, the swept mass the sum of the
+    // discs passed; a direction is left once no farther candidate could beat the best.
+    std::size_t row_first = n;  // the previous point's row, [row_first, row_last]
+    std::size_t row_last = n;
+    const bool sweeping = params.row_sweeps && previous_index < n;
+    // How far the tool is from its row's candidate (zero once it has reached a planned point).
+    const double offset =
+        previous_index < n ? (g * (plan.candidates[previous_index] - previous)).norm() : 0.0;
+    if (previous_index < n && known_mass(previous_index) > 0.0) {
+      consider(previous_index, plan.candidate_mass[previous_index], move_time(previous_index));
     }
-    if (best == n ||
-        pd * plan.candidate_mass[best] / remaining < params.min_detection_probability) {
+    if (sweeping) {
+      const int r = plan.candidate_row[previous_index];
+      row_first = previous_index;
+      while (row_first > 0 && plan.candidate_row[row_first - 1] == r) {
+        --row_first;
+      }
+      row_last = previous_index;
+      while (row_last + 1 < n && plan.candidate_row[row_last + 1] == r) {
+        ++row_last;
+      }
+      for (const int step : {1, -1}) {
+        const std::size_t end = step > 0 ? row_last : row_first;
+        if (end == previous_index) {
+          continue;
+        }
+        // The move time grows along the row from the first candidate out when the tool's
+        // nearest point on the row lies before it (k* <= 1 in steps of the row): then the
+        // direction may be left early.
+        const Vec2 from = g * plan.candidates[previous_index];
+        const Vec2 along =
+            g * plan.candidates[step > 0 ? previous_index + 1 : previous_index - 1] - from;
+        const bool growing = (g * previous - from).dot(along) <= along.squaredNorm();
+        double rest = 0.0;  // bounds on the discs beyond the one reached
+        for (std::size_t i = previous_index; i != end;) {
+          i = step > 0 ? i + 1 : i - 1;
+          rest += plan.candidate_mass[i];
+        }
+        double swept = 0.0;
+        for (std::size_t i = previous_index; i != end;) {
+          i = step > 0 ? i + 1 : i - 1;
+          const double time = move_time(i);
+          if (growing && slack(swept + rest) < best_score * time) {
+            break;  // every farther candidate is slower still and sweeps at most this
+          }
+          rest -= plan.candidate_mass[i];
+          const double m = known_mass(i);
+          swept += m;
+          if (m > 0.0) {
+            consider(i, swept, time);
+          }
+        }
+      }
+    }
+    // Every other candidate, single: its move is at least one row (sweeping) or zero long.
+    const double floor_time = estimated_move_time(
+        sweeping
+            ? std::max(0.0, lattice_shrink * row_spacing * (1.0 - 1e-9) - offset * (1.0 + 1e-9))
+            : 0.0,
+        params);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i >= row_first && i <= row_last) {
+        continue;
+      }
+      const double bound = slack(plan.candidate_mass[i]);
+      if (!(bound > 0.0) || bound < best_score * floor_time) {
+        continue;
+      }
+      const double time = move_time(i);
+      if (bound < best_score * time) {
+        continue;
+      }
+      const double m = known_mass(i);
+      if (m > 0.0) {
+        consider(i, m, time);
+      }
+    }
+    if (best == n || pd * known_mass(best) / remaining < params.min_detection_probability) {
       break;
     }
     const Vec2 e = plan.candidates[best];
@@ -252,14 +429,35 @@ template <std::size_t GridSide, std::size_t Capacity, typename Model>
     static_cast<void>(plan.search_points.push_back(
         rotate(-request.base_heading, request.fiducial - request.base_mean - moved)));
     // Plan as if it missed, at every candidate the move passes (unnormalised: Z carries the
-    // normalisation).
-    const auto [first, last] = swept(previous_index, best);
+    // normalisation); a disc overlapping a missed one keeps its mass as a bound.
+    std::size_t first = best;
+    std::size_t last = best;
+    if (sweeping && best >= row_first && best <= row_last && best != previous_index) {
+      first = best > previous_index ? previous_index + 1 : best;
+      last = best > previous_index ? best : previous_index - 1;
+    }
+    // Lattice neighbours within the overlap distance: ||M (l_i - l_j)|| <= 2c needs
+    // ||l_i - l_j|| <= 2c / sigma_min(M), l the lattice points.
+    const double reach = overlap / lattice_shrink;
+    const int row_reach = static_cast<int>(std::floor(reach / row_spacing));
+    const int column_reach = static_cast<int>(std::ceil(reach / pitch + 0.5));
     for (std::size_t j = first; j <= last; ++j) {
       const Vec2 passed = g * plan.candidates[j];
       remaining -= pd * plan.scratch.observe_miss_unnormalised(through_g, passed, c, pd);
-      for (std::size_t i = 0; i < n; ++i) {
-        if ((g * plan.candidates[i] - passed).squaredNorm() <= overlap2) {
-          plan.candidate_mass[i] = plan.scratch.disc_mass(through_g, g * plan.candidates[i], c);
+      for (int b = plan.candidate_row[j] - row_reach; b <= plan.candidate_row[j] + row_reach; ++b) {
+        if (b < -detail::kLatticeHalfSide || b > detail::kLatticeHalfSide) {
+          continue;
+        }
+        for (int a = plan.candidate_column[j] - column_reach;
+             a <= plan.candidate_column[j] + column_reach; ++a) {
+          if (a < -detail::kLatticeHalfSide || a > detail::kLatticeHalfSide) {
+            continue;
+          }
+          const int i = plan.lattice_index[lattice_slot(a, b)];
+          if (i >= 0 && (g * plan.candidates[static_cast<std::size_t>(i)] - passed).squaredNorm() <=
+                            overlap2) {
+            plan.mass_known[static_cast<std::size_t>(i)] = false;
+          }
         }
       }
     }

@@ -133,6 +133,8 @@ class BeliefGrid {
     heading_ = heading;
     cell_u_ = cell_u;
     cell_w_ = cell_w;
+    inverse_cell_u_ = 1.0 / cell_u;
+    inverse_cell_w_ = 1.0 / cell_w;
     const double normaliser = 1.0 / total;
     for (std::size_t i = 0; i < N; ++i) {
       for (std::size_t j = 0; j < N; ++j) {
@@ -195,9 +197,8 @@ class BeliefGrid {
   }
   // The same update; when `sum` is given (a grid holding the sum of a joint belief's layers)
   // the weight taken from each cell is taken from the sum's cell too.
-  double observe_miss_lens_unnormalised(const DiscMap& map, const Vec2& centre,
-                                        const Vec2& second, double radius,
-                                        double detection_probability,
+  double observe_miss_lens_unnormalised(const DiscMap& map, const Vec2& centre, const Vec2& second,
+                                        double radius, double detection_probability,
                                         BeliefGrid* sum = nullptr) {
     double before = 0.0;
     for_lens(map, centre, second, radius, [&](std::size_t k, double share) {
@@ -218,6 +219,103 @@ class BeliefGrid {
     for (std::size_t k = 0; k < N * N; ++k) {
       weights_[k] += other.weights_[k];
     }
+  }
+
+  // The cells [i0, i1) x [j0, j1) (along x across) holding every cell centre e the map carries
+  // within radius of centre: the bounding box, in track coordinates, of the ellipse
+  // {G^-1 (centre + radius n) : ||n|| <= 1}. for_disc scans it.
+  struct CellBox {
+    std::size_t i0 = 0;
+    std::size_t i1 = 0;
+    std::size_t j0 = 0;
+    std::size_t j1 = 0;
+    [[nodiscard]] bool empty() const { return i0 >= i1 || j0 >= j1; }
+  };
+  [[nodiscard]] CellBox disc_box(const DiscMap& map, const Vec2& centre, double radius) const {
+    CellBox box;
+    if (!map.valid || !centre.allFinite() || !(radius > 0.0)) {
+      return box;
+    }
+    const Vec2 t = map.to_track_inverse * centre;
+    const double reach_u = radius * map.reach_u;
+    const double reach_w = radius * map.reach_w;
+    const double half = 0.5 * static_cast<double>(N);
+    const auto first = [half](double x, double cell) {
+      return static_cast<std::size_t>(
+          std::clamp(std::ceil(x / cell + half - 0.5), 0.0, static_cast<double>(N)));
+    };
+    const auto end = [half](double x, double cell) {
+      return static_cast<std::size_t>(
+          std::clamp(std::floor(x / cell + half - 0.5) + 1.0, 0.0, static_cast<double>(N)));
+    };
+    box.i0 = first(t.x() - reach_u, cell_u_);
+    box.i1 = end(t.x() + reach_u, cell_u_);
+    box.j0 = first(t.y() - reach_w, cell_w_);
+    box.j1 = end(t.y() + reach_w, cell_w_);
+    return box;
+  }
+
+  // A summed-area table of the weights: entry (i, j) of the (N + 1) x (N + 1) table is the sum
+  // of the cells [0, i) x [0, j). box_mass reads a disc's box from it in four lookups: an upper
+  // bound on the disc's mass for as long as no weight has grown since the table was filled
+  // (a miss only takes weight away), a few ulps of rounding aside.
+  using AreaTable = std::array<double, (N + 1) * (N + 1)>;
+  void fill_area_table(AreaTable& table) const {
+    for (std::size_t j = 0; j <= N; ++j) {
+      table[j] = 0.0;
+    }
+    for (std::size_t i = 0; i < N; ++i) {
+      double row = 0.0;
+      table[(i + 1) * (N + 1)] = 0.0;
+      for (std::size_t j = 0; j < N; ++j) {
+        row += weights_[i * N + j];
+        table[(i + 1) * (N + 1) + j + 1] = table[i * (N + 1) + j + 1] + row;
+      }
+    }
+  }
+  // An upper bound on disc_mass(map, centre, radius) from a table filled since the last weight
+  // grew: the sum over a box of cells a hair (1 nm) wider than disc_box's, its edges found
+  // without a division or a libm call (the planner's bound for every candidate). `track` is the
+  // disc's centre in track coordinates, R(-theta) G^-1 centre: R(-theta) e_c for a candidate
+  // e_c the map carries.
+  [[nodiscard]] double disc_mass_bound(const AreaTable& table, const DiscMap& map,
+                                       const Vec2& track, double radius) const {
+    if (!map.valid || !track.allFinite() || !(radius > 0.0)) {
+      return 0.0;
+    }
+    constexpr double kMargin = 1e-9;  // m
+    const double half = 0.5 * static_cast<double>(N) - 0.5;
+    const double reach_u = radius * map.reach_u + kMargin;
+    const double reach_w = radius * map.reach_w + kMargin;
+    // floor and ceil of x clamped to [-1, N + 1]; the clamp keeps the conversion in range.
+    const auto clamped = [](double x) { return std::clamp(x, -1.0, static_cast<double>(N) + 1.0); };
+    const auto index_floor = [&](double x) {
+      const double v = clamped(x);
+      const auto whole = static_cast<long>(v);
+      return static_cast<double>(whole) > v ? whole - 1 : whole;
+    };
+    const auto index_ceil = [&](double x) {
+      const double v = clamped(x);
+      const auto whole = static_cast<long>(v);
+      return static_cast<double>(whole) < v ? whole + 1 : whole;
+    };
+    const auto to_index = [](long i) {
+      return static_cast<std::size_t>(std::clamp(i, 0L, static_cast<long>(N)));
+    };
+    CellBox box;
+    box.i0 = to_index(index_ceil((track.x() - reach_u) * inverse_cell_u_ + half));
+    box.i1 = to_index(index_floor((track.x() + reach_u) * inverse_cell_u_ + half) + 1);
+    box.j0 = to_index(index_ceil((track.y() - reach_w) * inverse_cell_w_ + half));
+    box.j1 = to_index(index_floor((track.y() + reach_w) * inverse_cell_w_ + half) + 1);
+    return box_mass(table, box);
+  }
+  [[nodiscard]] static double box_mass(const AreaTable& table, const CellBox& box) {
+    if (box.empty()) {
+      return 0.0;
+    }
+    constexpr std::size_t kStride = N + 1;
+    return table[box.i1 * kStride + box.j1] - table[box.i0 * kStride + box.j1] -
+           table[box.i1 * kStride + box.j0] + table[box.i0 * kStride + box.j0];
   }
 
   // Mass of the hypotheses within `radius` of `centre` (an error e in W).
@@ -314,34 +412,18 @@ class BeliefGrid {
     });
   }
   // Calls f(k) for every cell whose centre e (W) the map carries within radius of centre:
-  // ||G e - centre|| <= radius. The cells searched are the bounding box, in track coordinates,
-  // of that ellipse, {G^-1 (centre + radius n) : ||n|| <= 1}.
+  // ||G e - centre|| <= radius, scanning the cells of disc_box.
   template <typename F>
   void for_disc(const DiscMap& map, const Vec2& centre, double radius, F&& f) const {
-    if (!map.valid || !centre.allFinite() || !(radius > 0.0)) {
+    const CellBox box = disc_box(map, centre, radius);
+    if (box.empty()) {
       return;
     }
     const Mat2& track_map = map.track_map;
-    const Vec2 t = map.to_track_inverse * centre;
-    const double reach_u = radius * map.reach_u;
-    const double reach_w = radius * map.reach_w;
-    const double half = 0.5 * static_cast<double>(N);
-    const auto first = [half](double x, double cell) {
-      return std::clamp(std::ceil(x / cell + half - 0.5), 0.0, static_cast<double>(N));
-    };
-    const auto last = [half](double x, double cell) {
-      return std::clamp(std::floor(x / cell + half - 0.5), -1.0, static_cast<double>(N) - 1.0);
-    };
-    const double i0 = first(t.x() - reach_u, cell_u_);
-    const double i1 = last(t.x() + reach_u, cell_u_);
-    const double j0 = first(t.y() - reach_w, cell_w_);
-    const double j1 = last(t.y() + reach_w, cell_w_);
     const double r2 = radius * radius;
-    for (double di = i0; di <= i1; di += 1.0) {
-      const auto i = static_cast<std::size_t>(di);
+    for (std::size_t i = box.i0; i < box.i1; ++i) {
       const double u = centre_u(i);
-      for (double dj = j0; dj <= j1; dj += 1.0) {
-        const auto j = static_cast<std::size_t>(dj);
+      for (std::size_t j = box.j0; j < box.j1; ++j) {
         const Vec2 e = track_map * Vec2(u, centre_w(j));
         if ((e - centre).squaredNorm() <= r2) {
           f(i * N + j);
@@ -353,6 +435,8 @@ class BeliefGrid {
   std::array<double, N * N> weights_{};
   double cell_u_ = 0.001;
   double cell_w_ = 0.001;
+  double inverse_cell_u_ = 1000.0;
+  double inverse_cell_w_ = 1000.0;
   double heading_ = 0.0;
 };
 

@@ -4,6 +4,7 @@
 
 #include "algorithms/common/geometry.hpp"
 #include "algorithms/estimation/constant_velocity_filter.hpp"
+#include "algorithms/search/belief_grid.hpp"
 #include "algorithms/search/constant_speed_motion.hpp"
 
 namespace fidseek::bench {
@@ -30,6 +31,25 @@ inline Scenario make_scenario() {
   s.base_mean = f.position_marginal().mean;
   s.base_covariance = f.position_marginal().covariance;
   return s;
+}
+
+// The bayesian benchmarks' prior, like the hard world's first fiducial: sigma 20 mm along the
+// track, 9 mm across.
+inline Mat2 bayesian_prior() {
+  return Vec2(0.020 * 0.020, 0.009 * 0.009).asDiagonal().toDenseMatrix();
+}
+// How that error grows while the plan runs (belief_grid.hpp ErrorGrowth): the prior's position
+// part, 0.76 mm/s along and 0.34 mm/s across, the belief started 10 s after the filter's last
+// update. G then grows 1.3 % per second per axis (1.8 % in Frobenius norm): the median over the
+// plans of a hard.toml sweep (bayesian, 3 repetitions x 9 speeds, 314 plans; 10th-90th
+// percentile 0.8-4.2 %), so the plan's masses are refreshed through a moving G as they are in a
+// mission.
+inline search::ErrorGrowth bayesian_growth() {
+  search::ErrorGrowth growth;
+  growth.pp = bayesian_prior();
+  growth.vv = Vec2(0.00076 * 0.00076, 0.00034 * 0.00034).asDiagonal().toDenseMatrix();
+  growth.belief_tau = 10.0;
+  return growth;
 }
 
 inline search::ConstantSpeedParams tool_model() {

@@ -190,14 +190,16 @@ namespace {
 
 namespace search_b = fidseek::search;
 
-// The bayesian plan (bayesian_search.hpp) on the default 80-cell grid, plan capacity 32, 24
-// points, over a prior like the hard world's first fiducial: sigma 20 mm along the track, 9 mm
-// across, the tool aimed at the fiducial's expected offset, the constant-speed tool model.
+// The bayesian plan (bayesian_search.hpp) on the default 80-cell grid, plan capacity 32, over a
+// prior like the hard world's first fiducial (sigma 20 mm along the track, 9 mm across) whose
+// error grows as in a hard.toml mission (benchmark_scenario.hpp), the tool aimed at the
+// fiducial's expected offset, the constant-speed tool model. The argument is the plan's points:
+// 8 the default, 24 the earlier default.
 void BM_BayesianPlan(benchmark::State& state) {
   const bench::Scenario s = bench::make_scenario();
   search_b::BeliefGrid<search_b::kBayesianGridSide> belief;
-  const fidseek::Mat2 prior = Vec2(0.020 * 0.020, 0.009 * 0.009).asDiagonal().toDenseMatrix();
-  if (belief.reset(prior, 0.0, search_b::BeliefGridParams()) != search_b::SearchStatus::kOk) {
+  if (belief.reset(bench::bayesian_prior(), 0.0, search_b::BeliefGridParams()) !=
+      search_b::SearchStatus::kOk) {
     state.SkipWithError("belief reset failed");
     return;
   }
@@ -206,7 +208,10 @@ void BM_BayesianPlan(benchmark::State& state) {
   request.fiducial = s.fiducial;
   request.base_velocity = s.base_velocity;
   request.tool_ground = s.fiducial - s.base_mean;
-  search_b::BayesianSearchParams params;  // 24 points
+  request.growth = bench::bayesian_growth();
+  request.tau = request.growth.belief_tau;
+  search_b::BayesianSearchParams params;
+  params.max_points = static_cast<std::size_t>(state.range(0));
   search_b::ConstantSpeedMotion model(bench::tool_model());
   auto plan = std::make_unique<search_b::BayesianPlan<search_b::kBayesianGridSide, 32>>();
   std::size_t points = 0;
@@ -223,11 +228,11 @@ void BM_BayesianPlan(benchmark::State& state) {
   state.counters["points"] =
       benchmark::Counter(static_cast<double>(points), benchmark::Counter::kAvgIterations);
 }
-BENCHMARK(BM_BayesianPlan)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BayesianPlan)->Arg(8)->Arg(24)->Unit(benchmark::kMicrosecond);
 
 // The bayesian-6dof plan (bayesian_tilt_search.hpp): the same prior and model as
 // BM_BayesianPlan times the robot's lean prior (3.2 deg per axis, 7 x 7 classes), 25 candidate
-// leans, 24 points. Zero allocations while planning: tilt_search_test.cpp.
+// leans, 8 points. Zero allocations while planning: tilt_search_test.cpp.
 void BM_BayesianTiltPlan(benchmark::State& state) {
   const bench::Scenario s = bench::make_scenario();
   using Belief = search_b::TiltBelief<search_b::kTiltGridSide, search_b::kTiltLeanSide>;

@@ -10,6 +10,7 @@
 #include "algorithms/search/search_plan.hpp"
 #include "simulation/experiment/sweep.hpp"
 #include "simulation/world/scenario.hpp"
+#include "tests/benchmarks/benchmark_scenario.hpp"
 
 namespace {
 
@@ -108,9 +109,8 @@ void BM_BayesianPlan_KinematicPlanner(benchmark::State& state) {
   kin_b::KinematicMotionPlanner planner(kin_b::ArmConfig{}, mission_planner_config());
   planner.set_start(start_joints(planner));
   search_b::BeliefGrid<search_b::kBayesianGridSide> belief;
-  const fidseek::Mat2 prior =
-      fidseek::Vec2(0.020 * 0.020, 0.009 * 0.009).asDiagonal().toDenseMatrix();
-  if (belief.reset(prior, 0.0, search_b::BeliefGridParams()) != search_b::SearchStatus::kOk) {
+  if (belief.reset(fidseek::bench::bayesian_prior(), 0.0, search_b::BeliefGridParams()) !=
+      search_b::SearchStatus::kOk) {
     state.SkipWithError("belief reset failed");
     return;
   }
@@ -119,6 +119,8 @@ void BM_BayesianPlan_KinematicPlanner(benchmark::State& state) {
   request.fiducial = fidseek::Vec2(0.94, 0.34);
   request.base_velocity = fidseek::Vec2(0.02, 0.0);
   request.tool_ground = fidseek::Vec2(0.05, 0.34);
+  request.growth = fidseek::bench::bayesian_growth();
+  request.tau = request.growth.belief_tau;
   search_b::BayesianSearchParams params;
   auto plan = std::make_unique<search_b::BayesianPlan<search_b::kBayesianGridSide, 32>>();
   std::size_t points = 0;

@@ -75,8 +75,9 @@ SCENARIO("the first point is the aim's own hypothesis, the second a lattice neig
   GIVEN("an isotropic prior, no error growth, the tool aimed at e = 0") {
     const BeliefGrid<80> belief = isotropic_prior(0.0);
     const BayesianSearchRequest request = aimed_request(0.0);
-    BayesianSearchParams params;  // c = 4.77 mm, p_d = 0.95, 24 points
-    params.row_sweeps = false;    // points one at a time (the next scenario sweeps rows)
+    BayesianSearchParams params;  // c = 4.77 mm, p_d = 0.95
+    params.max_points = 24;
+    params.row_sweeps = false;  // points one at a time (the next scenario sweeps rows)
     ConstantSpeedMotion model = wide_reach_model();
     auto plan = std::make_unique<Plan>();
     REQUIRE(fidseek::search::plan_bayesian_search(request, params, belief, model, *plan) ==
@@ -196,10 +197,14 @@ SCENARIO("a move along a lattice row is scored and missed by every disc it passe
       // sweep is longer than one pitch.
       CHECK(std::abs(expected.y()) < 1e-12);
       CHECK(std::abs(expected.x()) > 1.5 * q);
-      CHECK((plan->point_errors[1] - expected).norm() < 1e-9);
+      // The prior is symmetric, so the sweep to -x scores what the sweep to +x does; which of
+      // the two wins is rounding. The plan's is one of them.
+      const Vec2 chosen = plan->point_errors[1];
+      CHECK(std::abs(chosen.y()) < 1e-12);
+      CHECK(std::abs(std::abs(chosen.x()) - std::abs(expected.x())) < 1e-9);
       // Its probability is the end disc's, given the miss at point 0.
       CHECK(plan->point_probability[1] ==
-            Approx(0.95 * missed.disc_mass(expected, c) / (1.0 - 0.95 * m0)));
+            Approx(0.95 * missed.disc_mass(chosen, c) / (1.0 - 0.95 * m0)));
     }
     THEN("the discs the sweep passed are not planned again next") {
       const double step = plan->point_errors[1].x() > 0.0 ? q : -q;
@@ -278,6 +283,7 @@ SCENARIO("a bayesian plan does not allocate") {
   request.tau = 1.0;
   BayesianSearchParams params;
   params.growth_refresh = 0.2;
+  params.max_points = 24;
   ConstantSpeedMotion model = wide_reach_model();
   auto plan = std::make_unique<Plan>();
   SearchStatus result = SearchStatus::kInvalidParameters;

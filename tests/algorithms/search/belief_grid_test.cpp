@@ -303,3 +303,60 @@ SCENARIO("a refused reset leaves the belief as it was") {
     }
   }
 }
+
+SCENARIO("the summed-area table bounds a disc's mass by its box of cells") {
+  GIVEN("sigma 10 mm by 6 mm at 30 deg, 20 x 20 cells, two misses taken after the table") {
+    BeliefGrid<20> belief;
+    Mat2 cov;
+    cov << 1e-4, 2e-5, 2e-5, 3.6e-5;
+    REQUIRE(belief.reset(cov, 0.5236, plain_gaussian()) == SearchStatus::kOk);
+    BeliefGrid<20>::AreaTable table{};
+    belief.fill_area_table(table);
+    THEN("a box's entry is the sum of its cells, the whole grid's the total") {
+      BeliefGrid<20>::CellBox box;
+      box.i0 = 3;
+      box.i1 = 7;
+      box.j0 = 10;
+      box.j1 = 12;
+      double by_hand = 0.0;
+      for (std::size_t i = 3; i < 7; ++i) {
+        by_hand += belief.weight(i, 10) + belief.weight(i, 11);
+      }
+      CHECK(BeliefGrid<20>::box_mass(table, box) == Approx(by_hand).epsilon(1e-12));
+      box = {0, 20, 0, 20};
+      CHECK(BeliefGrid<20>::box_mass(table, box) == Approx(belief.total()).epsilon(1e-12));
+      box = {5, 5, 0, 20};
+      CHECK(BeliefGrid<20>::box_mass(table, box) == 0.0);
+    }
+    static_cast<void>(belief.observe_miss(Vec2(0.003, 0.001), 0.005, 0.95));
+    static_cast<void>(belief.observe_miss(Vec2(-0.004, 0.0), 0.005, 0.95));
+    // Renormalised after the misses, the cells outside them grew: bound the unnormalised
+    // weights, which only fell (the planner's scratch copy).
+    BeliefGrid<20> fallen;
+    REQUIRE(fallen.reset(cov, 0.5236, plain_gaussian()) == SearchStatus::kOk);
+    static_cast<void>(
+        fallen.observe_miss_unnormalised(Mat2::Identity(), Vec2(0.003, 0.001), 0.005, 0.95));
+    THEN("through a stretching G the bound holds every disc and is its box, not the grid") {
+      Mat2 g;
+      g << 1.1, 0.05, -0.02, 0.95;
+      const auto map = fallen.disc_map(g);
+      const double sin_h = std::sin(0.5236);
+      const double cos_h = std::cos(0.5236);
+      int boxes_below_total = 0;
+      for (double x = -0.03; x <= 0.03; x += 0.0025) {
+        for (double y = -0.02; y <= 0.02; y += 0.0025) {
+          const Vec2 e(x, y);  // a hypothesis, carried by G to G e
+          const Vec2 track(cos_h * x + sin_h * y, cos_h * y - sin_h * x);
+          const double bound = fallen.disc_mass_bound(table, map, track, 0.005);
+          const double mass = fallen.disc_mass(map, g * e, 0.005);
+          CHECK(bound >= mass - 1e-15);
+          // The box's sum over the table's (pre-miss) weights.
+          CHECK(bound == Approx(BeliefGrid<20>::box_mass(table, fallen.disc_box(map, g * e, 0.005)))
+                             .margin(1e-15));
+          boxes_below_total += bound < 0.5 ? 1 : 0;
+        }
+      }
+      CHECK(boxes_below_total > 100);
+    }
+  }
+}

@@ -642,15 +642,17 @@ void FiducialSearchMission::observe_misses(const MissionInputs& in) {
   const double t = in.time;
   const search::BayesianSearchParams& p = config_.bayesian.search;
   const search::ErrorGrowth growth = error_growth();
-  const bool along_path = config_.bayesian.path_observation_spacing > 0.0 && !tilt_belief_;
+  const bool along_path = config_.bayesian.path_observation_spacing > 0.0;
   bool observed =
       along_path && stage_ == Stage::kSearch && in.arm.valid && observe_path(in, growth);
   while (observed_waypoints_ < waypoints_.size() && observed_waypoints_ < next_waypoint_ &&
          t >= waypoints_[observed_waypoints_].settled) {
-    if (along_path) {
+    if (along_path && !tilt_belief_) {
       ++observed_waypoints_;  // its aim is on the path, observed there
       continue;
     }
+    // With a lean belief the settled point is observed too: the wrist may have turned there
+    // after the path's last observation.
     // The point settled without a hit (a hit ends the search first). Tell the belief where the
     // beam really was: the tool's ground point from the measured joints, not the plan's target.
     const Vec2 aim =
@@ -703,9 +705,17 @@ bool FiducialSearchMission::observe_path(const MissionInputs& in,
   if (first) {
     return false;  // the plan's first point is observed when the tool has left it
   }
-  static_cast<void>(belief_.observe_miss(growth.map(t - filter_time_),
-                                         config_.fiducials[current_] - aim, p.detection_radius,
-                                         p.detection_probability));
+  const Mat2 g = growth.map(t - filter_time_);
+  if (tilt_belief_) {
+    // The beam's lean now, measured like its aim: the lens it tests (tilt_belief.hpp).
+    const Vec2 lean = rotate(believed_heading(in), tool_lean_at(t, in));
+    static_cast<void>(tilt_belief_->observe_miss(tilt_belief_->disc_map(g),
+                                                 config_.fiducials[current_] - aim, lean,
+                                                 p.detection_radius, p.detection_probability));
+  } else {
+    static_cast<void>(belief_.observe_miss(g, config_.fiducials[current_] - aim, p.detection_radius,
+                                           p.detection_probability));
+  }
   return true;
 }
 

@@ -15,6 +15,10 @@
 //                            trapezoid(|lambda_j - lambda_{k-1}|; wrist speed, acceleration)),
 // the tool move being -G (e_c - e_{k-1}) + h (lambda_j - lambda_{k-1}) (the tool stands h above
 // its ground crossing, leaning), the wrist turn |lambda_j - lambda_{k-1}| rad in small angles.
+// Row sweeps as in the bayesian plan, at the previous point's lean (the wrist holds, the tool
+// runs along the lattice row): the swept mass is the sum of the lenses passed, and the plan
+// takes them all as missed. With the mission's negative information along the path, paired
+// (270 runs each): tilted.toml +0.65 +- 0.24 fiducials, hard.toml +0.46 +- 0.18.
 // Stops like the bayesian plan. The search is lazy: a candidate's 25 lens masses are computed
 // only when the mass of its disc over every lean, divided by its move time, could beat the
 // best score so far (the result is the exhaustive greedy's; the work is a fraction of it).
@@ -72,6 +76,8 @@ template <std::size_t GridSide = kTiltGridSide, std::size_t LeanSide = kTiltLean
 struct BayesianTiltPlan {
   TiltBelief<GridSide, LeanSide> scratch;  // the belief if every point misses (unnormalised)
   FixedVector<Vec2, kBayesianCandidateCapacity> candidates;                        // e_c, W
+  FixedVector<int, kBayesianCandidateCapacity> candidate_row;                      // lattice b
+  FixedVector<int, kBayesianCandidateCapacity> candidate_column;                   // lattice a
   FixedVector<Vec2, kLeanCandidateCapacity> leans;                                 // lambda_j, W
   std::array<double, kBayesianCandidateCapacity * kLeanCandidateCapacity> mass{};  // m_{c,j}
   // Lazy greedy: m_{c,j} is computed only for candidates whose bound could beat the best so
@@ -96,6 +102,8 @@ template <std::size_t GridSide, std::size_t LeanSide, std::size_t Capacity, type
     const TiltBelief<GridSide, LeanSide>& belief, Model& model,
     BayesianTiltPlan<GridSide, LeanSide, Capacity>& plan) {
   plan.candidates.clear();
+  plan.candidate_row.clear();
+  plan.candidate_column.clear();
   plan.leans.clear();
   plan.point_errors.clear();
   plan.point_leans.clear();
@@ -121,7 +129,8 @@ template <std::size_t GridSide, std::size_t LeanSide, std::size_t Capacity, type
   if (!g_start.allFinite() || !(std::abs(g_start.determinant()) > 0.0)) {
     return SearchStatus::kNotFinite;
   }
-  detail::lay_candidates(belief, pitch, g_start, plan.candidates);
+  const detail::LatticePlaces places{plan.candidate_row, plan.candidate_column};
+  detail::lay_candidates(belief, pitch, g_start, plan.candidates, &places);
   const auto rings = static_cast<double>(params.lean_rings);
   for (double a = -rings; a <= rings; a += 1.0) {
     for (double b = -rings; b <= rings; b += 1.0) {
@@ -157,6 +166,10 @@ template <std::size_t GridSide, std::size_t LeanSide, std::size_t Capacity, type
   const Vec2 aim_error = at.fiducial - at.base_mean - rotate(at.base_heading, at.tool_ground);
   Vec2 previous = g_start.inverse() * aim_error;
   Vec2 previous_lean = rotate(at.base_heading, request.tool_lean);
+  std::size_t previous_index = n;        // the previous point's candidate (n: the present aim)
+  std::size_t previous_lean_index = nl;  // and its lean (nl: the present lean)
+  // A bound with a few ulps of slack (bayesian_search.hpp).
+  const auto slack = [](double bound) { return bound * (1.0 + 1e-9) + 1e-15; };
   double remaining = plan.scratch.total();
   const double overlap2 = (2.0 * c + 1e-9) * (2.0 * c + 1e-9);
   for (std::size_t k = 0; k < pp.max_points && remaining > 0.0; ++k) {
@@ -166,6 +179,61 @@ template <std::size_t GridSide, std::size_t LeanSide, std::size_t Capacity, type
     std::size_t best = n * nl;
     double best_score = 0.0;
     double best_time = 0.0;
+    // Row sweeps (bayesian_search.hpp) at the previous point's lean: the wrist holds still, the
+    // tool runs along the row, and the swept mass is the sum of the lenses passed.
+    std::size_t sweep_first = n;
+    std::size_t sweep_last = n;
+    if (pp.row_sweeps && previous_index < n && previous_lean_index < nl) {
+      const std::size_t j = previous_lean_index;
+      const int r = plan.candidate_row[previous_index];
+      std::size_t row_first = previous_index;  // the previous point's row
+      while (row_first > 0 && plan.candidate_row[row_first - 1] == r) {
+        --row_first;
+      }
+      std::size_t row_last = previous_index;
+      while (row_last + 1 < n && plan.candidate_row[row_last + 1] == r) {
+        ++row_last;
+      }
+      // m_{c,j} where known, else the bound on it.
+      const auto held = [&](std::size_t i) {
+        return plan.known[i] ? plan.mass[i * nl + j] : plan.bound[i];
+      };
+      for (const int step : {1, -1}) {
+        const std::size_t end = step > 0 ? row_last : row_first;
+        double rest = 0.0;  // bounds on the lenses beyond the one reached
+        for (std::size_t i = previous_index; i != end;) {
+          i = step > 0 ? i + 1 : i - 1;
+          rest += held(i);
+        }
+        double swept = 0.0;
+        for (std::size_t i = previous_index; i != end;) {
+          i = step > 0 ? i + 1 : i - 1;
+          // The tool is at the previous candidate, so the move time grows along the row.
+          const double tool = (g * (plan.candidates[i] - previous)).norm();
+          const double time =
+              pp.settle_time + trapezoid_time(tool, pp.tool_speed, pp.tool_acceleration);
+          if (slack(swept + rest) < best_score * time) {
+            break;  // every farther candidate is slower still and sweeps at most this
+          }
+          rest -= held(i);
+          if (!plan.known[i]) {
+            update_mass(i);
+          }
+          const double m = plan.mass[i * nl + j];
+          swept += m;
+          const std::size_t index = i * nl + j;
+          const double score = swept / time;
+          if (m > 0.0 &&
+              (score > best_score || (score == best_score && score > 0.0 && index < best))) {
+            best_score = score;
+            best = index;
+            best_time = time;
+            sweep_first = step > 0 ? previous_index + 1 : i;
+            sweep_last = step > 0 ? i : previous_index - 1;
+          }
+        }
+      }
+    }
     for (std::size_t i = 0; i < n; ++i) {
       if (plan.bound[i] <= 0.0) {
         continue;
@@ -191,10 +259,13 @@ template <std::size_t GridSide, std::size_t LeanSide, std::size_t Capacity, type
           continue;
         }
         const double score = m / time;
-        if (score > best_score) {
+        // The first (c, j) of the highest score, as in bayesian_search.hpp.
+        if (score > best_score || (score == best_score && score > 0.0 && i * nl + j < best)) {
           best_score = score;
           best = i * nl + j;
           best_time = time;
+          sweep_first = n;
+          sweep_last = n;
         }
       }
     }
@@ -213,15 +284,24 @@ template <std::size_t GridSide, std::size_t LeanSide, std::size_t Capacity, type
     static_cast<void>(plan.search_points.push_back(
         ToolAim{rotate(-at.base_heading, at.fiducial - at.base_mean - moved),
                 rotate(-at.base_heading, lean)}));
-    remaining -= pd * chosen_mass;
-    plan.scratch.observe_miss_unnormalised(through_g, moved, lean, c, pd);
-    for (std::size_t i = 0; i < n; ++i) {
-      if ((g * plan.candidates[i] - moved).squaredNorm() <= overlap2) {
-        update_bound(i);
+    // Plan as if it missed, at every lens the move passes.
+    if (sweep_first == n) {
+      sweep_first = bi;
+      sweep_last = bi;
+    }
+    for (std::size_t p = sweep_first; p <= sweep_last; ++p) {
+      const Vec2 passed = g * plan.candidates[p];
+      remaining -= pd * plan.scratch.observe_miss_unnormalised(through_g, passed, lean, c, pd);
+      for (std::size_t i = 0; i < n; ++i) {
+        if ((g * plan.candidates[i] - passed).squaredNorm() <= overlap2) {
+          update_bound(i);
+        }
       }
     }
     previous = e;
     previous_lean = lean;
+    previous_index = bi;
+    previous_lean_index = bj;
     elapsed += best_time;
   }
   if (plan.search_points.empty()) {

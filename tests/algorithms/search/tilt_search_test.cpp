@@ -217,6 +217,59 @@ SCENARIO("with the lean known the 6DOF plan is the bayesian plan") {
   }
 }
 
+SCENARIO("with the lean known the 6DOF plan sweeps rows as the bayesian plan does") {
+  // The same single lean class as above, row sweeps on in both, a correlated prior (no mirror
+  // ties). The first point is the aim's own hypothesis in both (its disc for one settle beats
+  // every sweep), so the bayesian plan's sweep from the aim's lattice place and the 6DOF plan's
+  // none at the first point agree; every later point sweeps along the previous point's row.
+  BeliefGrid<64> grid;
+  Mat2 cov;
+  cov << 4e-4, 6e-5, 6e-5, 1e-4;
+  REQUIRE(grid.reset(cov, 0.0, BeliefGridParams{}) == SearchStatus::kOk);
+  auto tilt = std::make_unique<TiltBelief<64, 1>>();
+  LeanPrior prior;
+  prior.sigma = 0.05;
+  REQUIRE(tilt->reset(cov, 0.0, BeliefGridParams{}, prior) == SearchStatus::kOk);
+  BayesianSearchRequest request;
+  request.base_mean = Vec2(0.5, 0.0);
+  request.fiducial = Vec2(0.5, 0.34);
+  request.tool_ground = request.fiducial - request.base_mean;
+  request.base_velocity = Vec2(0.02, 0.0);
+  BayesianSearchParams params;
+  params.max_points = 16;
+  REQUIRE(params.row_sweeps);
+  ConstantSpeedParams motion;
+  motion.start = Vec2(0.0, 0.34);
+  motion.speed = 0.25;
+  motion.settle_time = 0.05;
+  motion.reach_radius = 10.0;
+  auto flat = std::make_unique<BayesianPlan<64, 32>>();
+  ConstantSpeedMotion flat_model(motion);
+  REQUIRE(fidseek::search::plan_bayesian_search(request, params, grid, flat_model, *flat) ==
+          SearchStatus::kOk);
+  BayesianTiltSearchRequest tilted_request;
+  tilted_request.position = request;
+  BayesianTiltSearchParams tilted_params;
+  tilted_params.position = params;
+  tilted_params.lean_rings = 0;
+  auto tilted = std::make_unique<BayesianTiltPlan<64, 1, 32>>();
+  ConstantSpeedMotion tilted_model(motion);
+  REQUIRE(fidseek::search::plan_bayesian_tilt_search(tilted_request, tilted_params, *tilt,
+                                                     tilted_model, *tilted) == SearchStatus::kOk);
+  REQUIRE(tilted->search_points.size() == flat->search_points.size());
+  int sweeps = 0;  // consecutive points more than one lattice pitch apart along a row
+  const double q = std::sqrt(3.0) * params.detection_radius;
+  for (std::size_t k = 0; k < flat->search_points.size(); ++k) {
+    CHECK((tilted->search_points[k].ground - flat->search_points[k]).norm() < 1e-12);
+    CHECK(tilted->point_probability[k] == Approx(flat->point_probability[k]));
+    if (k > 0) {
+      const Vec2 step = flat->point_errors[k] - flat->point_errors[k - 1];
+      sweeps += std::abs(step.y()) < 1e-9 && std::abs(step.x()) > 1.5 * q ? 1 : 0;
+    }
+  }
+  CHECK(sweeps > 0);  // the case tests sweeps, not only points one at a time
+}
+
 SCENARIO("the 6DOF plan leans once the upright hypotheses are searched, and never repeats") {
   auto belief = std::make_unique<TiltBelief<64, 11>>();
   LeanPrior prior;

@@ -50,7 +50,7 @@ void check_config(const MissionConfig& config) {
       !(config.bayesian.path_observation_spacing >= 0.0)) {
     throw std::invalid_argument(
         "mission: bayesian parameters out of range (detection radius > 0, probability in (0, 1], "
-        "1 .. 32 points, sigmas and replan ratio >= 0)");
+        "1 .. 32 points, sigmas, replan ratio and path observation spacing >= 0)");
   }
   const TiltConfig& tilt = config.tilt;
   if (!(tilt.lean.sigma > 0.0) || !std::isfinite(tilt.lean.sigma) || !(tilt.lean.step >= 0.0) ||

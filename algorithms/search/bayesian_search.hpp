@@ -48,6 +48,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <tuple>
 #include <utility>
 
 namespace fidseek::search {
@@ -203,6 +204,26 @@ void lay_candidates(const Belief& belief, double pitch, const Mat2& g,
   return true;
 }
 
+// The index range [first, last] of the lattice row holding candidate i (rows hold consecutive
+// candidates).
+template <std::size_t N>
+[[nodiscard]] std::pair<std::size_t, std::size_t> row_span(const FixedVector<int, N>& rows,
+                                                           std::size_t i) {
+  std::size_t first = i;
+  while (first > 0 && rows[first - 1] == rows[i]) {
+    --first;
+  }
+  std::size_t last = i;
+  while (last + 1 < rows.size() && rows[last + 1] == rows[i]) {
+    ++last;
+  }
+  return {first, last};
+}
+
+// A bound on a mass with a few ulps of slack for the summed-area table's rounding: a candidate
+// is left unscored only where slack(bound) falls below what would win.
+[[nodiscard]] inline double bound_slack(double bound) { return bound * (1.0 + 1e-9) + 1e-15; }
+
 // sigma_max and sigma_min of a 2 x 2 matrix, from its Frobenius norm and determinant.
 [[nodiscard]] inline std::pair<double, double> singular_values(const Mat2& m) {
   const double f2 = m.squaredNorm();
@@ -263,13 +284,11 @@ template <std::size_t GridSide, std::size_t Capacity, typename Model>
   // the exhaustive one). Bounds: a disc's cell box read from the summed-area table of the
   // belief the plan started from (weights only fall while the plan assumes misses), or a mass
   // the candidate had before a miss took weight from its disc or before G shrank it.
-  // A bound with a few ulps of slack for the table's rounding.
-  const auto slack = [](double bound) { return bound * (1.0 + 1e-9) + 1e-15; };
+  using detail::bound_slack;
   double elapsed = 0.0;
   double refreshed_at = -1.0;
   Mat2 g = Mat2::Identity();
-  Mat2 lattice_map = Mat2::Identity();  // G G_start^-1: lattice point (start terms) -> now
-  double lattice_shrink = 1.0;          // its smallest singular value
+  double lattice_shrink = 1.0;  // sigma_min(G G_start^-1): how close lattice points come now
   typename Grid::DiscMap through_g;
   const auto known_mass = [&](std::size_t i) {
     if (!plan.mass_known[i]) {
@@ -289,18 +308,15 @@ template <std::size_t GridSide, std::size_t Capacity, typename Model>
     const bool first = refreshed_at < 0.0;
     g = request.growth.map(request.tau + elapsed);
     through_g = plan.scratch.disc_map(g);
-    lattice_map = g * start_inverse;
-    lattice_shrink = singular_values(lattice_map).second;
+    lattice_shrink = singular_values(g * start_inverse).second;
     const bool shrunk = !first && singular_values(g_old * g.inverse()).first <= 1.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!shrunk) {
-        const Vec2& e = plan.candidates[i];
-        plan.candidate_mass[i] = plan.scratch.disc_mass_bound(
-            plan.area, through_g,
-            Vec2(cos_h * e.x() + sin_h * e.y(), cos_h * e.y() - sin_h * e.x()), c);
-      }
-      plan.mass_known[i] = false;
+    for (std::size_t i = 0; i < n && !shrunk; ++i) {
+      const Vec2& e = plan.candidates[i];
+      plan.candidate_mass[i] = plan.scratch.disc_mass_bound(
+          plan.area, through_g, Vec2(cos_h * e.x() + sin_h * e.y(), cos_h * e.y() - sin_h * e.x()),
+          c);
     }
+    std::fill_n(plan.mass_known.begin(), n, false);
     refreshed_at = elapsed;
   };
   // The error the present aim covers, in the lattice's terms: G e_0 = p_i - b_hat - R g_B.
@@ -353,15 +369,7 @@ template <std::size_t GridSide, std::size_t Capacity, typename Model>
       consider(previous_index, plan.candidate_mass[previous_index], move_time(previous_index));
     }
     if (sweeping) {
-      const int r = plan.candidate_row[previous_index];
-      row_first = previous_index;
-      while (row_first > 0 && plan.candidate_row[row_first - 1] == r) {
-        --row_first;
-      }
-      row_last = previous_index;
-      while (row_last + 1 < n && plan.candidate_row[row_last + 1] == r) {
-        ++row_last;
-      }
+      std::tie(row_first, row_last) = detail::row_span(plan.candidate_row, previous_index);
       for (const int step : {1, -1}) {
         const std::size_t end = step > 0 ? row_last : row_first;
         if (end == previous_index) {
@@ -383,7 +391,7 @@ template <std::size_t GridSide, std::size_t Capacity, typename Model>
         for (std::size_t i = previous_index; i != end;) {
           i = step > 0 ? i + 1 : i - 1;
           const double time = move_time(i);
-          if (growing && slack(swept + rest) < best_score * time) {
+          if (growing && bound_slack(swept + rest) < best_score * time) {
             break;  // every farther candidate is slower still and sweeps at most this
           }
           rest -= plan.candidate_mass[i];
@@ -405,7 +413,7 @@ template <std::size_t GridSide, std::size_t Capacity, typename Model>
       if (i >= row_first && i <= row_last) {
         continue;
       }
-      const double bound = slack(plan.candidate_mass[i]);
+      const double bound = bound_slack(plan.candidate_mass[i]);
       if (!(bound > 0.0) || bound < best_score * floor_time) {
         continue;
       }

@@ -168,8 +168,6 @@ template <std::size_t GridSide, std::size_t LeanSide, std::size_t Capacity, type
   Vec2 previous_lean = rotate(at.base_heading, request.tool_lean);
   std::size_t previous_index = n;        // the previous point's candidate (n: the present aim)
   std::size_t previous_lean_index = nl;  // and its lean (nl: the present lean)
-  // A bound with a few ulps of slack (bayesian_search.hpp).
-  const auto slack = [](double bound) { return bound * (1.0 + 1e-9) + 1e-15; };
   double remaining = plan.scratch.total();
   const double overlap2 = (2.0 * c + 1e-9) * (2.0 * c + 1e-9);
   for (std::size_t k = 0; k < pp.max_points && remaining > 0.0; ++k) {
@@ -185,15 +183,7 @@ template <std::size_t GridSide, std::size_t LeanSide, std::size_t Capacity, type
     std::size_t sweep_last = n;
     if (pp.row_sweeps && previous_index < n && previous_lean_index < nl) {
       const std::size_t j = previous_lean_index;
-      const int r = plan.candidate_row[previous_index];
-      std::size_t row_first = previous_index;  // the previous point's row
-      while (row_first > 0 && plan.candidate_row[row_first - 1] == r) {
-        --row_first;
-      }
-      std::size_t row_last = previous_index;
-      while (row_last + 1 < n && plan.candidate_row[row_last + 1] == r) {
-        ++row_last;
-      }
+      const auto [row_first, row_last] = detail::row_span(plan.candidate_row, previous_index);
       // m_{c,j} where known, else the bound on it.
       const auto held = [&](std::size_t i) {
         return plan.known[i] ? plan.mass[i * nl + j] : plan.bound[i];
@@ -212,7 +202,7 @@ template <std::size_t GridSide, std::size_t LeanSide, std::size_t Capacity, type
           const double tool = (g * (plan.candidates[i] - previous)).norm();
           const double time =
               pp.settle_time + trapezoid_time(tool, pp.tool_speed, pp.tool_acceleration);
-          if (slack(swept + rest) < best_score * time) {
+          if (detail::bound_slack(swept + rest) < best_score * time) {
             break;  // every farther candidate is slower still and sweeps at most this
           }
           rest -= held(i);

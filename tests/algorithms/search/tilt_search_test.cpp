@@ -170,45 +170,59 @@ SCENARIO("a miss removes its lenses' mass in every class it saw and leaves the r
   }
 }
 
-SCENARIO("with the lean known the 6DOF plan is the bayesian plan") {
-  // One lean class, no lean candidates but it: every lens is its disc, every move is the
-  // bayesian plan's, so the points must be the tested plan's, one for one.
+namespace {
+
+// The bayesian plan and the 6DOF plan with the lean known: one lean class, no lean candidate
+// but it, so every lens is its disc and every move is the bayesian plan's. The same prior
+// (covariance `cov`), request and tool model for both.
+struct LeanKnownPlans {
+  std::unique_ptr<BayesianPlan<64, 32>> flat = std::make_unique<BayesianPlan<64, 32>>();
+  std::unique_ptr<BayesianTiltPlan<64, 1, 32>> tilted =
+      std::make_unique<BayesianTiltPlan<64, 1, 32>>();
+};
+LeanKnownPlans plan_lean_known(const Mat2& cov, const BayesianSearchParams& params) {
   BeliefGrid<64> grid;
-  const Mat2 cov = Vec2(4e-4, 1e-4).asDiagonal();
   REQUIRE(grid.reset(cov, 0.0, BeliefGridParams{}) == SearchStatus::kOk);
   auto tilt = std::make_unique<TiltBelief<64, 1>>();
   LeanPrior prior;
   prior.sigma = 0.05;
   REQUIRE(tilt->reset(cov, 0.0, BeliefGridParams{}, prior) == SearchStatus::kOk);
-
   BayesianSearchRequest request;
   request.base_mean = Vec2(0.5, 0.0);
   request.fiducial = Vec2(0.5, 0.34);
   request.tool_ground = request.fiducial - request.base_mean;
   request.base_velocity = Vec2(0.02, 0.0);
-  BayesianSearchParams params;
-  params.row_sweeps = false;  // the 6DOF plan moves a point at a time
   ConstantSpeedParams motion;
   motion.start = Vec2(0.0, 0.34);
   motion.speed = 0.25;
   motion.settle_time = 0.05;
   motion.reach_radius = 10.0;
-
-  auto flat = std::make_unique<BayesianPlan<64, 32>>();
+  LeanKnownPlans plans;
   ConstantSpeedMotion flat_model(motion);
-  REQUIRE(fidseek::search::plan_bayesian_search(request, params, grid, flat_model, *flat) ==
+  REQUIRE(fidseek::search::plan_bayesian_search(request, params, grid, flat_model, *plans.flat) ==
           SearchStatus::kOk);
-
   BayesianTiltSearchRequest tilted_request;
   tilted_request.position = request;
   BayesianTiltSearchParams tilted_params;
   tilted_params.position = params;
   tilted_params.lean_rings = 0;
-  auto tilted = std::make_unique<BayesianTiltPlan<64, 1, 32>>();
   ConstantSpeedMotion tilted_model(motion);
   REQUIRE(fidseek::search::plan_bayesian_tilt_search(tilted_request, tilted_params, *tilt,
-                                                     tilted_model, *tilted) == SearchStatus::kOk);
-  REQUIRE(tilted->search_points.size() == flat->search_points.size());
+                                                     tilted_model,
+                                                     *plans.tilted) == SearchStatus::kOk);
+  REQUIRE(plans.tilted->search_points.size() == plans.flat->search_points.size());
+  return plans;
+}
+
+}  // namespace
+
+SCENARIO("with the lean known the 6DOF plan is the bayesian plan") {
+  // Points one at a time: the points must be the tested plan's, one for one.
+  BayesianSearchParams params;
+  params.row_sweeps = false;
+  const LeanKnownPlans plans = plan_lean_known(Vec2(4e-4, 1e-4).asDiagonal(), params);
+  const auto& flat = plans.flat;
+  const auto& tilted = plans.tilted;
   for (std::size_t k = 0; k < flat->search_points.size(); ++k) {
     CHECK((tilted->search_points[k].ground - flat->search_points[k]).norm() < 1e-12);
     CHECK(tilted->search_points[k].lean.norm() == 0.0);
@@ -218,45 +232,18 @@ SCENARIO("with the lean known the 6DOF plan is the bayesian plan") {
 }
 
 SCENARIO("with the lean known the 6DOF plan sweeps rows as the bayesian plan does") {
-  // The same single lean class as above, row sweeps on in both, a correlated prior (no mirror
-  // ties). The first point is the aim's own hypothesis in both (its disc for one settle beats
-  // every sweep), so the bayesian plan's sweep from the aim's lattice place and the 6DOF plan's
-  // none at the first point agree; every later point sweeps along the previous point's row.
-  BeliefGrid<64> grid;
+  // Row sweeps on in both, a correlated prior (no mirror ties). The first point is the aim's
+  // own hypothesis in both (its disc for one settle beats every sweep), so the bayesian plan's
+  // sweep from the aim's lattice place and the 6DOF plan's none at the first point agree;
+  // every later point sweeps along the previous point's row.
   Mat2 cov;
   cov << 4e-4, 6e-5, 6e-5, 1e-4;
-  REQUIRE(grid.reset(cov, 0.0, BeliefGridParams{}) == SearchStatus::kOk);
-  auto tilt = std::make_unique<TiltBelief<64, 1>>();
-  LeanPrior prior;
-  prior.sigma = 0.05;
-  REQUIRE(tilt->reset(cov, 0.0, BeliefGridParams{}, prior) == SearchStatus::kOk);
-  BayesianSearchRequest request;
-  request.base_mean = Vec2(0.5, 0.0);
-  request.fiducial = Vec2(0.5, 0.34);
-  request.tool_ground = request.fiducial - request.base_mean;
-  request.base_velocity = Vec2(0.02, 0.0);
   BayesianSearchParams params;
   params.max_points = 16;
   REQUIRE(params.row_sweeps);
-  ConstantSpeedParams motion;
-  motion.start = Vec2(0.0, 0.34);
-  motion.speed = 0.25;
-  motion.settle_time = 0.05;
-  motion.reach_radius = 10.0;
-  auto flat = std::make_unique<BayesianPlan<64, 32>>();
-  ConstantSpeedMotion flat_model(motion);
-  REQUIRE(fidseek::search::plan_bayesian_search(request, params, grid, flat_model, *flat) ==
-          SearchStatus::kOk);
-  BayesianTiltSearchRequest tilted_request;
-  tilted_request.position = request;
-  BayesianTiltSearchParams tilted_params;
-  tilted_params.position = params;
-  tilted_params.lean_rings = 0;
-  auto tilted = std::make_unique<BayesianTiltPlan<64, 1, 32>>();
-  ConstantSpeedMotion tilted_model(motion);
-  REQUIRE(fidseek::search::plan_bayesian_tilt_search(tilted_request, tilted_params, *tilt,
-                                                     tilted_model, *tilted) == SearchStatus::kOk);
-  REQUIRE(tilted->search_points.size() == flat->search_points.size());
+  const LeanKnownPlans plans = plan_lean_known(cov, params);
+  const auto& flat = plans.flat;
+  const auto& tilted = plans.tilted;
   int sweeps = 0;  // consecutive points more than one lattice pitch apart along a row
   const double q = std::sqrt(3.0) * params.detection_radius;
   for (std::size_t k = 0; k < flat->search_points.size(); ++k) {

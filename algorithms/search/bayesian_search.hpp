@@ -83,7 +83,13 @@ struct BayesianSearchParams {
   // plans of 24 (hard.toml, 270 paired runs: +0.05 +- 0.06, t_i +0.01 +- 0.02 s; worn.toml
   // -0.01 +- 0.14) for a third of the planning.
   std::size_t max_points = 8;
-  double min_detection_probability = 1e-3;
+  // A plan ends at a point less likely than this. The fiducial stays in reach for tens of
+  // seconds and the arm has nothing better to do, so only a point that can hardly ever fire
+  // ends the search: at 1e-3 a belief thinned out by long misses stopped every plan at once
+  // and the arm stood idle for up to 12 s while the fiducial was in reach. 1e-6, paired over
+  // 270 runs: bayesian-6dof +0.07 +- 0.09 fiducials in hard.toml, +0.03 +- 0.17 in
+  // tilted.toml; bayesian -0.004 +- 0.013 in hard.toml.
+  double min_detection_probability = 1e-6;
   // Move-time estimate for the ordering.
   double tool_speed = 0.25;        // m/s: 1 rad/s joints on a ~0.25 m lever
   double tool_acceleration = 1.0;  // m/s^2: 4 rad/s^2 on the same lever

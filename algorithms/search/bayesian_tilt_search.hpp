@@ -21,7 +21,9 @@
 // (270 runs each): tilted.toml +0.65 +- 0.24 fiducials, hard.toml +0.46 +- 0.18.
 // Stops like the bayesian plan. The search is lazy: a candidate's 25 lens masses are computed
 // only when the mass of its disc over every lean, divided by its move time, could beat the
-// best score so far (the result is the exhaustive greedy's; the work is a fraction of it).
+// best score so far (the result is the exhaustive greedy's; the work is a fraction of it), and
+// then all together, the disc's cells found once (TiltBelief::detection_masses: 11.0 -> 4.8 ms
+// for 8 points, BM_BayesianTiltPlan).
 // Points are ToolAims (B); the model (the kinematic planner)
 // times them with the tilted IK, and alg. 2 compensates their ground crossings (eq. 7).
 // Nothing here allocates.
@@ -84,10 +86,11 @@ struct BayesianTiltPlan {
   // far; bound_c = the disc's mass over every lean (tilt_belief.hpp any_lean_mass_bound).
   std::array<double, kBayesianCandidateCapacity> bound{};
   std::array<bool, kBayesianCandidateCapacity> known{};
-  FixedVector<Vec2, Capacity> point_errors;         // e_k, W
-  FixedVector<Vec2, Capacity> point_leans;          // lambda_k, W
-  FixedVector<double, Capacity> point_probability;  // p_d m_k / Z when chosen
-  FixedVector<ToolAim, Capacity> search_points;     // B(t0), in order
+  typename TiltBelief<GridSide, LeanSide>::DiscCells disc_cells;  // a candidate's disc, mapped
+  FixedVector<Vec2, Capacity> point_errors;                       // e_k, W
+  FixedVector<Vec2, Capacity> point_leans;                        // lambda_k, W
+  FixedVector<double, Capacity> point_probability;                // p_d m_k / Z when chosen
+  FixedVector<ToolAim, Capacity> search_points;                   // B(t0), in order
   RetimedPlan<Capacity, ToolAim> retimed;
 };
 
@@ -144,10 +147,8 @@ template <std::size_t GridSide, std::size_t LeanSide, std::size_t Capacity, type
   Mat2 g = Mat2::Identity();
   typename TiltBelief<GridSide, LeanSide>::DiscMap through_g;
   const auto update_mass = [&](std::size_t i) {
-    const Vec2 centre = g * plan.candidates[i];
-    for (std::size_t j = 0; j < nl; ++j) {
-      plan.mass[i * nl + j] = plan.scratch.detection_mass(through_g, centre, plan.leans[j], c);
-    }
+    plan.scratch.detection_masses(through_g, g * plan.candidates[i], plan.leans, c, plan.disc_cells,
+                                  &plan.mass[i * nl]);
     plan.known[i] = true;
   };
   const auto update_bound = [&](std::size_t i) {

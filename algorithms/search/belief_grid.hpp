@@ -185,6 +185,28 @@ class BeliefGrid {
     return before;
   }
 
+  // Calls f(k, G e) for every cell k whose centre e (W) the map carries within radius of
+  // centre, scanning the cells of disc_box row by row (the order every disc sum here uses).
+  template <typename F>
+  void for_disc_points(const DiscMap& map, const Vec2& centre, double radius, F&& f) const {
+    const CellBox box = disc_box(map, centre, radius);
+    if (box.empty()) {
+      return;
+    }
+    const Mat2& track_map = map.track_map;
+    const double r2 = radius * radius;
+    for (std::size_t i = box.i0; i < box.i1; ++i) {
+      const double u = centre_u(i);
+      for (std::size_t j = box.j0; j < box.j1; ++j) {
+        const Vec2 e = track_map * Vec2(u, centre_w(j));
+        if ((e - centre).squaredNorm() <= r2) {
+          f(i * N + j, e);
+        }
+      }
+    }
+  }
+  [[nodiscard]] double weight(std::size_t k) const { return weights_[k]; }
+
   // A lens: the hypotheses the map carries within `radius` of both `centre` and `second` (a
   // tilted beam and a tilted tube, tilt_belief.hpp: the beam must cross the reflector's and the
   // opening's discs).
@@ -412,24 +434,10 @@ class BeliefGrid {
     });
   }
   // Calls f(k) for every cell whose centre e (W) the map carries within radius of centre:
-  // ||G e - centre|| <= radius, scanning the cells of disc_box.
+  // ||G e - centre|| <= radius.
   template <typename F>
   void for_disc(const DiscMap& map, const Vec2& centre, double radius, F&& f) const {
-    const CellBox box = disc_box(map, centre, radius);
-    if (box.empty()) {
-      return;
-    }
-    const Mat2& track_map = map.track_map;
-    const double r2 = radius * radius;
-    for (std::size_t i = box.i0; i < box.i1; ++i) {
-      const double u = centre_u(i);
-      for (std::size_t j = box.j0; j < box.j1; ++j) {
-        const Vec2 e = track_map * Vec2(u, centre_w(j));
-        if ((e - centre).squaredNorm() <= r2) {
-          f(i * N + j);
-        }
-      }
-    }
+    for_disc_points(map, centre, radius, [&](std::size_t k, const Vec2&) { f(k); });
   }
 
   std::array<double, N * N> weights_{};

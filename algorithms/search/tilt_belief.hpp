@@ -25,10 +25,12 @@
 // lean is per tube: the belief carried to the next fiducial keeps its position part and takes
 // the lean prior afresh (respread_lean). Nothing here allocates.
 
+#include "algorithms/common/fixed_vector.hpp"
 #include "algorithms/common/geometry.hpp"
 #include "algorithms/search/belief_grid.hpp"
 #include "algorithms/search/search_status.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -106,6 +108,47 @@ class TiltBelief {
       mass += layers_[k].lens_mass(map, centre, centre - shift, radius);
     });
     return mass;
+  }
+  // detection_mass for every lean of `leans` at once, into masses[0 .. leans.size()): the
+  // planner's hot loop. The disc's cells are found and mapped once (into `cells`), and each
+  // lens then tests only its second disc; the sums run in detection_mass's order.
+  struct MappedCell {
+    std::size_t index = 0;  // the cell
+    Vec2 mapped;            // G e of its centre
+  };
+  using DiscCells = FixedVector<MappedCell, N * N>;
+  template <std::size_t L>
+  void detection_masses(const DiscMap& map, const Vec2& centre, const FixedVector<Vec2, L>& leans,
+                        double radius, DiscCells& cells, double* masses) const {
+    cells.clear();
+    layers_[0].for_disc_points(map, centre, radius, [&](std::size_t k, const Vec2& e) {
+      static_cast<void>(cells.push_back(MappedCell{k, e}));
+    });
+    std::fill(masses, masses + leans.size(), 0.0);
+    const double h = prior_.tube_height;
+    const double limit2 = 4.0 * radius * radius;
+    const double r2 = radius * radius;
+    for (std::size_t k = 0; k < kLayers; ++k) {
+      const Grid& layer = layers_[k];
+      const Vec2 tau = lean(k);
+      for (std::size_t j = 0; j < leans.size(); ++j) {
+        const Vec2 shift = h * (leans[j] - tau);
+        if (!(shift.squaredNorm() <= limit2)) {
+          continue;  // past the acceptance angle (for_layers_in_view)
+        }
+        const Vec2 second = centre - shift;
+        if (!second.allFinite()) {
+          continue;
+        }
+        double lens = 0.0;
+        for (const MappedCell& cell : cells) {
+          if ((cell.mapped - second).squaredNorm() <= r2) {
+            lens += layer.weight(cell.index);
+          }
+        }
+        masses[j] += lens;
+      }
+    }
   }
   // Negative information without renormalising; returns the lenses' mass before.
   double observe_miss_unnormalised(const DiscMap& map, const Vec2& centre, const Vec2& lean,

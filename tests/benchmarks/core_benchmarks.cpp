@@ -250,7 +250,7 @@ void BM_BayesianTiltPlan(benchmark::State& state) {
   request.position.fiducial = s.fiducial;
   request.position.base_velocity = s.base_velocity;
   request.position.tool_ground = s.fiducial - s.base_mean;
-  search_b::BayesianTiltSearchParams params;  // 24 points, 25 leans
+  search_b::BayesianTiltSearchParams params;  // 8 points, 25 leans
   search_b::ConstantSpeedMotion model(bench::tool_model());
   auto plan = std::make_unique<
       search_b::BayesianTiltPlan<search_b::kTiltGridSide, search_b::kTiltLeanSide, 32>>();

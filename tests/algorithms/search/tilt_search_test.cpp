@@ -3,12 +3,14 @@
 // quadrature), negative information in all four dimensions, the plan reducing to the tested
 // `bayesian` plan when the lean is known, and no heap while planning.
 
+#include "algorithms/common/fixed_vector.hpp"
 #include "algorithms/search/bayesian_search.hpp"
 #include "algorithms/search/bayesian_tilt_search.hpp"
 #include "algorithms/search/constant_speed_motion.hpp"
 #include "algorithms/search/tilt_belief.hpp"
 #include "tests/support/allocation_counter.hpp"
 
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstddef>
@@ -168,6 +170,53 @@ SCENARIO("a miss removes its lenses' mass in every class it saw and leaves the r
       CHECK(m == Approx(position_before));
     }
   }
+}
+
+SCENARIO("the planner's lens sums over every lean equal the one-lean sums") {
+  // The production lean side (7 x 7 classes), a belief thinned by misses at several leans, a
+  // stretched and rotated error map, and the plan's 25 candidate leans.
+  using Belief = TiltBelief<64, 7>;
+  auto belief = std::make_unique<Belief>();
+  LeanPrior prior;
+  prior.sigma = 0.056;
+  prior.tube_height = kHeight;
+  Mat2 cov;
+  cov << 4e-4, 5e-5, 5e-5, 6e-5;
+  REQUIRE(belief->reset(cov, 0.3, BeliefGridParams{}, prior) == SearchStatus::kOk);
+  Mat2 g;
+  g << 1.3, 0.2, -0.1, 0.8;
+  const auto map = belief->disc_map(g);
+  fidseek::FixedVector<Vec2, 25> leans;
+  for (int a = -2; a <= 2; ++a) {
+    for (int b = -2; b <= 2; ++b) {
+      static_cast<void>(leans.push_back(0.086 * Vec2(a, b)));
+    }
+  }
+  auto cells = std::make_unique<Belief::DiscCells>();
+  std::array<double, 25> fresh{};
+  belief->detection_masses(map, Vec2::Zero(), leans, kRadius, *cells, fresh.data());
+  const Vec2 miss_leans[] = {Vec2(0.0, 0.0), Vec2(0.086, 0.0), Vec2(-0.05, 0.09)};
+  for (int row = 0; row < 3; ++row) {  // a 3 x 3 patch of misses, each column at its own lean
+    for (int column = 0; column < 3; ++column) {
+      static_cast<void>(belief->observe_miss(map, Vec2(0.004 * (column - 1), 0.003 * row),
+                                             miss_leans[column], kRadius, 0.95));
+    }
+  }
+  std::array<double, 25> masses{};
+  const Vec2 centres[] = {Vec2::Zero(), Vec2(0.003, -0.002), Vec2(-0.02, 0.01), Vec2(0.011, 0.004)};
+  for (const Vec2& centre : centres) {
+    belief->detection_masses(map, centre, leans, kRadius, *cells, masses.data());
+    for (std::size_t j = 0; j < leans.size(); ++j) {
+      CAPTURE(centre.x(), centre.y(), j);
+      CHECK(masses[j] == Approx(belief->detection_mass(map, centre, leans[j], kRadius))
+                             .epsilon(1e-12)
+                             .margin(1e-18));
+    }
+  }
+  // The misses thinned what a tool-down beam at the centre sees, so the sums compared above
+  // are of a belief no longer the prior.
+  belief->detection_masses(map, Vec2::Zero(), leans, kRadius, *cells, masses.data());
+  CHECK(masses[12] < 0.5 * fresh[12]);
 }
 
 namespace {

@@ -90,8 +90,8 @@ struct BayesianConfig {
   // Negative information along the path the tool really took (the sensor sees a crossing while
   // the tool moves; bayesian_search.hpp "Row sweeps"): a miss is observed at the measured aim
   // (and lean, for the 6DOF methods) each time it has moved this many detection radii since the
-  // last one; the settled points are not observed again, but for a lean belief (the wrist may
-  // turn there). 0.7 c apart, consecutive discs leave no gap in a band 2 x 0.94 c
+  // last one; the settled points are not observed again, except with a lean belief (the wrist
+  // may turn there). 0.7 c apart, consecutive discs leave no gap in a band 2 x 0.94 c
   // wide. Consecutive discs overlap, and the overlap is taken as missed twice, as two settled
   // points would be. 0: the settled points only.
   double path_observation_spacing = 0.7;

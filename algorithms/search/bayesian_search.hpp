@@ -145,17 +145,17 @@ namespace detail {
 // the belief's terms by G^-1 and kept where it falls inside the grid. (A belief carried from a
 // missed fiducial describes the error at an earlier time, G > I: a lattice laid in its own
 // terms would open gaps between the discs.) Each kept candidate's lattice column a and row b,
-// |a|, |b| <= kLatticeHalfSide, go to `places` when it is given.
+// |a|, |b| <= kLatticeHalfSide, go to the `places` given (either may be null).
 // Belief: a BeliefGrid or a TiltBelief (heading, half extents, contains).
 inline constexpr int kLatticeHalfSide = static_cast<int>(kBayesianCandidateSide / 2);
 struct LatticePlaces {
-  FixedVector<int, kBayesianCandidateCapacity>& rows;
-  FixedVector<int, kBayesianCandidateCapacity>& columns;
+  FixedVector<int, kBayesianCandidateCapacity>* rows = nullptr;
+  FixedVector<int, kBayesianCandidateCapacity>* columns = nullptr;
 };
 template <typename Belief>
 void lay_candidates(const Belief& belief, double pitch, const Mat2& g,
                     FixedVector<Vec2, kBayesianCandidateCapacity>& candidates,
-                    const LatticePlaces* places = nullptr) {
+                    const LatticePlaces& places = {}) {
   constexpr double kHalfSide = static_cast<double>(kLatticeHalfSide);
   const double row = 0.5 * std::sqrt(3.0) * pitch;
   const double stretch = std::max(1.0, g.norm());  // Frobenius norm: bounds the operator norm
@@ -178,9 +178,11 @@ void lay_candidates(const Belief& belief, double pitch, const Mat2& g,
       const double w = -s * e.x() + c * e.y();
       if (std::abs(u) <= half_u && std::abs(w) <= half_w) {
         static_cast<void>(candidates.push_back(e));
-        if (places != nullptr) {
-          static_cast<void>(places->rows.push_back(static_cast<int>(b)));
-          static_cast<void>(places->columns.push_back(static_cast<int>(a)));
+        if (places.rows != nullptr) {
+          static_cast<void>(places.rows->push_back(static_cast<int>(b)));
+        }
+        if (places.columns != nullptr) {
+          static_cast<void>(places.columns->push_back(static_cast<int>(a)));
         }
       }
     }
@@ -273,8 +275,8 @@ template <std::size_t GridSide, std::size_t Capacity, typename Model>
     return SearchStatus::kNotFinite;
   }
   const Mat2 start_inverse = g_start.inverse();
-  const detail::LatticePlaces places{plan.candidate_row, plan.candidate_column};
-  detail::lay_candidates(belief, pitch, g_start, plan.candidates, &places);
+  detail::lay_candidates(belief, pitch, g_start, plan.candidates,
+                         {&plan.candidate_row, &plan.candidate_column});
   const std::size_t n = plan.candidates.size();
   plan.lattice_index.fill(-1);
   using detail::lattice_slot;

@@ -79,7 +79,6 @@ struct BayesianTiltPlan {
   TiltBelief<GridSide, LeanSide> scratch;  // the belief if every point misses (unnormalised)
   FixedVector<Vec2, kBayesianCandidateCapacity> candidates;                        // e_c, W
   FixedVector<int, kBayesianCandidateCapacity> candidate_row;                      // lattice b
-  FixedVector<int, kBayesianCandidateCapacity> candidate_column;                   // lattice a
   FixedVector<Vec2, kLeanCandidateCapacity> leans;                                 // lambda_j, W
   std::array<double, kBayesianCandidateCapacity * kLeanCandidateCapacity> mass{};  // m_{c,j}
   // Lazy greedy: m_{c,j} is computed only for candidates whose bound could beat the best so
@@ -106,7 +105,6 @@ template <std::size_t GridSide, std::size_t LeanSide, std::size_t Capacity, type
     BayesianTiltPlan<GridSide, LeanSide, Capacity>& plan) {
   plan.candidates.clear();
   plan.candidate_row.clear();
-  plan.candidate_column.clear();
   plan.leans.clear();
   plan.point_errors.clear();
   plan.point_leans.clear();
@@ -132,8 +130,7 @@ template <std::size_t GridSide, std::size_t LeanSide, std::size_t Capacity, type
   if (!g_start.allFinite() || !(std::abs(g_start.determinant()) > 0.0)) {
     return SearchStatus::kNotFinite;
   }
-  const detail::LatticePlaces places{plan.candidate_row, plan.candidate_column};
-  detail::lay_candidates(belief, pitch, g_start, plan.candidates, &places);
+  detail::lay_candidates(belief, pitch, g_start, plan.candidates, {&plan.candidate_row});
   const auto rings = static_cast<double>(params.lean_rings);
   for (double a = -rings; a <= rings; a += 1.0) {
     for (double b = -rings; b <= rings; b += 1.0) {

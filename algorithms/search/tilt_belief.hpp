@@ -125,20 +125,20 @@ class TiltBelief {
       static_cast<void>(cells.push_back(MappedCell{k, e}));
     });
     std::fill(masses, masses + leans.size(), 0.0);
-    const double h = prior_.tube_height;
-    const double limit2 = 4.0 * radius * radius;
     const double r2 = radius * radius;
+    // Class by class (each layer's weights read together); every masses[j] still sums its
+    // lenses in class order, as detection_mass does.
     for (std::size_t k = 0; k < kLayers; ++k) {
       const Grid& layer = layers_[k];
       const Vec2 tau = lean(k);
       for (std::size_t j = 0; j < leans.size(); ++j) {
-        const Vec2 shift = h * (leans[j] - tau);
-        if (!(shift.squaredNorm() <= limit2)) {
-          continue;  // past the acceptance angle (for_layers_in_view)
+        const Vec2 shift = lens_shift(leans[j], tau);
+        if (!in_view(shift, radius)) {
+          continue;
         }
         const Vec2 second = centre - shift;
         if (!second.allFinite()) {
-          continue;
+          continue;  // as for_lens
         }
         double lens = 0.0;
         for (const MappedCell& cell : cells) {
@@ -231,14 +231,20 @@ class TiltBelief {
   // f(k, H (lambda - tau_k)) for the classes a beam of lean lambda can see at all.
   template <typename F>
   void for_layers_in_view(const Vec2& lean_w, double radius, F&& f) const {
-    const double h = prior_.tube_height;
-    const double limit2 = 4.0 * radius * radius;
     for (std::size_t k = 0; k < kLayers; ++k) {
-      const Vec2 shift = h * (lean_w - lean(k));
-      if (shift.squaredNorm() <= limit2) {
+      const Vec2 shift = lens_shift(lean_w, lean(k));
+      if (in_view(shift, radius)) {
         f(k, shift);
       }
     }
+  }
+  // H (lambda - tau): how far the opening's disc sits from the reflector's for the beam.
+  [[nodiscard]] Vec2 lens_shift(const Vec2& lean_w, const Vec2& tau) const {
+    return prior_.tube_height * (lean_w - tau);
+  }
+  // The two discs overlap: the beam is inside the tube's acceptance angle.
+  [[nodiscard]] static bool in_view(const Vec2& shift, double radius) {
+    return shift.squaredNorm() <= 4.0 * radius * radius;
   }
 
   std::array<Grid, kLayers> layers_{};

@@ -29,8 +29,7 @@ std::vector<Vec2> exhaustive_bayesian_points(const BayesianSearchRequest& reques
   auto candidates = std::make_unique<FixedVector<Vec2, kBayesianCandidateCapacity>>();
   auto rows = std::make_unique<FixedVector<int, kBayesianCandidateCapacity>>();
   auto columns = std::make_unique<FixedVector<int, kBayesianCandidateCapacity>>();
-  const detail::LatticePlaces places{*rows, *columns};
-  detail::lay_candidates(belief, pitch, g_start, *candidates, &places);
+  detail::lay_candidates(belief, pitch, g_start, *candidates, {rows.get(), columns.get()});
   const std::size_t n = candidates->size();
   std::vector<double> mass(n, 0.0);
   const auto swept = [&](std::size_t from, std::size_t to) {

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "algorithms/common/geometry.hpp"
 #include "algorithms/common/random.hpp"
 #include "simulation/experiment/mission_from_scenario.hpp"
 #include "simulation/world/cyton_tool_kinematics.hpp"
@@ -73,8 +74,9 @@ RunResult run_mission(const Scenario& scenario, const RunSpec& spec,
   result.spec = spec;
   result.fiducials.resize(config.fiducials.size());
   for (std::size_t i = 0; i < result.fiducials.size() && i < world.tubes().size(); ++i) {
-    const double up = world.tubes()[i].world_to_tube(2, 2);  // the axis's z
-    result.fiducials[i].tube_tilt = std::acos(std::clamp(up, -1.0, 1.0));
+    const Vec3 axis = world.tubes()[i].world_to_tube.row(2).transpose();  // W, unit, up
+    result.fiducials[i].tube_tilt = std::acos(std::clamp(axis.z(), -1.0, 1.0));
+    result.fiducials[i].tube_lean = Vec2(axis.x(), axis.y()) / axis.z();
   }
 
   mission::MissionInputs in;
@@ -87,6 +89,15 @@ RunResult run_mission(const Scenario& scenario, const RunSpec& spec,
       world.command_arm(out.arm.goal, out.arm.speed);
     }
     for (const mission::MissionEvent& event : out.events) {
+      if (event.kind == mission::EventKind::kSearchStarted && event.fiducial >= 0) {
+        FiducialOutcome& f = result.fiducials[static_cast<std::size_t>(event.fiducial)];
+        const Vec2 p = config.fiducials[static_cast<std::size_t>(event.fiducial)];
+        const BasePose& truth = world.true_base_pose();
+        const Vec2 believed = mission.believed_base_position(event.time, in);
+        f.search_started = true;
+        f.search_start_error = rotate(-truth.heading, p - truth.position) -
+                               rotate(-mission.believed_heading(in), p - believed);
+      }
       if (event.kind == mission::EventKind::kSearchStarted ||
           event.kind == mission::EventKind::kReplanned) {
         ++result.plans;

@@ -35,8 +35,15 @@ struct FiducialOutcome {
   // Ground truth the mission never sees: the beam's true ground point at interception minus
   // p_i (m, W), and the true base position error then (true minus believed).
   double true_miss_distance = 0.0;
-  // The tube's true tilt from vertical in this run (rad; tilted worlds).
+  // The tube's true tilt from vertical in this run (rad; tilted worlds), and its lean: the
+  // axis's horizontal part over its vertical part, per W axis (tan; tool_aim.hpp's convention).
   double tube_tilt = 0.0;
+  Vec2 tube_lean = Vec2::Zero();
+  // Where the fiducial truly was, minus where the robot believed it, in the robot's believed
+  // base frame B when its search began (m): the error the search had to cover, without the
+  // arm's aim error. Only if a search began (not found on the approach, not out of reach).
+  bool search_started = false;
+  Vec2 search_start_error = Vec2::Zero();
 };
 
 struct RunResult {

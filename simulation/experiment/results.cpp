@@ -1,5 +1,6 @@
 #include "simulation/experiment/results.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <utility>
@@ -180,6 +181,17 @@ void write_run_json(JsonWriter& json, const RunResult& result,
     json.key("position_error_m").value(f.record.position_error);
     json.key("true_miss_m").value(f.true_miss_distance);
     json.key("tube_tilt_deg").value(f.tube_tilt * 57.29577951308232);
+    json.key("tube_lean_deg").begin_array();
+    json.value(std::atan(f.tube_lean.x()) * 57.29577951308232);
+    json.value(std::atan(f.tube_lean.y()) * 57.29577951308232);
+    json.end_array();
+    json.key("search_start_error_m");
+    if (f.search_started) {
+      json.begin_array().value(f.search_start_error.x()).value(f.search_start_error.y());
+      json.end_array();
+    } else {
+      json.null();
+    }
     json.key("points_tried").value(f.record.points_tried);
     json.key("plans").value(f.record.plans);
     json.key("approach_time_s").value(f.record.approach_time);

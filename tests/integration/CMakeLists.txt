@@ -3,7 +3,8 @@ fidseek_add_test(NAME integration_tests SOURCES serve_test.cpp LIBS fidseek_pion
 target_compile_definitions(integration_tests PRIVATE FIDSEEK_SIM_PATH="$<TARGET_FILE:fidseek-sim>")
 add_dependencies(integration_tests fidseek-sim)
 
-fidseek_add_test(NAME mission_world_tests SOURCES zero_noise_mission_test.cpp LIBS fidseek_experiment)
+fidseek_add_test(NAME mission_world_tests SOURCES zero_noise_mission_test.cpp run_truth_test.cpp
+                 LIBS fidseek_experiment)
 
 # An ARCOS host written in python3 from the manual (not our codec) finds serve --tcp on
 # 127.0.0.1:8101 with no arguments: sync, CONFIG with the P3-DX's fields, SETV capping a VEL,

@@ -36,6 +36,16 @@ ToolPose tool_pose_in_arm(const ArmConfig& config, const JointVector& q) {
   return compute_chain(config, q).tool;
 }
 
+Vec2 beam_ground_point(const ToolPose& tool) {
+  const Vec3 axis = tool.rotation.col(2);
+  if (axis.z() < -0.5) {
+    const double reach_ground = -tool.position.z() / axis.z();
+    const Vec3 ground = tool.position + reach_ground * axis;
+    return Vec2(ground.x(), ground.y());
+  }
+  return Vec2(tool.position.x(), tool.position.y());
+}
+
 ToolPose tool_pose_in_base(const ArmConfig& config, const JointVector& q) {
   const ToolPose in_arm = tool_pose_in_arm(config, q);
   ToolPose in_base;

@@ -37,6 +37,11 @@ struct ChainState {
 // The tool pose in the base frame B (through the configured mount).
 [[nodiscard]] ToolPose tool_pose_in_base(const ArmConfig& config, const JointVector& q);
 
+// Where a beam along the tool axis meets the ground plane z = 0 of the pose's frame (B for
+// tool_pose_in_base); the tool point's own ground projection if the axis is not pointing down
+// (more than 60 deg from straight down).
+[[nodiscard]] Vec2 beam_ground_point(const ToolPose& tool);
+
 // Angle between the tool axis and straight down (-z), in [0, pi]. Mount yaw does not change
 // it, so it is the same in A and B.
 [[nodiscard]] double tool_axis_angle_from_down(const ToolPose& tool);

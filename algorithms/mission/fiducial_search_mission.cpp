@@ -73,17 +73,6 @@ const estimation::FilterParams& filter_params(const MissionConfig& config) {
   return config.method == SearchMethod::kStochastic ? config.filter : config.bayesian.filter;
 }
 
-// Where a beam along the tool axis meets the ground, in B.
-Vec2 tool_ground_point(const kinematics::ToolPose& tool) {
-  const Vec3 axis = tool.rotation.col(2);
-  if (axis.z() < -0.5) {
-    const double reach_ground = -tool.position.z() / axis.z();
-    const Vec3 ground = tool.position + reach_ground * axis;
-    return Vec2(ground.x(), ground.y());
-  }
-  return Vec2(tool.position.x(), tool.position.y());
-}
-
 // The planner refuses points outside the mission's reach without solving IK for them.
 kinematics::PlannerConfig planner_with_reach(const kinematics::PlannerConfig& planner,
                                              const kinematics::ReachLimits& reach) {
@@ -303,7 +292,8 @@ JointVector FiducialSearchMission::joints_at(double edge_time, const MissionInpu
 }
 
 Vec2 FiducialSearchMission::ground_point_at(double edge_time, const MissionInputs& in) const {
-  return tool_ground_point(kinematics::tool_pose_in_base(config_.arm, joints_at(edge_time, in)));
+  return kinematics::beam_ground_point(
+      kinematics::tool_pose_in_base(config_.arm, joints_at(edge_time, in)));
 }
 
 Vec2 FiducialSearchMission::tool_lean_at(double edge_time, const MissionInputs& in) const {

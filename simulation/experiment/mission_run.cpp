@@ -4,6 +4,7 @@
 
 #include "algorithms/common/geometry.hpp"
 #include "algorithms/common/random.hpp"
+#include "algorithms/kinematics/forward_kinematics.hpp"
 #include "simulation/experiment/mission_from_scenario.hpp"
 #include "simulation/world/cyton_tool_kinematics.hpp"
 #include "simulation/world/world.hpp"
@@ -89,14 +90,25 @@ RunResult run_mission(const Scenario& scenario, const RunSpec& spec,
       world.command_arm(out.arm.goal, out.arm.speed);
     }
     for (const mission::MissionEvent& event : out.events) {
-      if (event.kind == mission::EventKind::kSearchStarted && event.fiducial >= 0) {
-        FiducialOutcome& f = result.fiducials[static_cast<std::size_t>(event.fiducial)];
-        const Vec2 p = config.fiducials[static_cast<std::size_t>(event.fiducial)];
-        const BasePose& truth = world.true_base_pose();
-        const Vec2 believed = mission.believed_base_position(event.time, in);
+      if (event.kind == mission::EventKind::kSearchStarted && event.fiducial >= 0 &&
+          world.beam().direction.z() < 0.0) {
+        // Where the reflector truly is from the beam's true crossing of its plane, minus where
+        // the robot believes p_i is from where it believes the beam crosses the ground.
+        const auto i = static_cast<std::size_t>(event.fiducial);
+        const double heading = mission.believed_heading(in);
+        const Vec2 believed_beam =
+            mission.believed_base_position(event.time, in) +
+            rotate(heading, kinematics::beam_ground_point(
+                                kinematics::tool_pose_in_base(config.arm, in.arm.joints)));
+        const Beam beam = world.beam();
+        const Vec3 reflector = world.tubes()[i].reflector;
+        const Vec3 crossing =
+            beam.origin + ((reflector.z() - beam.origin.z()) / beam.direction.z()) * beam.direction;
+        FiducialOutcome& f = result.fiducials[i];
         f.search_started = true;
-        f.search_start_error = rotate(-truth.heading, p - truth.position) -
-                               rotate(-mission.believed_heading(in), p - believed);
+        f.search_start_error =
+            rotate(-heading, Vec2(reflector.x() - crossing.x(), reflector.y() - crossing.y()) -
+                                 (config.fiducials[i] - believed_beam));
       }
       if (event.kind == mission::EventKind::kSearchStarted ||
           event.kind == mission::EventKind::kReplanned) {

@@ -39,9 +39,10 @@ struct FiducialOutcome {
   // axis's horizontal part over its vertical part, per W axis (tan; tool_aim.hpp's convention).
   double tube_tilt = 0.0;
   Vec2 tube_lean = Vec2::Zero();
-  // Where the fiducial truly was, minus where the robot believed it, in the robot's believed
-  // base frame B when its search began (m): the error the search had to cover, without the
-  // arm's aim error. Only if a search began (not found on the approach, not out of reach).
+  // The error the search had to cover, when it began (m, the believed base frame's axes): the
+  // reflector's true offset from the beam's true crossing of its plane, minus p_i's believed
+  // offset from the beam's believed ground crossing (base pose and arm aim errors together).
+  // Only if a search began (not found on the approach, not out of reach).
   bool search_started = false;
   Vec2 search_start_error = Vec2::Zero();
 };

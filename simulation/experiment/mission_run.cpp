@@ -36,6 +36,14 @@ kinematics::ReachLimits scenario_reach(const Scenario& scenario) {
 
 namespace {
 
+// Where the beam's centre line crosses the horizontal plane at height z (W); its origin when it
+// does not point down.
+Vec2 beam_crossing(const Beam& beam, double z) {
+  const double along = beam.direction.z() < 0.0 ? (z - beam.origin.z()) / beam.direction.z() : 0.0;
+  const Vec3 crossing = beam.origin + along * beam.direction;
+  return Vec2(crossing.x(), crossing.y());
+}
+
 void fill_inputs(const World& world, const StepResult* step, mission::MissionInputs& in) {
   in.time = world.time();
   in.base.valid = true;
@@ -90,25 +98,25 @@ RunResult run_mission(const Scenario& scenario, const RunSpec& spec,
       world.command_arm(out.arm.goal, out.arm.speed);
     }
     for (const mission::MissionEvent& event : out.events) {
-      if (event.kind == mission::EventKind::kSearchStarted && event.fiducial >= 0 &&
-          world.beam().direction.z() < 0.0) {
-        // Where the reflector truly is from the beam's true crossing of its plane, minus where
-        // the robot believes p_i is from where it believes the beam crosses the ground.
-        const auto i = static_cast<std::size_t>(event.fiducial);
-        const double heading = mission.believed_heading(in);
-        const Vec2 believed_beam =
-            mission.believed_base_position(event.time, in) +
-            rotate(heading, kinematics::beam_ground_point(
-                                kinematics::tool_pose_in_base(config.arm, in.arm.joints)));
+      // The true beam is computed on demand (the world gates its optics): only where it is read.
+      if (event.kind == mission::EventKind::kSearchStarted && event.fiducial >= 0) {
         const Beam beam = world.beam();
-        const Vec3 reflector = world.tubes()[i].reflector;
-        const Vec3 crossing =
-            beam.origin + ((reflector.z() - beam.origin.z()) / beam.direction.z()) * beam.direction;
-        FiducialOutcome& f = result.fiducials[i];
-        f.search_started = true;
-        f.search_start_error =
-            rotate(-heading, Vec2(reflector.x() - crossing.x(), reflector.y() - crossing.y()) -
-                                 (config.fiducials[i] - believed_beam));
+        if (beam.direction.z() < 0.0) {
+          // Where the reflector truly is from the beam's true crossing of its plane, minus where
+          // the robot believes p_i is from where it believes the beam crosses the ground.
+          const auto i = static_cast<std::size_t>(event.fiducial);
+          const double heading = mission.believed_heading(in);
+          const Vec2 believed_beam =
+              mission.believed_base_position(event.time, in) +
+              rotate(heading, kinematics::beam_ground_point(
+                                  kinematics::tool_pose_in_base(config.arm, in.arm.joints)));
+          const Vec3 reflector = world.tubes()[i].reflector;
+          FiducialOutcome& f = result.fiducials[i];
+          f.search_started = true;
+          f.search_start_error = rotate(-heading, Vec2(reflector.x(), reflector.y()) -
+                                                      beam_crossing(beam, reflector.z()) -
+                                                      (config.fiducials[i] - believed_beam));
+        }
       }
       if (event.kind == mission::EventKind::kSearchStarted ||
           event.kind == mission::EventKind::kReplanned) {
@@ -117,14 +125,10 @@ RunResult run_mission(const Scenario& scenario, const RunSpec& spec,
         result.convergence.emplace_back(rmse.begin(), rmse.end());
       }
       if (event.kind == mission::EventKind::kIntercepted && event.fiducial >= 0) {
-        const Beam& beam = world.beam();
+        const Beam beam = world.beam();
         const Vec2 truth = config.fiducials[static_cast<std::size_t>(event.fiducial)];
-        const double to_ground =
-            beam.direction.z() < 0.0 ? -beam.origin.z() / beam.direction.z() : 0.0;
-        const Vec3 ground = beam.origin + to_ground * beam.direction;
-        const Vec2 beam_ground(ground.x(), ground.y());
         result.fiducials[static_cast<std::size_t>(event.fiducial)].true_miss_distance =
-            (beam_ground - truth).norm();
+            (beam_crossing(beam, 0.0) - truth).norm();
       }
     }
     if (observer) {

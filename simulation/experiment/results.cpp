@@ -11,6 +11,8 @@ namespace fidseek::sim {
 
 namespace {
 
+constexpr double kDegreesPerRadian = 57.29577951308232;  // 180 / pi, for the JSON's degrees
+
 GroupSummary summarize_group(mission::SearchMethod method, double speed,
                              const std::vector<const RunResult*>& runs) {
   GroupSummary group;
@@ -180,10 +182,10 @@ void write_run_json(JsonWriter& json, const RunResult& result,
     json.key("search_time_s").value(f.record.search_time);
     json.key("position_error_m").value(f.record.position_error);
     json.key("true_miss_m").value(f.true_miss_distance);
-    json.key("tube_tilt_deg").value(f.tube_tilt * 57.29577951308232);
+    json.key("tube_tilt_deg").value(f.tube_tilt * kDegreesPerRadian);
     json.key("tube_lean_deg").begin_array();
-    json.value(std::atan(f.tube_lean.x()) * 57.29577951308232);
-    json.value(std::atan(f.tube_lean.y()) * 57.29577951308232);
+    json.value(std::atan(f.tube_lean.x()) * kDegreesPerRadian);
+    json.value(std::atan(f.tube_lean.y()) * kDegreesPerRadian);
     json.end_array();
     json.key("search_start_error_m");
     if (f.search_started) {

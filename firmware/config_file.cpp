@@ -394,6 +394,27 @@ void read_arm(Section& s, mission::MissionConfig& m) {
   s.reject_unknown_keys();
 }
 
+// Each tube's lean as surveyed (mission_config.hpp TiltConfig::tube_leans): the angle its top
+// leans toward +x and toward +y of W, rad, one per fiducial; the prior takes their tangents.
+void read_surveyed_leans(Section& s, std::size_t fiducials, mission::TiltConfig& t) {
+  constexpr Bounds kLean{-0.5, 0.5};  // past any collimator's acceptance: a typing error
+  const toml::node* where = nullptr;
+  const auto x = s.numbers("lean_x_rad", 0, kLean, &where);
+  const auto y = s.numbers("lean_y_rad", 0, kLean);
+  if (!x && !y) {
+    return;
+  }
+  if (!x || !y || x->size() != y->size() || x->size() != fiducials) {
+    s.fail(where != nullptr ? where->source() : s.where(), x ? "lean_x_rad" : "lean_y_rad",
+           "expected lean_x_rad and lean_y_rad with one lean per fiducial (" +
+               std::to_string(fiducials) + ")");
+  }
+  t.tube_leans.clear();
+  for (std::size_t i = 0; i < x->size(); ++i) {
+    static_cast<void>(t.tube_leans.push_back(Vec2(std::tan((*x)[i]), std::tan((*y)[i]))));
+  }
+}
+
 void read_fiducials(Section& s, mission::MissionConfig& m) {
   const toml::node* where = nullptr;
   const auto x = s.numbers("x_m", 0, kAny, &where);
@@ -413,6 +434,7 @@ void read_fiducials(Section& s, mission::MissionConfig& m) {
       static_cast<void>(m.fiducials.push_back(Vec2((*x)[i], (*y)[i])));  // size checked above
     }
   }
+  read_surveyed_leans(s, m.fiducials.size(), m.tilt);
   s.reject_unknown_keys();
 }
 

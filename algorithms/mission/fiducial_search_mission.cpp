@@ -15,6 +15,9 @@ namespace {
 constexpr double kMinJointSpeed = 0.01;  // rad/s
 // After a plan that found no reachable point, wait this long before planning again.
 constexpr double kReplanBackoff = 0.1;  // s
+// A surveyed tube lean (tan, per axis) past tan(0.5 rad) is a typing error, not a tube:
+// the reflector would be out of sight of any tool the Cyton can hold over it.
+constexpr double kMaxTubeLean = 0.5463024898437905;
 
 kinematics::ReachLimits checked_reach(const MissionConfig& config) {
   const kinematics::ToolDownIk ik(config.arm, config.planner.ik);
@@ -60,6 +63,14 @@ void check_config(const MissionConfig& config) {
     throw std::invalid_argument(
         "mission: 6DOF parameters out of range (lean sigma, steps and tube height > 0, at most 2 "
         "lean rings, spiral lean 0 to 0.5)");
+  }
+  if (!tilt.tube_leans.empty() && tilt.tube_leans.size() != config.fiducials.size()) {
+    throw std::invalid_argument("mission: tube_leans must give one lean per fiducial, or none");
+  }
+  for (const Vec2& lean : tilt.tube_leans) {
+    if (!lean.allFinite() || !(lean.cwiseAbs().maxCoeff() <= kMaxTubeLean)) {
+      throw std::invalid_argument("mission: a surveyed tube lean is not finite or over 0.5 rad");
+    }
   }
   if (search::spiral_point_count(config.spiral) == 0 ||
       search::spiral_point_count(config.spiral) > search::kDefaultSpiralCapacity) {
@@ -382,7 +393,9 @@ void FiducialSearchMission::next_fiducial(double t, MissionOutputs& out) {
   const bool missed = records_[current_].state == FiducialState::kMissed;
   belief_active_ = belief_active_ && missed && config_.bayesian.carry_belief_past_miss;
   if (belief_active_ && tilt_belief_) {
-    tilt_belief_->respread_lean();  // the next tube leans on its own
+    // The next tube leans on its own.
+    belief_active_ =
+        tilt_belief_->respread_lean(lean_prior(current_ + 1)) == search::SearchStatus::kOk;
   }
   spiral_lean_index_ = 0;
   path_observed_ = false;
@@ -589,6 +602,14 @@ void FiducialSearchMission::follow_plan(const MissionInputs& in, MissionOutputs&
   follow_plan(in, out);
 }
 
+search::LeanPrior FiducialSearchMission::lean_prior(std::size_t fiducial) const {
+  search::LeanPrior prior = config_.tilt.lean;
+  if (fiducial < config_.tilt.tube_leans.size()) {
+    prior.mean = config_.tilt.tube_leans[fiducial];
+  }
+  return prior;
+}
+
 bool FiducialSearchMission::start_belief(const MissionInputs& in) {
   // The prior: the filter's prediction to now (eq. 3), mean and covariance, as a belief over
   // the base's position error about the predicted mean.
@@ -600,7 +621,7 @@ bool FiducialSearchMission::start_belief(const MissionInputs& in) {
   const Mat2 prior = predicted.position_marginal().covariance + aim * aim * Mat2::Identity();
   if (tilt_belief_) {
     belief_active_ = tilt_belief_->reset(prior, believed_heading(in), config_.bayesian.grid,
-                                         config_.tilt.lean) == search::SearchStatus::kOk;
+                                         lean_prior(current_)) == search::SearchStatus::kOk;
   } else {
     belief_active_ = belief_.reset(prior, believed_heading(in), config_.bayesian.grid) ==
                      search::SearchStatus::kOk;
@@ -773,14 +794,16 @@ search::SearchStatus FiducialSearchMission::plan_bayesian_tilt(const MissionInpu
 }
 
 search::SearchStatus FiducialSearchMission::plan_spiral_tilt(const MissionInputs& in) {
-  // eq. 1 about the filter's expected fiducial position, at lean 0, then +-a along the track,
-  // then +-a across it (W), one plan each, round again.
+  // eq. 1 about the filter's expected fiducial position, at the tube's prior lean (0 unless
+  // surveyed), then +-a from it along the track, then +-a across it (W), one plan each, round
+  // again.
   const double t = in.time;
   const double a = config_.tilt.spiral_lean;
   const Vec2 leans[] = {Vec2::Zero(), Vec2(a, 0.0), Vec2(-a, 0.0), Vec2(0.0, a), Vec2(0.0, -a)};
   const std::size_t count = std::size(leans);
   const double heading = believed_heading(in);
-  const Vec2 lean = rotate(-heading, rotate(config_.base_heading, leans[spiral_lean_index_]));
+  const Vec2 lean = rotate(-heading, lean_prior(current_).mean +
+                                         rotate(config_.base_heading, leans[spiral_lean_index_]));
   spiral_lean_index_ = (spiral_lean_index_ + 1) % count;
   search::SearchStatus status =
       search::spiral_points(fiducial_in_base(current_, t, in), config_.spiral, spiral_points_);

@@ -156,6 +156,8 @@ class FiducialSearchMission {
   [[nodiscard]] search::SearchStatus plan_spiral_tilt(const MissionInputs& in);
   [[nodiscard]] bool uses_belief() const;
   [[nodiscard]] bool start_belief(const MissionInputs& in);
+  // Fiducial i's lean prior: the configured one, about its surveyed lean if it has one.
+  [[nodiscard]] search::LeanPrior lean_prior(std::size_t fiducial) const;
   [[nodiscard]] search::ErrorGrowth error_growth() const;
   // A miss along the tool's path (BayesianConfig::path_observation_spacing) through the
   // error's growth observe_misses already holds; true if observed.

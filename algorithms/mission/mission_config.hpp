@@ -125,6 +125,11 @@ struct TiltConfig {
   // The lean prior (tilt_belief.hpp): per axis sigma from the robot's configuration, H from the
   // collimator's drawing.
   search::LeanPrior lean;
+  // Each tube's own lean (W, tan of the lean per axis, in the fiducials' order), when the
+  // artifact has been surveyed (an angle gauge on each tube, or the leans a previous run found):
+  // tube i's prior is then N(tube_leans[i], lean.sigma^2 I), lean.sigma the survey's accuracy.
+  // Empty: every tube's prior is about lean.mean. spiral-6dof centres its leans there too.
+  FixedVector<Vec2, kMaxFiducials> tube_leans;
   // bayesian-6dof candidate leans: lean_step (a, b), |a|, |b| <= lean_rings.
   double lean_step = 0.086;
   std::size_t lean_rings = 2;

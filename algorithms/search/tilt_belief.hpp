@@ -23,7 +23,7 @@
 // the lens of class k. The lean classes are cell centres tau_k = tau_0 + step (a, b),
 // |a|, |b| <= (T - 1) / 2, with prior weights proportional to the Gaussian density there. The
 // lean is per tube: the belief carried to the next fiducial keeps its position part and takes
-// the lean prior afresh (respread_lean). Nothing here allocates.
+// that tube's lean prior afresh (respread_lean). Nothing here allocates.
 
 #include "algorithms/common/fixed_vector.hpp"
 #include "algorithms/common/geometry.hpp"
@@ -38,9 +38,11 @@
 namespace fidseek::search {
 
 struct LeanPrior {
-  Vec2 mean = Vec2::Zero();  // tau_0, W (tan)
+  // tau_0, W (tan): the plate's normal, or the tube's lean as surveyed (mission_config.hpp
+  // TiltConfig::tube_leans).
+  Vec2 mean = Vec2::Zero();
   // Per axis (tan): the artifact's drawing tolerance on the tubes' perpendicularity and the
-  // floor's levelness (the robot's [robot] tube_tilt_sigma_rad).
+  // floor's levelness, or the survey's accuracy (the robot's [robot] tube_tilt_sigma_rad).
   double sigma = 0.07;
   double step = 0.0;            // class spacing (tan); 0: 6 sigma / (T - 1), +-3 sigma covered
   double tube_height = 0.0667;  // H (m), the collimator's drawing
@@ -58,9 +60,7 @@ class TiltBelief {
 
   [[nodiscard]] SearchStatus reset(const Mat2& covariance, double heading,
                                    const BeliefGridParams& params, const LeanPrior& prior) {
-    if (!prior.mean.allFinite() || !(prior.sigma > 0.0) || !std::isfinite(prior.sigma) ||
-        !(prior.step >= 0.0) || !std::isfinite(prior.step) || !(prior.tube_height > 0.0) ||
-        !std::isfinite(prior.tube_height)) {
+    if (!valid(prior)) {
       return SearchStatus::kInvalidParameters;
     }
     Grid position;
@@ -68,16 +68,19 @@ class TiltBelief {
     if (status != SearchStatus::kOk) {
       return status;
     }
-    prior_ = prior;
-    step_ =
-        prior.step > 0.0 ? prior.step : 6.0 * prior.sigma / static_cast<double>(T > 1 ? T - 1 : 1);
+    take_prior(prior);
     spread(position);
     return SearchStatus::kOk;
   }
 
   // The belief over the next tube: the position part kept (its error carries on), the lean
-  // prior taken afresh (each tube leans on its own).
-  void respread_lean() {
+  // prior taken afresh (each tube leans on its own; a surveyed tube has its own mean). A
+  // refused prior leaves the belief as it was.
+  [[nodiscard]] SearchStatus respread_lean(const LeanPrior& prior) {
+    if (!valid(prior)) {
+      return SearchStatus::kInvalidParameters;
+    }
+    take_prior(prior);
     Grid position = layers_[0];
     for (std::size_t k = 1; k < kLayers; ++k) {
       position.accumulate(layers_[k]);
@@ -87,6 +90,7 @@ class TiltBelief {
       position.scale_by(1.0 / total);
     }
     spread(position);
+    return SearchStatus::kOk;
   }
 
   // tau_k (W, tan).
@@ -214,6 +218,16 @@ class TiltBelief {
   [[nodiscard]] double half_extent_w() const { return layers_[0].half_extent_w(); }
 
  private:
+  [[nodiscard]] static bool valid(const LeanPrior& prior) {
+    return prior.mean.allFinite() && prior.sigma > 0.0 && std::isfinite(prior.sigma) &&
+           prior.step >= 0.0 && std::isfinite(prior.step) && prior.tube_height > 0.0 &&
+           std::isfinite(prior.tube_height);
+  }
+  void take_prior(const LeanPrior& prior) {
+    prior_ = prior;
+    step_ =
+        prior.step > 0.0 ? prior.step : 6.0 * prior.sigma / static_cast<double>(T > 1 ? T - 1 : 1);
+  }
   void spread(const Grid& position) {
     std::array<double, kLayers> share{};
     double sum = 0.0;

@@ -101,6 +101,23 @@ SCENARIO("each kind of bad input names file:line:column, the key and the expecta
     CHECK(error_for("[fiducials]\nx_m = [0.5, 0.7]\ny_m = [0.3]\n") ==
           "bad.toml:2:7: key 'fiducials.x_m': expected x_m and y_m of the same length");
   }
+  GIVEN("surveyed leans for fewer tubes than the layout has") {
+    // 'lean_x_rad = ' is 13 characters: the array starts in column 14.
+    CHECK(error_for("[fiducials]\nx_m = [0.5, 0.7]\ny_m = [0.3, 0.3]\nlean_x_rad = [0.1]\n"
+                    "lean_y_rad = [0.0]\n") ==
+          "bad.toml:4:14: key 'fiducials.lean_x_rad': expected lean_x_rad and lean_y_rad with one "
+          "lean per fiducial (2)");
+  }
+  GIVEN("surveyed leans along one axis only") {
+    CHECK(error_for(kLayout + "lean_x_rad = [0.1]\n") ==
+          "bad.toml:4:14: key 'fiducials.lean_x_rad': expected lean_x_rad and lean_y_rad with one "
+          "lean per fiducial (1)");
+  }
+  GIVEN("a surveyed lean past any collimator's acceptance") {
+    CHECK(error_for(kLayout + "lean_x_rad = [0.6]\nlean_y_rad = [0.0]\n") ==
+          "bad.toml:4:15: key 'fiducials.lean_x_rad': expected a number from -0.5 to 0.5, found "
+          "0.6");
+  }
   GIVEN("no fiducial layout") {
     CHECK(error_for("[pioneer]\nbaud = 9600\n") ==
           "bad.toml:1:1: key 'fiducials.x_m': expected the fiducial layout ([fiducials] x_m and "
@@ -281,5 +298,25 @@ SCENARIO("[mission] hit_sigma_m sets the bayesian filter's observation noise") {
     // 'hit_sigma_m = ' is 14 characters: the value starts in column 15.
     const std::string e = error_for("[mission]\nhit_sigma_m = 0\n" + kLayout);
     CHECK(e.rfind("bad.toml:2:15: key 'mission.hit_sigma_m': expected a number", 0) == 0);
+  }
+}
+
+SCENARIO("[fiducials] lean_x_rad and lean_y_rad give each tube's surveyed lean, as tangents") {
+  GIVEN("no survey") {
+    const FirmwareConfig c = load_config_text(kLayout, "plain.toml");
+    THEN("every tube's 6DOF prior is about the plate's normal") {
+      CHECK(c.mission.tilt.tube_leans.empty());
+    }
+  }
+  GIVEN("two tubes, surveyed leaning 5 deg toward +x and 3 deg toward -y, then upright") {
+    const FirmwareConfig c = load_config_text(
+        "[fiducials]\nx_m = [0.94, 1.14]\ny_m = [0.34, 0.32]\nlean_x_rad = [0.0872665, 0.0]\n"
+        "lean_y_rad = [-0.0523599, 0.0]\n",
+        "surveyed.toml");
+    REQUIRE(c.mission.tilt.tube_leans.size() == 2);
+    // tan 5 deg = 0.0874887, tan 3 deg = 0.0524078 (tables).
+    CHECK(c.mission.tilt.tube_leans[0].x() == Approx(0.0874887).margin(1e-7));
+    CHECK(c.mission.tilt.tube_leans[0].y() == Approx(-0.0524078).margin(1e-7));
+    CHECK(c.mission.tilt.tube_leans[1].norm() == 0.0);
   }
 }

@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "algorithms/mission/fiducial_search_mission.hpp"
 #include "tests/algorithms/mission/scripted_world.hpp"
@@ -296,5 +298,34 @@ SCENARIO("stepping the mission does not allocate, planning included") {
     REQUIRE(searches >= 2);
     REQUIRE(mission.phase() == MissionPhase::kFinished);
     REQUIRE(allocations == 0);
+  }
+}
+
+SCENARIO("surveyed tube leans are refused unless there is one sound lean per fiducial") {
+  MissionConfig config = one_fiducial(SearchMethod::kBayesian6dof, Vec2(0.9, 0.34), 0.02);
+  const auto message = [&] {
+    try {
+      const FiducialSearchMission mission(config);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  GIVEN("one lean for the one fiducial, 10 deg toward +x") {
+    static_cast<void>(config.tilt.tube_leans.push_back(Vec2(std::tan(0.1745), 0.0)));
+    THEN("the mission takes it") { CHECK(message().empty()); }
+  }
+  GIVEN("two leans for the one fiducial") {
+    static_cast<void>(config.tilt.tube_leans.push_back(Vec2::Zero()));
+    static_cast<void>(config.tilt.tube_leans.push_back(Vec2::Zero()));
+    THEN("it says the count is wrong") {
+      CHECK(message() == "mission: tube_leans must give one lean per fiducial, or none");
+    }
+  }
+  GIVEN("a lean of 0.6 rad, past tan(0.5 rad)") {
+    static_cast<void>(config.tilt.tube_leans.push_back(Vec2(0.0, std::tan(0.6))));
+    THEN("it names the lean") {
+      CHECK(message() == "mission: a surveyed tube lean is not finite or over 0.5 rad");
+    }
   }
 }

@@ -158,16 +158,34 @@ SCENARIO("a miss removes its lenses' mass in every class it saw and leaves the r
       }
       return m;
     }();
-    belief->respread_lean();
+    // The next tube surveyed leaning (0.1, -0.05): its classes centre there.
+    LeanPrior surveyed = belief->prior();
+    surveyed.mean = Vec2(0.1, -0.05);
+    REQUIRE(belief->respread_lean(surveyed) == SearchStatus::kOk);
     const double z = 1.0 + 4.0 * std::exp(-0.5) + 4.0 * std::exp(-1.0);
-    THEN("the shares are the prior's, the position marginal is kept") {
+    THEN("the shares are the prior's about the tube's mean, the position marginal is kept") {
       CHECK(belief->layer_mass(4) == Approx(1.0 / z));
       CHECK(belief->layer_mass(0) == Approx(std::exp(-1.0) / z));
+      CHECK(belief->lean(4).x() == Approx(0.1));
+      CHECK(belief->lean(4).y() == Approx(-0.05));
+      CHECK(belief->lean(0).x() == Approx(0.1 - 0.2));  // row -1, column -1, step 0.2
+      CHECK(belief->lean(0).y() == Approx(-0.05 - 0.2));
+      CHECK(belief->mean_lean().x() == Approx(0.1));
       double m = 0.0;
       for (std::size_t k = 0; k < Small::kLayers; ++k) {
         m += belief->layer(k).disc_mass(Vec2(0.003, 0.0), kRadius);
       }
       CHECK(m == Approx(position_before));
+    }
+    AND_WHEN("a prior that is not finite is offered") {
+      LeanPrior bad = surveyed;
+      bad.mean = Vec2(std::nan(""), 0.0);
+      const double centre_before = belief->layer_mass(4);
+      THEN("it is refused and the belief is as it was") {
+        CHECK(belief->respread_lean(bad) == SearchStatus::kInvalidParameters);
+        CHECK(belief->layer_mass(4) == centre_before);
+        CHECK(belief->lean(4).x() == Approx(0.1));
+      }
     }
   }
 }

@@ -1,5 +1,6 @@
 #include "simulation/experiment/mission_run.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "algorithms/common/geometry.hpp"
@@ -18,6 +19,26 @@ std::uint64_t run_seed(std::uint64_t base_seed, std::size_t speed_index, int rep
   std::uint64_t h = SplitMix64(base_seed).next();
   h = SplitMix64(h ^ static_cast<std::uint64_t>(speed_index)).next();
   return SplitMix64(h ^ static_cast<std::uint64_t>(rep)).next();
+}
+
+FixedVector<Vec2, mission::kMaxFiducials> surveyed_leans(const World& world,
+                                                         const ArtifactSurvey& survey,
+                                                         std::uint64_t seed) {
+  // Its own stream: a survey does not change the world's draws.
+  Xoshiro256StarStar rng(SplitMix64(seed ^ 0x5075e7ULL).next());
+  FixedVector<Vec2, mission::kMaxFiducials> leans;
+  for (const TubePose& tube : world.tubes()) {
+    const Vec3 axis = tube.world_to_tube.row(2).transpose();  // W, unit, up
+    // The gauge reads each axis's lean angle: atan(a_x / a_z), atan(a_y / a_z).
+    const double x =
+        std::atan2(axis.x(), axis.z()) + survey.lean_error_sigma * standard_normal(rng);
+    const double y =
+        std::atan2(axis.y(), axis.z()) + survey.lean_error_sigma * standard_normal(rng);
+    if (!leans.push_back(Vec2(std::tan(x), std::tan(y)))) {
+      break;  // the mission holds at most kMaxFiducials; so does the world's layout
+    }
+  }
+  return leans;
 }
 
 kinematics::ReachLimits scenario_reach(const Scenario& scenario) {
@@ -73,11 +94,14 @@ RunResult run_mission(const Scenario& scenario, const RunSpec& spec,
       mission_config_from_scenario(scenario, spec.method, spec.speed, sampler_seed);
   config.sampling = options.sampling;
   config.compensate_base_motion = options.compensate_base_motion;
-  mission::FiducialSearchMission mission(config, reach);
 
   WorldConfig world_config = scenario.world;
   const CytonToolKinematics kinematics(config.arm);
   World world(world_config, kinematics, spec.seed);
+  if (scenario.survey.surveyed) {
+    config.tilt.tube_leans = surveyed_leans(world, scenario.survey, spec.seed);
+  }
+  mission::FiducialSearchMission mission(config, reach);
 
   RunResult result;
   result.spec = spec;

@@ -9,6 +9,7 @@
 
 #include "algorithms/mission/fiducial_search_mission.hpp"
 #include "simulation/world/scenario.hpp"
+#include "simulation/world/world.hpp"
 
 namespace fidseek::sim {
 
@@ -69,6 +70,13 @@ using RunObserver = std::function<void(double time, const mission::MissionOutput
                                     const kinematics::ReachLimits& reach,
                                     const RunOptions& options = RunOptions{},
                                     const RunObserver& observer = RunObserver{});
+
+// The tubes' leans as an angle-gauge survey measured them (ArtifactSurvey): each tube's lean
+// angle per W axis plus the survey's error, drawn from the run's seed on a stream of its own,
+// as the mission takes them (TiltConfig::tube_leans, tan).
+[[nodiscard]] FixedVector<Vec2, mission::kMaxFiducials> surveyed_leans(const World& world,
+                                                                       const ArtifactSurvey& survey,
+                                                                       std::uint64_t seed);
 
 // The reach the mission uses, for the scenario's arm (compute once per sweep).
 [[nodiscard]] kinematics::ReachLimits scenario_reach(const Scenario& scenario);

@@ -348,6 +348,17 @@ void read_scenario(std::string_view source, const toml::table& root, Scenario& s
     }
   });
 
+  // The tubes' leans as measured (ArtifactSurvey): the measurement's error is hidden from the
+  // robot, which is told the leans measured.
+  section(source, top, "survey", [&](TableReader& r) {
+    s.survey.surveyed = true;
+    r.number("lean_error_sigma_rad", s.survey.lean_error_sigma, Range::kNonNegative);
+    if (!(s.survey.lean_error_sigma < 0.5)) {
+      r.fail(r.location("lean_error_sigma_rad"), "lean_error_sigma_rad",
+             "expected under 0.5 rad: a survey that far off is no survey");
+    }
+  });
+
   section(source, top, "robot", [&](TableReader& r) {
     RobotKnowledge& k = s.robot;
     r.number("start_position_sigma_m", k.start_position_sigma, Range::kPositive);

@@ -78,9 +78,19 @@ struct RobotKnowledge {
   double detection_probability = 0.95;
 };
 
+// An artifact whose tubes' leans were measured once (an angle gauge on each tube): the robot's
+// 6DOF prior for each tube is then about its measured lean (mission_config.hpp
+// TiltConfig::tube_leans), with the [robot] tube_tilt_sigma_rad as the survey's stated accuracy.
+// The measurement's true error is the world's, drawn per run and per axis.
+struct ArtifactSurvey {
+  bool surveyed = false;          // a [survey] section was given
+  double lean_error_sigma = 0.0;  // rad per axis, the measurement's true error
+};
+
 struct Scenario {
   std::string source;  // file name (or the name given to parse_scenario)
   WorldConfig world;
+  ArtifactSurvey survey;
   ArmPlanning arm;
   RobotKnowledge robot;
   SearchParameters search;

@@ -4,6 +4,7 @@ target_compile_definitions(integration_tests PRIVATE FIDSEEK_SIM_PATH="$<TARGET_
 add_dependencies(integration_tests fidseek-sim)
 
 fidseek_add_test(NAME mission_world_tests SOURCES zero_noise_mission_test.cpp run_truth_test.cpp
+                 survey_test.cpp
                  LIBS fidseek_experiment)
 
 # An ARCOS host written in python3 from the manual (not our codec) finds serve --tcp on

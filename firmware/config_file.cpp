@@ -397,17 +397,24 @@ void read_arm(Section& s, mission::MissionConfig& m) {
 // Each tube's lean as surveyed (mission_config.hpp TiltConfig::tube_leans): the angle its top
 // leans toward +x and toward +y of W, rad, one per fiducial; the prior takes their tangents.
 void read_surveyed_leans(Section& s, std::size_t fiducials, mission::TiltConfig& t) {
-  constexpr Bounds kLean{-0.5, 0.5};  // past any collimator's acceptance: a typing error
-  const toml::node* where = nullptr;
-  const auto x = s.numbers("lean_x_rad", 0, kLean, &where);
-  const auto y = s.numbers("lean_y_rad", 0, kLean);
+  // Past any collimator's acceptance: a typing error (mission_config.hpp).
+  constexpr Bounds kLean{-mission::kMaxSurveyedLeanRad, mission::kMaxSurveyedLeanRad};
+  // One lean per fiducial, each array checked at its own place (without a layout, any length:
+  // the missing layout is the error reported).
+  const toml::node* x_where = nullptr;
+  const toml::node* y_where = nullptr;
+  const auto x = s.numbers("lean_x_rad", fiducials, kLean, &x_where);
+  const auto y = s.numbers("lean_y_rad", fiducials, kLean, &y_where);
   if (!x && !y) {
     return;
   }
-  if (!x || !y || x->size() != y->size() || x->size() != fiducials) {
-    s.fail(where != nullptr ? where->source() : s.where(), x ? "lean_x_rad" : "lean_y_rad",
-           "expected lean_x_rad and lean_y_rad with one lean per fiducial (" +
-               std::to_string(fiducials) + ")");
+  if (!x || !y) {
+    s.fail((x ? x_where : y_where)->source(), x ? "lean_x_rad" : "lean_y_rad",
+           std::string("expected ") + (x ? "lean_y_rad" : "lean_x_rad") +
+               " as well: a survey gives each tube's lean along both axes");
+  }
+  if (fiducials == 0) {
+    return;
   }
   t.tube_leans.clear();
   for (std::size_t i = 0; i < x->size(); ++i) {

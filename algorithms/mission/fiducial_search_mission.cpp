@@ -15,9 +15,6 @@ namespace {
 constexpr double kMinJointSpeed = 0.01;  // rad/s
 // After a plan that found no reachable point, wait this long before planning again.
 constexpr double kReplanBackoff = 0.1;  // s
-// A surveyed tube lean (tan, per axis) past tan(0.5 rad) is a typing error, not a tube:
-// the reflector would be out of sight of any tool the Cyton can hold over it.
-constexpr double kMaxTubeLean = 0.5463024898437905;
 
 kinematics::ReachLimits checked_reach(const MissionConfig& config) {
   const kinematics::ToolDownIk ik(config.arm, config.planner.ik);
@@ -67,8 +64,9 @@ void check_config(const MissionConfig& config) {
   if (!tilt.tube_leans.empty() && tilt.tube_leans.size() != config.fiducials.size()) {
     throw std::invalid_argument("mission: tube_leans must give one lean per fiducial, or none");
   }
+  const double max_lean = std::tan(kMaxSurveyedLeanRad);  // the leans are tangents
   for (const Vec2& lean : tilt.tube_leans) {
-    if (!lean.allFinite() || !(lean.cwiseAbs().maxCoeff() <= kMaxTubeLean)) {
+    if (!lean.allFinite() || !(lean.cwiseAbs().maxCoeff() <= max_lean)) {
       throw std::invalid_argument("mission: a surveyed tube lean is not finite or over 0.5 rad");
     }
   }
@@ -392,7 +390,7 @@ void FiducialSearchMission::next_fiducial(double t, MissionOutputs& out) {
   // belief still describes the same base error (carry_belief_past_miss).
   const bool missed = records_[current_].state == FiducialState::kMissed;
   belief_active_ = belief_active_ && missed && config_.bayesian.carry_belief_past_miss;
-  if (belief_active_ && tilt_belief_) {
+  if (belief_active_ && tilt_belief_ && current_ + 1 < records_.size()) {
     // The next tube leans on its own.
     belief_active_ =
         tilt_belief_->respread_lean(lean_prior(current_ + 1)) == search::SearchStatus::kOk;
@@ -794,9 +792,9 @@ search::SearchStatus FiducialSearchMission::plan_bayesian_tilt(const MissionInpu
 }
 
 search::SearchStatus FiducialSearchMission::plan_spiral_tilt(const MissionInputs& in) {
-  // eq. 1 about the filter's expected fiducial position, at the tube's prior lean (0 unless
-  // surveyed), then +-a from it along the track, then +-a across it (W), one plan each, round
-  // again.
+  // eq. 1 about the filter's expected fiducial position, at the tube's prior lean (lean.mean
+  // unless surveyed), then +-a from it along the track, then +-a across it (W), one plan each,
+  // round again.
   const double t = in.time;
   const double a = config_.tilt.spiral_lean;
   const Vec2 leans[] = {Vec2::Zero(), Vec2(a, 0.0), Vec2(-a, 0.0), Vec2(0.0, a), Vec2(0.0, -a)};

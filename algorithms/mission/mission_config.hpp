@@ -20,6 +20,9 @@
 namespace fidseek::mission {
 
 inline constexpr std::size_t kMaxFiducials = 16;
+// A surveyed tube lean past 0.5 rad (29 deg) per axis is a typing error, not a tube: its
+// reflector would be out of sight of any tool the Cyton can hold over it (TiltConfig).
+inline constexpr double kMaxSurveyedLeanRad = 0.5;
 
 // Which covariance the stochastic search samples (eq. 6). The mean is always the filter's
 // prediction to the search start.

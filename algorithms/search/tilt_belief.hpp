@@ -42,7 +42,7 @@ struct LeanPrior {
   // TiltConfig::tube_leans).
   Vec2 mean = Vec2::Zero();
   // Per axis (tan): the artifact's drawing tolerance on the tubes' perpendicularity and the
-  // floor's levelness, or the survey's accuracy (the robot's [robot] tube_tilt_sigma_rad).
+  // floor's levelness, or the survey's accuracy (firmware [mission] tube_tilt_sigma_rad).
   double sigma = 0.07;
   double step = 0.0;            // class spacing (tan); 0: 6 sigma / (T - 1), +-3 sigma covered
   double tube_height = 0.0667;  // H (m), the collimator's drawing

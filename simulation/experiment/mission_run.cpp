@@ -27,14 +27,17 @@ FixedVector<Vec2, mission::kMaxFiducials> surveyed_leans(const World& world,
   // Its own stream: a survey does not change the world's draws.
   Xoshiro256StarStar rng(SplitMix64(seed ^ 0x5075e7ULL).next());
   FixedVector<Vec2, mission::kMaxFiducials> leans;
+  // The gauge reads each axis's lean angle, atan(a_x / a_z) and atan(a_y / a_z), to its range:
+  // the mission refuses a lean past it as a typing error.
+  const auto reading = [&](double tangent) {
+    const double angle = std::atan(tangent) + survey.lean_error_sigma * standard_normal(rng);
+    return std::tan(std::clamp(angle, -mission::kMaxSurveyedLeanRad, mission::kMaxSurveyedLeanRad));
+  };
   for (const TubePose& tube : world.tubes()) {
-    const Vec3 axis = tube.world_to_tube.row(2).transpose();  // W, unit, up
-    // The gauge reads each axis's lean angle: atan(a_x / a_z), atan(a_y / a_z).
-    const double x =
-        std::atan2(axis.x(), axis.z()) + survey.lean_error_sigma * standard_normal(rng);
-    const double y =
-        std::atan2(axis.y(), axis.z()) + survey.lean_error_sigma * standard_normal(rng);
-    if (!leans.push_back(Vec2(std::tan(x), std::tan(y)))) {
+    const Vec2 lean = tube.lean();
+    const double x = reading(lean.x());  // drawn in this order: x, then y
+    const double y = reading(lean.y());
+    if (!leans.push_back(Vec2(x, y))) {
       break;  // the mission holds at most kMaxFiducials; so does the world's layout
     }
   }
@@ -109,7 +112,7 @@ RunResult run_mission(const Scenario& scenario, const RunSpec& spec,
   for (std::size_t i = 0; i < result.fiducials.size() && i < world.tubes().size(); ++i) {
     const Vec3 axis = world.tubes()[i].world_to_tube.row(2).transpose();  // W, unit, up
     result.fiducials[i].tube_tilt = std::acos(std::clamp(axis.z(), -1.0, 1.0));
-    result.fiducials[i].tube_lean = Vec2(axis.x(), axis.y()) / axis.z();
+    result.fiducials[i].tube_lean = world.tubes()[i].lean();
   }
 
   mission::MissionInputs in;

@@ -68,6 +68,12 @@ struct TubePose {
   // The tube whose axis is `axis` (W, any positive length, pointing up out of the opening),
   // reflector at `reflector`. The frame's x axis is W's x projected off the axis.
   [[nodiscard]] static TubePose tilted(const Vec3& reflector, const Vec3& axis);
+  // The axis's lean per W axis as tangents, (a_x / a_z, a_y / a_z): tool_aim.hpp's convention,
+  // the opening H tan above the reflector's offset.
+  [[nodiscard]] Vec2 lean() const {
+    const Vec3 axis = world_to_tube.row(2).transpose();
+    return Vec2(axis.x(), axis.y()) / axis.z();
+  }
 };
 
 enum class BeamVerdict {

@@ -43,6 +43,9 @@ const char* type_name(toml::node_type type) {
 
 enum class Range { kAny, kNonNegative, kPositive };
 
+// A survey more wrong than the tubes' own lean (~4 deg) tells the robot nothing: 0.1 rad.
+constexpr double kMaxSurveyError = 0.1;
+
 // Reads the keys of one table, remembering which were read so that the rest (typos, keys that do
 // not exist) can be reported.
 class TableReader {
@@ -157,6 +160,7 @@ class TableReader {
   }
 
   [[nodiscard]] const std::string& prefix() const { return prefix_; }
+  [[nodiscard]] bool has(std::string_view key) const { return table_.get(key) != nullptr; }
   // Where `key` is written, or the table itself when the key is absent.
   [[nodiscard]] const toml::source_region& location(std::string_view key) const {
     const toml::node* node = table_.get(key);
@@ -352,10 +356,15 @@ void read_scenario(std::string_view source, const toml::table& root, Scenario& s
   // robot, which is told the leans measured.
   section(source, top, "survey", [&](TableReader& r) {
     s.survey.surveyed = true;
-    r.number("lean_error_sigma_rad", s.survey.lean_error_sigma, Range::kNonNegative);
-    if (!(s.survey.lean_error_sigma < 0.5)) {
+    if (!r.has("lean_error_sigma_rad")) {  // an empty [survey] is not a perfect one
       r.fail(r.location("lean_error_sigma_rad"), "lean_error_sigma_rad",
-             "expected under 0.5 rad: a survey that far off is no survey");
+             "expected the survey's error per axis (rad; 0 for an exact survey), found none");
+    }
+    r.number("lean_error_sigma_rad", s.survey.lean_error_sigma, Range::kNonNegative);
+    if (!(s.survey.lean_error_sigma <= kMaxSurveyError)) {
+      r.fail(r.location("lean_error_sigma_rad"), "lean_error_sigma_rad",
+             "expected 0 to 0.1 rad (5.7 deg): a survey more wrong than a tube's own lean "
+             "is no survey");
     }
   });
 

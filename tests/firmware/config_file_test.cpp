@@ -105,13 +105,18 @@ SCENARIO("each kind of bad input names file:line:column, the key and the expecta
     // 'lean_x_rad = ' is 13 characters: the array starts in column 14.
     CHECK(error_for("[fiducials]\nx_m = [0.5, 0.7]\ny_m = [0.3, 0.3]\nlean_x_rad = [0.1]\n"
                     "lean_y_rad = [0.0]\n") ==
-          "bad.toml:4:14: key 'fiducials.lean_x_rad': expected lean_x_rad and lean_y_rad with one "
-          "lean per fiducial (2)");
+          "bad.toml:4:14: key 'fiducials.lean_x_rad': expected an array of 2 numbers, found 1 "
+          "entries");
+  }
+  GIVEN("surveyed leans across the track only") {
+    CHECK(error_for(kLayout + "lean_y_rad = [0.1]\n") ==
+          "bad.toml:4:14: key 'fiducials.lean_y_rad': expected lean_x_rad as well: a survey gives "
+          "each tube's lean along both axes");
   }
   GIVEN("surveyed leans along one axis only") {
     CHECK(error_for(kLayout + "lean_x_rad = [0.1]\n") ==
-          "bad.toml:4:14: key 'fiducials.lean_x_rad': expected lean_x_rad and lean_y_rad with one "
-          "lean per fiducial (1)");
+          "bad.toml:4:14: key 'fiducials.lean_x_rad': expected lean_y_rad as well: a survey gives "
+          "each tube's lean along both axes");
   }
   GIVEN("a surveyed lean past any collimator's acceptance") {
     CHECK(error_for(kLayout + "lean_x_rad = [0.6]\nlean_y_rad = [0.0]\n") ==

@@ -4,8 +4,8 @@ target_compile_definitions(integration_tests PRIVATE FIDSEEK_SIM_PATH="$<TARGET_
 add_dependencies(integration_tests fidseek-sim)
 
 fidseek_add_test(NAME mission_world_tests SOURCES zero_noise_mission_test.cpp run_truth_test.cpp
-                 survey_test.cpp
-                 LIBS fidseek_experiment)
+                 survey_test.cpp LIBS fidseek_experiment)
+target_compile_definitions(mission_world_tests PRIVATE FIDSEEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # An ARCOS host written in python3 from the manual (not our codec) finds serve --tcp on
 # 127.0.0.1:8101 with no arguments: sync, CONFIG with the P3-DX's fields, SETV capping a VEL,

@@ -70,9 +70,9 @@ SCENARIO("a survey's error has the size the scenario states, about the tubes' tr
     const auto leans = fidseek::sim::surveyed_leans(world, scenario.survey, seed);
     REQUIRE(leans.size() == world.tubes().size());
     for (std::size_t i = 0; i < leans.size(); ++i) {
-      const fidseek::Vec3 axis = world.tubes()[i].world_to_tube.row(2).transpose();
-      for (const double e : {std::atan(leans[i].x()) - std::atan2(axis.x(), axis.z()),
-                             std::atan(leans[i].y()) - std::atan2(axis.y(), axis.z())}) {
+      const fidseek::Vec2 truth = world.tubes()[i].lean();  // checked by the closed form above
+      for (const double e : {std::atan(leans[i].x()) - std::atan(truth.x()),
+                             std::atan(leans[i].y()) - std::atan(truth.y())}) {
         sum += e;
         sum2 += e * e;
         ++n;
@@ -86,8 +86,8 @@ SCENARIO("a survey's error has the size the scenario states, about the tubes' tr
 }
 
 SCENARIO("told the tubes' leans, bayesian-6dof finds tubes a tool-down beam cannot see") {
-  // The paper's world with tubes leaning 8.6 deg per axis (12 deg on average, past the 8.2 deg
-  // a tool-down beam sees): the same worlds, surveyed exactly (prior sigma 1 deg) or not.
+  // The paper's world with tubes leaning 8.6 deg per axis (10.8 deg on average, past the 8.2
+  // deg a tool-down beam sees): the same worlds, surveyed exactly (prior sigma 1 deg) or not.
   fidseek::sim::Scenario blind = fidseek::sim::paper_scenario();
   blind.world.tube_tilt_sigma = 0.15;
   fidseek::sim::Scenario surveyed = blind;
@@ -109,4 +109,33 @@ SCENARIO("told the tubes' leans, bayesian-6dof finds tubes a tool-down beam cann
   CHECK(steepest > 0.3);  // 17 deg: these worlds hold tubes no lean prior of 3.2 deg reaches
   CHECK(with == 18);
   CHECK(with >= without + 6);
+}
+
+SCENARIO("the surveyed scenario's worlds are the tilted scenario's, seed for seed") {
+  // The README pairs surveyed.toml with tilted.toml run for run: only what the robot is told
+  // may differ.
+  const fidseek::sim::Scenario tilted =
+      fidseek::sim::load_scenario(FIDSEEK_SOURCE_DIR "/simulation/scenarios/tilted.toml");
+  const fidseek::sim::Scenario surveyed =
+      fidseek::sim::load_scenario(FIDSEEK_SOURCE_DIR "/simulation/scenarios/surveyed.toml");
+  REQUIRE(surveyed.survey.surveyed);
+  REQUIRE_FALSE(tilted.survey.surveyed);
+  const Built a(tilted);
+  const Built b(surveyed);
+  for (const std::uint64_t seed : {11ULL, 12ULL}) {
+    const fidseek::sim::World w1(tilted.world, a.kinematics, seed);
+    const fidseek::sim::World w2(surveyed.world, b.kinematics, seed);
+    REQUIRE(w1.tubes().size() == w2.tubes().size());
+    for (std::size_t i = 0; i < w1.tubes().size(); ++i) {
+      CHECK(w1.tubes()[i].reflector == w2.tubes()[i].reflector);
+      CHECK(w1.tubes()[i].world_to_tube == w2.tubes()[i].world_to_tube);
+    }
+    CHECK(w1.joint_offsets() == w2.joint_offsets());
+    CHECK(w1.base_run_errors().start_position_error == w2.base_run_errors().start_position_error);
+    CHECK(w1.base_run_errors().speed_scale_error == w2.base_run_errors().speed_scale_error);
+  }
+  // What the robot is told: the same, but for the lean prior's sigma.
+  CHECK(surveyed.robot.tube_tilt_sigma < tilted.robot.tube_tilt_sigma);
+  CHECK(surveyed.robot.speed_scale_sigma == tilted.robot.speed_scale_sigma);
+  CHECK(surveyed.robot.aim_sigma == tilted.robot.aim_sigma);
 }

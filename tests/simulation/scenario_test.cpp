@@ -92,29 +92,20 @@ SCENARIO("the short test scenario overrides only what it names") {
   REQUIRE(s.world.collimator.height == 0.0667);
 }
 
-SCENARIO("the surveyed scenario is the tilted one with the tubes' leans measured") {
-  const Scenario tilted = load_scenario(kSourceDir + "/simulation/scenarios/tilted.toml");
-  const Scenario surveyed = load_scenario(kSourceDir + "/simulation/scenarios/surveyed.toml");
-  CHECK_FALSE(tilted.survey.surveyed);
-  REQUIRE(surveyed.survey.surveyed);
-  CHECK(surveyed.survey.lean_error_sigma == 0.026);
-  // The robot is told the survey's accuracy in place of the drawing's 3.2 deg ...
-  CHECK(tilted.robot.tube_tilt_sigma == 0.056);
-  CHECK(surveyed.robot.tube_tilt_sigma == 0.0175);
-  // ... and the world is the tilted one, drawn from the same seeds.
-  CHECK(surveyed.world.tube_tilt_sigma == tilted.world.tube_tilt_sigma);
-  CHECK(surveyed.world.artifact_roll == tilted.world.artifact_roll);
-  CHECK(surveyed.world.base_errors.speed_scale_sigma == tilted.world.base_errors.speed_scale_sigma);
-  CHECK(surveyed.experiment.seed == tilted.experiment.seed);
-}
-
 SCENARIO("a bad scenario is refused with the file, the line and the key") {
-  WHEN("a survey's error is 0.5 rad or more") {
-    const std::string message = error_of("[survey]\nlean_error_sigma_rad = 0.6\n");
+  WHEN("a survey's error is more than 0.1 rad") {
+    const std::string message = error_of("[survey]\nlean_error_sigma_rad = 0.2\n");
     THEN("the key and the bound are named") {
       REQUIRE_THAT(message, Catch::Contains("bad.toml:2:"));
       REQUIRE_THAT(message, Catch::Contains("'survey.lean_error_sigma_rad'"));
-      REQUIRE_THAT(message, Catch::Contains("expected under 0.5 rad"));
+      REQUIRE_THAT(message, Catch::Contains("expected 0 to 0.1 rad"));
+    }
+  }
+  WHEN("a survey does not say how wrong it is") {
+    const std::string message = error_of("[survey]\n");
+    THEN("the missing key is named, not taken as an exact survey") {
+      REQUIRE_THAT(message, Catch::Contains("'survey.lean_error_sigma_rad'"));
+      REQUIRE_THAT(message, Catch::Contains("found none"));
     }
   }
   WHEN("a number is given as a string") {

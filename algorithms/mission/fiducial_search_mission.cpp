@@ -438,15 +438,33 @@ void FiducialSearchMission::wait_for_reach(const MissionInputs& in, MissionOutpu
 
 search::SearchStatus FiducialSearchMission::plan_approach(const MissionInputs& in) {
   const double t = in.time;
-  approach_point_.clear();
-  static_cast<void>(approach_point_.push_back(fiducial_in_base(current_, t, in)));
   planner_.set_start(in.arm.joints);
-  const search::SearchStatus status = search::retime(approach_point_, base_velocity_in_base(in),
-                                                     planner_, config_.retiming, approach_plan_);
+  const Vec2 point = fiducial_in_base(current_, t, in);
+  const auto retime_and_load = [&](const auto& points, auto& plan) {
+    const search::SearchStatus status =
+        search::retime(points, base_velocity_in_base(in), planner_, config_.retiming, plan);
+    if (status == search::SearchStatus::kOk) {
+      load_waypoints(plan, points, t, believed_base_position(t, in), in);
+    }
+    return status;
+  };
+  const bool six_dof =
+      config_.method == SearchMethod::kBayesian6dof || config_.method == SearchMethod::kSpiral6dof;
+  search::SearchStatus status = search::SearchStatus::kOk;
+  if (six_dof && current_ < config_.tilt.tube_leans.size()) {
+    // A surveyed tube: meet it leaning with it, where its whole opening is in view.
+    approach_aim_.clear();
+    static_cast<void>(approach_aim_.push_back(
+        ToolAim{point, rotate(-believed_heading(in), config_.tilt.tube_leans[current_])}));
+    status = retime_and_load(approach_aim_, approach_aim_plan_);
+  } else {
+    approach_point_.clear();
+    static_cast<void>(approach_point_.push_back(point));
+    status = retime_and_load(approach_point_, approach_plan_);
+  }
   if (status != search::SearchStatus::kOk) {
     return status;
   }
-  load_waypoints(approach_plan_, approach_point_, t, believed_base_position(t, in), in);
   if (uses_belief() && !belief_active_ && !start_belief(in)) {
     waypoints_.clear();
     return search::SearchStatus::kNotFinite;  // start_belief: no finite prior to search with

@@ -204,6 +204,9 @@ class FiducialSearchMission {
   FixedVector<double, kMaxPlanPoints> cell_shares_;  // stochastic: cell count / n_s
   FixedVector<Vec2, 1> approach_point_;
   search::RetimedPlan<1> approach_plan_;
+  // The 6DOF methods' approach to a surveyed tube: the tool leaning with it.
+  FixedVector<ToolAim, 1> approach_aim_;
+  search::RetimedPlan<1, ToolAim> approach_aim_plan_;
   FixedVector<Waypoint, kMaxPlanPoints> waypoints_;
   std::size_t next_waypoint_ = 0;
   std::size_t reached_waypoints_ = 0;

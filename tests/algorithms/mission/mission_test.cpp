@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "algorithms/mission/fiducial_search_mission.hpp"
 #include "tests/algorithms/mission/scripted_world.hpp"
@@ -326,6 +327,92 @@ SCENARIO("surveyed tube leans are refused unless there is one sound lean per fid
     static_cast<void>(config.tilt.tube_leans.push_back(Vec2(0.0, std::tan(0.6))));
     THEN("it names the lean") {
       CHECK(message() == "mission: a surveyed tube lean is not finite or over 0.5 rad");
+    }
+  }
+}
+
+SCENARIO("each tube is searched about its own surveyed lean") {
+  // Two tubes surveyed leaning differently, a sensor that never fires: every search is the
+  // mission's choice alone. Heading 0, so W and B agree and the leans compare directly.
+  const Vec2 first(0.40, 0.34);
+  const Vec2 second(0.60, 0.34);
+  const Vec2 leans[] = {Vec2(0.05, -0.03), Vec2(-0.08, 0.02)};
+  // The lean of each approach and of every search plan's first point, per fiducial, in the
+  // order planned; the belief's lean prior whenever a search starts; the first tube's outcome.
+  struct Seen {
+    std::vector<std::vector<Vec2>> approach_leans = {{}, {}};
+    std::vector<std::vector<Vec2>> plan_leans = {{}, {}};
+    std::vector<Vec2> prior_means;
+    FiducialState first_state = FiducialState::kPending;
+  };
+  const auto run_and_watch = [&](SearchMethod method) {
+    MissionConfig config = one_fiducial(method, first, 0.03);
+    static_cast<void>(config.fiducials.push_back(second));
+    for (const Vec2& lean : leans) {
+      static_cast<void>(config.tilt.tube_leans.push_back(lean));
+    }
+    FiducialSearchMission mission(config);
+    ScriptedWorld world = world_for(config, first);
+    world.sensor_works = false;
+    Seen seen;
+    MissionInputs in;
+    MissionOutputs out;
+    world.advance(0.0, in);
+    while (!mission.done() && world.time < 200.0) {
+      mission.step(in, out);
+      world.apply(out);
+      for (const auto& e : out.events) {
+        const std::size_t i = mission.current_fiducial();
+        const bool planned = e.kind == EventKind::kSearchStarted || e.kind == EventKind::kReplanned;
+        if (i < 2 && !mission.plan().empty() && (planned || e.kind == EventKind::kApproach)) {
+          (planned ? seen.plan_leans : seen.approach_leans)[i].push_back(mission.plan()[0].lean);
+        }
+        if (e.kind == EventKind::kSearchStarted && mission.tilt_belief() != nullptr) {
+          seen.prior_means.push_back(mission.tilt_belief()->prior().mean);
+        }
+      }
+      world.advance(kStep, in);
+    }
+    seen.first_state = mission.records()[0].state;
+    return seen;
+  };
+  const auto check_lean = [](const Vec2& got, const Vec2& want) {
+    CHECK(got.x() == Approx(want.x()).margin(1e-12));
+    CHECK(got.y() == Approx(want.y()).margin(1e-12));
+  };
+  GIVEN("spiral-6dof") {
+    const Seen seen = run_and_watch(SearchMethod::kSpiral6dof);
+    THEN("each approach leans with its tube, then its spirals: first so, then 0.1 along") {
+      for (std::size_t i = 0; i < 2; ++i) {
+        REQUIRE(seen.approach_leans[i].size() == 1);
+        check_lean(seen.approach_leans[i][0], leans[i]);
+        REQUIRE(seen.plan_leans[i].size() >= 2);
+        check_lean(seen.plan_leans[i][0], leans[i]);
+        check_lean(seen.plan_leans[i][1], leans[i] + Vec2(0.1, 0.0));
+      }
+    }
+  }
+  GIVEN("bayesian-6dof, the first tube missed, so the belief carries on to the second") {
+    const Seen seen = run_and_watch(SearchMethod::kBayesian6dof);
+    THEN("each approach leans with its tube, and each search's lean prior is centred on it") {
+      REQUIRE(seen.first_state == FiducialState::kMissed);
+      REQUIRE(seen.prior_means.size() == 2);
+      for (std::size_t i = 0; i < 2; ++i) {
+        REQUIRE(seen.approach_leans[i].size() == 1);
+        check_lean(seen.approach_leans[i][0], leans[i]);
+        CHECK(seen.prior_means[i] == leans[i]);
+      }
+    }
+  }
+  GIVEN("bayesian, a tool-down method, told the same survey") {
+    const Seen seen = run_and_watch(SearchMethod::kBayesian);
+    THEN("its approaches and searches keep the tool down") {
+      for (std::size_t i = 0; i < 2; ++i) {
+        REQUIRE(seen.approach_leans[i].size() == 1);
+        CHECK(seen.approach_leans[i][0] == Vec2::Zero());
+        REQUIRE_FALSE(seen.plan_leans[i].empty());
+        CHECK(seen.plan_leans[i][0] == Vec2::Zero());
+      }
     }
   }
 }

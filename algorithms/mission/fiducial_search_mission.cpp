@@ -116,6 +116,11 @@ bool FiducialSearchMission::uses_belief() const {
   return config_.method == SearchMethod::kBayesian || config_.method == SearchMethod::kBayesian6dof;
 }
 
+bool FiducialSearchMission::tilts_tool() const {
+  return config_.method == SearchMethod::kBayesian6dof ||
+         config_.method == SearchMethod::kSpiral6dof;
+}
+
 std::size_t FiducialSearchMission::intercepted_count() const {
   return static_cast<std::size_t>(std::count_if(
       records_.begin(), records_.end(),
@@ -448,14 +453,12 @@ search::SearchStatus FiducialSearchMission::plan_approach(const MissionInputs& i
     }
     return status;
   };
-  const bool six_dof =
-      config_.method == SearchMethod::kBayesian6dof || config_.method == SearchMethod::kSpiral6dof;
   search::SearchStatus status = search::SearchStatus::kOk;
-  if (six_dof && current_ < config_.tilt.tube_leans.size()) {
+  if (tilts_tool() && surveyed(current_)) {
     // A surveyed tube: meet it leaning with it, where its whole opening is in view.
     approach_aim_.clear();
     static_cast<void>(approach_aim_.push_back(
-        ToolAim{point, rotate(-believed_heading(in), config_.tilt.tube_leans[current_])}));
+        ToolAim{point, rotate(-believed_heading(in), lean_prior(current_).mean)}));
     status = retime_and_load(approach_aim_, approach_aim_plan_);
   } else {
     approach_point_.clear();
@@ -618,9 +621,13 @@ void FiducialSearchMission::follow_plan(const MissionInputs& in, MissionOutputs&
   follow_plan(in, out);
 }
 
+bool FiducialSearchMission::surveyed(std::size_t fiducial) const {
+  return fiducial < config_.tilt.tube_leans.size();  // none, or one per fiducial (check_config)
+}
+
 search::LeanPrior FiducialSearchMission::lean_prior(std::size_t fiducial) const {
   search::LeanPrior prior = config_.tilt.lean;
-  if (fiducial < config_.tilt.tube_leans.size()) {
+  if (surveyed(fiducial)) {
     prior.mean = config_.tilt.tube_leans[fiducial];
   }
   return prior;

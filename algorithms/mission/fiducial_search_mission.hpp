@@ -155,7 +155,9 @@ class FiducialSearchMission {
   [[nodiscard]] search::SearchStatus plan_bayesian_tilt(const MissionInputs& in);
   [[nodiscard]] search::SearchStatus plan_spiral_tilt(const MissionInputs& in);
   [[nodiscard]] bool uses_belief() const;
+  [[nodiscard]] bool tilts_tool() const;  // the 6DOF methods
   [[nodiscard]] bool start_belief(const MissionInputs& in);
+  [[nodiscard]] bool surveyed(std::size_t fiducial) const;  // its tube's lean was measured
   // Fiducial i's lean prior: the configured one, about its surveyed lean if it has one.
   [[nodiscard]] search::LeanPrior lean_prior(std::size_t fiducial) const;
   [[nodiscard]] search::ErrorGrowth error_growth() const;

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@ using fidseek::mission::EventKind;
 using fidseek::mission::FiducialSearchMission;
 using fidseek::mission::FiducialState;
 using fidseek::mission::MissionConfig;
+using fidseek::mission::MissionEvent;
 using fidseek::mission::MissionInputs;
 using fidseek::mission::MissionOutputs;
 using fidseek::mission::MissionPhase;
@@ -45,8 +47,10 @@ MissionConfig one_fiducial(SearchMethod method, const Vec2& believed, double spe
   return config;
 }
 
-// Runs until the mission ends or max_time passes; returns the tally of its events.
-EventTally run(FiducialSearchMission& mission, ScriptedWorld& world, double max_time) {
+// Runs until the mission ends or max_time passes; returns the tally of its events, each also
+// handed to on_event as it happens (the mission as it stands right after the step).
+EventTally run(FiducialSearchMission& mission, ScriptedWorld& world, double max_time,
+               const std::function<void(const MissionEvent&)>& on_event = {}) {
   EventTally tally;
   MissionInputs in;
   MissionOutputs out;
@@ -55,6 +59,9 @@ EventTally run(FiducialSearchMission& mission, ScriptedWorld& world, double max_
     mission.step(in, out);
     world.apply(out);
     for (const auto& e : out.events) {
+      if (on_event) {
+        on_event(e);
+      }
       tally.approaches += e.kind == EventKind::kApproach;
       tally.searches += e.kind == EventKind::kSearchStarted;
       tally.replans += e.kind == EventKind::kReplanned;
@@ -355,24 +362,16 @@ SCENARIO("each tube is searched about its own surveyed lean") {
     ScriptedWorld world = world_for(config, first);
     world.sensor_works = false;
     Seen seen;
-    MissionInputs in;
-    MissionOutputs out;
-    world.advance(0.0, in);
-    while (!mission.done() && world.time < 200.0) {
-      mission.step(in, out);
-      world.apply(out);
-      for (const auto& e : out.events) {
-        const std::size_t i = mission.current_fiducial();
-        const bool planned = e.kind == EventKind::kSearchStarted || e.kind == EventKind::kReplanned;
-        if (i < 2 && !mission.plan().empty() && (planned || e.kind == EventKind::kApproach)) {
-          (planned ? seen.plan_leans : seen.approach_leans)[i].push_back(mission.plan()[0].lean);
-        }
-        if (e.kind == EventKind::kSearchStarted && mission.tilt_belief() != nullptr) {
-          seen.prior_means.push_back(mission.tilt_belief()->prior().mean);
-        }
+    static_cast<void>(run(mission, world, 200.0, [&](const MissionEvent& e) {
+      const std::size_t i = mission.current_fiducial();
+      const bool planned = e.kind == EventKind::kSearchStarted || e.kind == EventKind::kReplanned;
+      if (i < 2 && !mission.plan().empty() && (planned || e.kind == EventKind::kApproach)) {
+        (planned ? seen.plan_leans : seen.approach_leans)[i].push_back(mission.plan()[0].lean);
       }
-      world.advance(kStep, in);
-    }
+      if (e.kind == EventKind::kSearchStarted && mission.tilt_belief() != nullptr) {
+        seen.prior_means.push_back(mission.tilt_belief()->prior().mean);
+      }
+    }));
     seen.first_state = mission.records()[0].state;
     return seen;
   };

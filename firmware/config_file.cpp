@@ -587,6 +587,9 @@ FirmwareConfig load_config_text(std::string_view text, const std::string& source
   if (std::optional<Section> s = top.section("arm")) {
     read_arm(*s, config.mission);
   }
+  // The bayesian plans order their points by the dwell the planner times them with, given or
+  // the planner's default.
+  config.mission.bayesian.search.settle_time = config.mission.planner.settle_time;
   if (std::optional<Section> s = top.section("fiducials")) {
     read_fiducials(*s, config.mission);
   }

@@ -23,6 +23,9 @@ constexpr double kMaxBaseSpeed = 0.03;  // m/s, console/console_config.hpp max_s
 constexpr double kMaxJointSpeed = 5.8;  // rad/s, MX-28 no-load speed
 // MX goal acceleration (register 73): 254 counts of 8.583 deg/s^2 at most.
 constexpr double kMaxJointAcceleration = 254.0 * 8.583 * 3.14159265358979323846 / 180.0;
+// A point waits at least one 100 Hz control cycle: the mission sees it only at a step, and the
+// bayesian plans would score a point that takes no time at all without bound.
+constexpr double kMinSettleTime = 0.01;       // s
 constexpr double kMaxSettleTime = 1.0;        // s
 constexpr double kCollimatorHeight = 0.0667;  // m, DESIGN.md "Simulated world"
 constexpr double kCollimatorDiameter = 0.0127;
@@ -139,7 +142,7 @@ void check_motion(const FirmwareConfig& c) {
   within(c, "arm.joint_acceleration_rad_s2", m.arm.max_accel.maxCoeff(), 0.01,
          kMaxJointAcceleration,
          "servo spec: MX goal acceleration register 73 tops out at 254 x 8.583 deg/s^2");
-  within(c, "arm.settle_time_s", m.planner.settle_time, 0.0, kMaxSettleTime,
+  within(c, "arm.settle_time_s", m.planner.settle_time, kMinSettleTime, kMaxSettleTime,
          "mission: every search point waits this long; longer leaves a passing fiducial too "
          "few points");
   if (!(m.planner.search_height > kCollimatorHeight)) {

@@ -15,8 +15,9 @@
 //                  no-load 5.8 rad/s (reference/cyton-dynamixel.md); joint acceleration <= MX
 //                  goal acceleration register 73 at its top, 254 x 8.583 deg/s^2 = 38 rad/s^2
 //   mission        base speed 1 to 3 cm/s (the console's range and the paper's, sec. 3), settle
-//                  time, spiral size (plan capacity), fiducial layout ordered along the track,
-//                  unique, ahead of the start and inside the arm's reach (computed reach)
+//                  time 0.01 to 1 s (a control cycle at least), spiral size (plan capacity),
+//                  fiducial layout ordered along the track, unique, ahead of the start and inside
+//                  the arm's reach (computed reach)
 //   control        start-up timeout, run limit, stall bound, servo retries x reply time inside
 //                  the stall bound (fidseek.example.toml says so)
 //   devices        the base, the arm and the sensor on distinct paths

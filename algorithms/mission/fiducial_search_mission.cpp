@@ -50,7 +50,8 @@ void check_config(const MissionConfig& config) {
       !(config.bayesian.path_observation_spacing >= 0.0)) {
     throw std::invalid_argument(
         "mission: bayesian parameters out of range (detection radius > 0, probability in (0, 1], "
-        "1 .. 32 points, sigmas, replan ratio and path observation spacing >= 0)");
+        "1 .. 32 points, settle time > 0, sigmas, replan ratio and path observation spacing >= "
+        "0)");
   }
   const TiltConfig& tilt = config.tilt;
   if (!(tilt.lean.sigma > 0.0) || !std::isfinite(tilt.lean.sigma) || !(tilt.lean.step >= 0.0) ||
@@ -243,6 +244,7 @@ void FiducialSearchMission::step(const MissionInputs& in, MissionOutputs& out) {
   out.events.clear();
   out.events_overflowed = false;
   out.arm.send = false;
+  planned_this_step_ = false;
   if (phase_ == MissionPhase::kIdle) {
     start(in, out);
   }
@@ -602,9 +604,10 @@ void FiducialSearchMission::follow_plan(const MissionInputs& in, MissionOutputs&
     observe_misses(in);
   }
   const bool plan_done = waypoints_.empty() || t >= waypoints_.back().settled;
-  if (!plan_done || t < retry_after_) {
-    return;
+  if (!plan_done || t < retry_after_ || planned_this_step_) {
+    return;  // at most one plan per step: a plan over as soon as made waits for the next
   }
+  planned_this_step_ = true;
   const bool first = stage_ == Stage::kApproach;
   const search::SearchStatus status = plan_search(in);
   if (status != search::SearchStatus::kOk) {

@@ -93,7 +93,9 @@ struct BayesianSearchParams {
   // Move-time estimate for the ordering.
   double tool_speed = 0.25;        // m/s: 1 rad/s joints on a ~0.25 m lever
   double tool_acceleration = 1.0;  // m/s^2: 4 rad/s^2 on the same lever
-  double settle_time = 0.05;       // s
+  // s, > 0: with no settle a candidate at the tool's present aim takes no time and would score
+  // without bound (m / 0), over and over, however often it has missed.
+  double settle_time = 0.05;
   // How far the plan's estimated clock may run before the lattice's masses are recomputed
   // through the new G (s).
   double growth_refresh = 1.0;
@@ -133,9 +135,8 @@ struct BayesianPlan {
          p.detection_probability > 0.0 && p.detection_probability <= 1.0 && p.point_pitch >= 0.0 &&
          std::isfinite(p.point_pitch) && p.max_points > 0 && p.max_points <= capacity &&
          p.min_detection_probability >= 0.0 && p.tool_speed > 0.0 && p.tool_acceleration > 0.0 &&
-         p.settle_time >= 0.0 && std::isfinite(p.tool_speed) &&
-         std::isfinite(p.tool_acceleration) && std::isfinite(p.settle_time) &&
-         p.growth_refresh > 0.0;
+         p.settle_time > 0.0 && std::isfinite(p.tool_speed) && std::isfinite(p.tool_acceleration) &&
+         std::isfinite(p.settle_time) && p.growth_refresh > 0.0;
 }
 
 namespace detail {

@@ -329,7 +329,7 @@ void read_scenario(std::string_view source, const toml::table& root, Scenario& s
     r.number("joint_speed_rad_s", s.arm.joint_speed, Range::kPositive);
     r.number("joint_acceleration_rad_s2", s.arm.joint_acceleration, Range::kPositive);
     s.world.arm.acceleration = s.arm.joint_acceleration;  // unless [servos] says otherwise
-    r.number("settle_time_s", s.arm.settle_time, Range::kNonNegative);
+    r.number("settle_time_s", s.arm.settle_time, Range::kPositive);
     r.number("joint_offset_sigma_rad", s.world.joint_offset_sigma, Range::kNonNegative);
     r.number("search_height_m", s.arm.search_height, Range::kPositive);
     const std::vector<double> mount = r.numbers("mount_m", 3, Range::kAny);

@@ -325,3 +325,20 @@ SCENARIO("[fiducials] lean_x_rad and lean_y_rad give each tube's surveyed lean, 
     CHECK(c.mission.tilt.tube_leans[1].norm() == 0.0);
   }
 }
+
+SCENARIO("[arm] settle_time_s is the dwell the bayesian plans order their points by") {
+  GIVEN("0.07 s") {
+    const FirmwareConfig c = load_config_text("[arm]\nsettle_time_s = 0.07\n" + kLayout, "t.toml");
+    THEN("the planner waits it and the plans' move-time estimate counts it") {
+      CHECK(c.mission.planner.settle_time == 0.07);
+      CHECK(c.mission.bayesian.search.settle_time == 0.07);
+    }
+  }
+  GIVEN("no settle_time_s") {
+    const FirmwareConfig c = load_config_text(kLayout, "t.toml");
+    THEN("both take the planner's default (kinematic_motion_planner.hpp: 0.10 s)") {
+      CHECK(c.mission.planner.settle_time == 0.10);
+      CHECK(c.mission.bayesian.search.settle_time == 0.10);
+    }
+  }
+}

@@ -134,6 +134,14 @@ SCENARIO("a bad scenario is refused with the file, the line and the key") {
       REQUIRE_THAT(message, Catch::Contains("expected a number >= 0"));
     }
   }
+  WHEN("a search point has no settle") {
+    const std::string message = error_of("[arm]\nsettle_time_s = 0.0\n");
+    THEN("it is refused: the bayesian plans would score the tool's present aim as free") {
+      REQUIRE_THAT(message, Catch::Contains("bad.toml:2:"));
+      REQUIRE_THAT(message, Catch::Contains("'arm.settle_time_s'"));
+      REQUIRE_THAT(message, Catch::Contains("expected a positive number, found 0"));
+    }
+  }
   WHEN("the fiducial arrays differ in length") {
     const std::string message = error_of("[fiducials]\nx_m = [0.1, 0.2]\ny_m = [0.3]\n");
     THEN("the second array is named with the count expected") {

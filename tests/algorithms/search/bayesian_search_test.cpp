@@ -258,6 +258,10 @@ SCENARIO("bad parameters are refused") {
   p.max_points = 32;
   CHECK(status(p) == SearchStatus::kOk);
   CHECK(plan->search_points.size() == 32);
+  // No settle: a point at the present aim would take no time and score m / 0.
+  p.settle_time = 0.0;
+  CHECK(status(p) == SearchStatus::kInvalidParameters);
+  p.settle_time = 0.05;
   // A refusal leaves no plan behind.
   p.detection_radius = -1.0;
   CHECK(status(p) == SearchStatus::kInvalidParameters);

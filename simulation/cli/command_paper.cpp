@@ -92,8 +92,10 @@ void add_paper_command(CLI::App& app, const CommonOptions& common) {
     check_output_folder(options->output, "--output");  // before the first mission
     // The 6DOF study's world is read before the first mission too: a bad file fails at once.
     std::optional<Scenario> tilted;
+    std::optional<Scenario> surveyed;
     if (options->tilt) {
       tilted = load_scenario(options->tilted);
+      surveyed = load_surveyed(options->tilt_study);
     }
     std::vector<WorldRuns> worlds;
     worlds.push_back(run_world("paper", load_scenario_option(common.scenario), options->repetitions,
@@ -104,7 +106,7 @@ void add_paper_command(CLI::App& app, const CommonOptions& common) {
     if (tilted) {
       options->tilt_study.threads = options->threads;
       options->tilt_study.plots = options->plots;
-      study = run_tilt_study(*tilted, options->tilt_study);
+      study = run_tilt_study(*tilted, options->tilt_study, surveyed ? &*surveyed : nullptr);
       write_tilt_study(options->output + "/tilt", *tilted, study, options->tilt_study,
                        "fidseek-sim paper");
       std::cerr << "wrote " << options->output << "/tilt/report.md\n";

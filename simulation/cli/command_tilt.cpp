@@ -2,6 +2,7 @@
 // tilted world and on a ladder of tube tilt, with its report, CSVs and figures.
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,17 @@ void add_tilt_study_options(CLI::App& command, TiltStudyOptions& study, const st
       .add_option("--" + prefix + "sigmas", study.sigmas_deg,
                   lead + "the ladder's tube tilts (deg per axis)")
       ->check(readable_range(0.0, 20.0, "deg"));
+  command
+      .add_option("--" + prefix + "surveyed-scenario", study.surveyed_scenario,
+                  lead + "the tilted world with the tubes' leans surveyed (\"\" to leave it out)")
+      ->capture_default_str();
+}
+
+std::optional<Scenario> load_surveyed(const TiltStudyOptions& study) {
+  if (study.surveyed_scenario.empty()) {
+    return std::nullopt;
+  }
+  return load_scenario(study.surveyed_scenario);
 }
 
 void add_tilt_command(CLI::App& app) {
@@ -53,7 +65,8 @@ void add_tilt_command(CLI::App& app) {
   tilt->callback([options] {
     check_output_folder(options->output, "--output");
     const Scenario tilted = load_scenario(options->scenario);
-    const TiltStudy study = run_tilt_study(tilted, options->study);
+    const std::optional<Scenario> surveyed = load_surveyed(options->study);
+    const TiltStudy study = run_tilt_study(tilted, options->study, surveyed ? &*surveyed : nullptr);
     write_tilt_study(options->output, tilted, study, options->study, "fidseek-sim tilt");
     std::cerr << "wrote " << options->output << "/report.md\n";
   });

@@ -2,11 +2,13 @@
 // fidseek-sim's subcommands. Each registers its options on the app and runs when chosen.
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
 namespace fidseek::sim {
+struct Scenario;          // simulation/world/scenario.hpp
 struct TiltStudyOptions;  // simulation/experiment/tilt_study.hpp
-}
+}  // namespace fidseek::sim
 
 namespace fidseek::sim::cli {
 
@@ -26,6 +28,9 @@ void add_tilt_command(CLI::App& app);
 // The 6DOF study's sizes on `command`: --<prefix>repetitions, --<prefix>ladder-repetitions and
 // --<prefix>sigmas (tilt: no prefix; paper: "tilt-"), with their ranges. command_tilt.cpp.
 void add_tilt_study_options(CLI::App& command, TiltStudyOptions& study, const std::string& prefix);
+// The study's surveyed twin (TiltStudyOptions::surveyed_scenario), none when "". Throws as
+// load_scenario does. command_tilt.cpp.
+[[nodiscard]] std::optional<Scenario> load_surveyed(const TiltStudyOptions& study);
 void add_samples_command(CLI::App& app, const CommonOptions& common);
 void add_serve_command(CLI::App& app, const CommonOptions& common);
 // fidseek-sim report RUN_DIR... : calibration reports of firmware run logs (no scenario).

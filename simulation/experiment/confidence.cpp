@@ -103,15 +103,21 @@ std::vector<double> run_values(const std::vector<RunResult>& results, mission::S
 
 MeanInterval paired_difference(const std::vector<RunResult>& results, mission::SearchMethod a,
                                mission::SearchMethod b, RunMetric metric) {
+  return paired_difference(results, a, results, b, metric);
+}
+
+MeanInterval paired_difference(const std::vector<RunResult>& a_results, mission::SearchMethod a,
+                               const std::vector<RunResult>& b_results, mission::SearchMethod b,
+                               RunMetric metric) {
   std::map<PairKey, double> of_b;
-  for (const RunResult& r : results) {
+  for (const RunResult& r : b_results) {
     double v = 0.0;
     if (r.spec.method == b && run_value(r, metric, v)) {
       of_b[key_of(r)] = v;
     }
   }
   std::vector<double> differences;
-  for (const RunResult& r : results) {
+  for (const RunResult& r : a_results) {
     double v = 0.0;
     if (r.spec.method != a || !run_value(r, metric, v)) {
       continue;

@@ -36,5 +36,11 @@ enum class RunMetric { kIntercepted, kMeanSearchTime };
 [[nodiscard]] MeanInterval paired_difference(const std::vector<RunResult>& results,
                                              mission::SearchMethod a, mission::SearchMethod b,
                                              RunMetric metric);
+// The same across two sweeps whose (speed, repetition) give the same worlds (a scenario and
+// its surveyed twin, tilt_study.hpp): method a's runs in a_results less method b's in b_results.
+[[nodiscard]] MeanInterval paired_difference(const std::vector<RunResult>& a_results,
+                                             mission::SearchMethod a,
+                                             const std::vector<RunResult>& b_results,
+                                             mission::SearchMethod b, RunMetric metric);
 
 }  // namespace fidseek::sim

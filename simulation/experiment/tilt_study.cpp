@@ -77,6 +77,26 @@ void write_ladder_table(std::ostream& md, const TiltStudy& study, RunMetric metr
   }
 }
 
+// The surveyed twin against the tilted world, method by method, each run paired with the run
+// of the same speed and repetition there (the same world).
+void write_surveyed_section(std::ostream& md, const TiltStudy& study, const std::string& heading) {
+  md << '\n'
+     << heading << " A surveyed artifact\n\nThe world: `" << study.surveyed_source
+     << "`, the tilted world with each tube's lean measured once; the runs pair with the "
+        "tilted world's (same seeds, same worlds). Change: surveyed - tilted, paired.\n\n"
+        "| method | n_f tilted | n_f surveyed | n_f change | t_i (s) tilted | t_i (s) surveyed "
+        "| t_i (s) change |\n|---|---|---|---|---|---|---|\n";
+  for (const mission::SearchMethod m : kSurveyedMethods) {
+    md << "| " << mission::to_string(m) << " |";
+    for (const RunMetric metric : {RunMetric::kIntercepted, RunMetric::kMeanSearchTime}) {
+      md << ' ' << interval(mean_interval(run_values(study.tilted, m, metric)), 2) << " | "
+         << interval(mean_interval(run_values(study.surveyed, m, metric)), 2) << " | "
+         << interval(paired_difference(study.surveyed, m, study.tilted, m, metric), 2) << " |";
+    }
+    md << '\n';
+  }
+}
+
 }  // namespace
 
 Scenario tilt_rung(const Scenario& tilted, double sigma_rad) {
@@ -95,10 +115,24 @@ Scenario tilt_rung(const Scenario& tilted, double sigma_rad) {
   return s;
 }
 
-TiltStudy run_tilt_study(const Scenario& tilted, const TiltStudyOptions& options) {
+TiltStudy run_tilt_study(const Scenario& tilted, const TiltStudyOptions& options,
+                         const Scenario* surveyed) {
   TiltStudy study;
+  if (surveyed != nullptr && surveyed->experiment.seed != tilted.experiment.seed) {
+    throw ScenarioError(surveyed->source + ": its [experiment] seed is not " + tilted.source +
+                        "'s, so its runs would not pair with the tilted ones");
+  }
   std::cerr << "tilt: the tilted world, " << options.repetitions << " repetitions\n";
   study.tilted = sweep_all_methods(tilted, options.repetitions, options.threads);
+  if (surveyed != nullptr) {
+    std::cerr << "tilt: the surveyed world, " << options.repetitions << " repetitions\n";
+    SweepSpec spec = sweep_from_scenario(*surveyed);
+    spec.methods.assign(std::begin(kSurveyedMethods), std::end(kSurveyedMethods));
+    spec.repetitions = options.repetitions;
+    spec.threads = options.threads;
+    study.surveyed = run_sweep(*surveyed, spec);
+    study.surveyed_source = surveyed->source;
+  }
   for (const double sigma : options.sigmas_deg) {
     std::cerr << "tilt: ladder rung " << sigma << " deg\n";
     study.ladder.push_back(
@@ -146,6 +180,9 @@ void write_tilt_sections(std::ostream& md, const Scenario& tilted, const TiltStu
                    2)
        << " |\n";
   }
+  if (!study.surveyed.empty()) {
+    write_surveyed_section(md, study, heading);
+  }
 }
 
 void write_tilt_study(const std::string& folder, const Scenario& tilted, const TiltStudy& study,
@@ -154,6 +191,10 @@ void write_tilt_study(const std::string& folder, const Scenario& tilted, const T
   {
     std::ofstream csv = open_file(folder + "/runs.csv");
     write_runs_csv(csv, study.tilted);
+  }
+  if (!study.surveyed.empty()) {
+    std::ofstream csv = open_file(folder + "/surveyed.csv");
+    write_runs_csv(csv, study.surveyed);
   }
   {
     std::ofstream csv = open_file(folder + "/ladder.csv");

@@ -43,7 +43,7 @@ LONG = {
     "fidseek-sim sweep --sampling posterior": "long: a full sweep, 12 s",
     "fidseek-sim paper --output out/paper": "long: the same experiment as toolchain/main.sh (~10 min; 12.3 min on a loaded VM)",
     "fidseek-sim ladder --repetitions 10": "long: 5 difficulties x 4 methods x 9 speeds x 10",
-    "fidseek-sim tilt --output out/tilt": "long: 6 methods x 9 speeds x (30 + 5 rungs x 10), ~9 min",
+    "fidseek-sim tilt --output out/tilt": "long: 6 methods x 9 speeds x (30 + 5 rungs x 10), 2 x 9 x 30 surveyed, ~10 min",
     "seq 4 | xargs -P 2 -I K fidseek-sim sweep --shard K/4 --threads 1":
         "long: the scenario's full sweep in 4 shards, 360 missions, 6.3 s",
     "fidseek-sim merge sweep-shard-*-of-4.runs":
@@ -51,7 +51,7 @@ LONG = {
 }
 # The commands not run here at all, as they appear in the README (comments stripped), and why.
 EXCLUDED = {
-    "toolchain/main.sh": "long: the quick start's main job (2160 missions in ~22 s, then the 6DOF study's 4320, ~10 min)",
+    "toolchain/main.sh": "long: the quick start's main job (2160 missions in ~22 s, then the 6DOF study's 4860, ~11 min)",
     "toolchain/test.sh": "long: the quick start's whole suite in four configurations",
     "fidseek-sim --scenario simulation/scenarios/paper.toml ...": "a placeholder ('...')",
     "fidseek --headless --run --config tests/e2e/short.fidseek.toml --pioneer-port /tmp/robot/pioneer "

@@ -122,3 +122,74 @@ SCENARIO("the 6DOF study's sections print each rung's figures and paired differe
   // The rung's paired difference: +1 in both runs, no spread; search time the same.
   CHECK(text.find("| 0.0 | 1.00 +- 0.00 | 0.00 +- 0.00 |") != std::string::npos);
 }
+
+SCENARIO("paired differences pair two sweeps of the same worlds by speed and repetition") {
+  // A world and its surveyed twin: the same (speed, repetition) is the same world.
+  const std::vector<RunResult> tilted = {run(SearchMethod::kBayesian6dof, 0.01, 0, 4, 3.0),
+                                         run(SearchMethod::kBayesian6dof, 0.02, 0, 5, 2.0),
+                                         run(SearchMethod::kSpiral6dof, 0.01, 0, 1, 9.0)};
+  const std::vector<RunResult> surveyed = {run(SearchMethod::kBayesian6dof, 0.02, 0, 6, 1.0),
+                                           run(SearchMethod::kBayesian6dof, 0.01, 0, 6, 1.5)};
+  // n_f: 6 - 4 = 2 at 1 cm/s and 6 - 5 = 1 at 2 cm/s: mean 1.5, s^2 = 0.5, s / sqrt(2) = 0.5.
+  const MeanInterval d = paired_difference(surveyed, SearchMethod::kBayesian6dof, tilted,
+                                           SearchMethod::kBayesian6dof, RunMetric::kIntercepted);
+  CHECK(d.count == 2);
+  CHECK(d.mean == Approx(1.5));
+  CHECK(d.half_width == Approx(student_t_975(1) * 0.5));
+  // t_i: 1.5 - 3 and 1 - 2, mean -1.25. spiral-6dof has no surveyed runs: nothing pairs.
+  CHECK(paired_difference(surveyed, SearchMethod::kBayesian6dof, tilted,
+                          SearchMethod::kBayesian6dof, RunMetric::kMeanSearchTime)
+            .mean == Approx(-1.25));
+  CHECK(paired_difference(surveyed, SearchMethod::kSpiral6dof, tilted, SearchMethod::kSpiral6dof,
+                          RunMetric::kIntercepted)
+            .count == 0);
+}
+
+SCENARIO("the 6DOF study's surveyed section pairs each run with its tilted twin") {
+  Scenario tilted;
+  tilted.source = "tilted.toml";
+  TiltStudyOptions options;
+  options.repetitions = 2;
+  TiltStudy study;
+  // bayesian-6dof: 3 and 5 found tilted, 5 and 6 surveyed (+2, +1); search times 4 and 2 s
+  // tilted, 1 s surveyed (-3, -1). spiral-6dof: 2 and 2, then 4 and 4 (+2, +2), 6 s -> 3 s.
+  study.tilted.push_back(run(SearchMethod::kBayesian6dof, 0.02, 0, 3, 4.0));
+  study.tilted.push_back(run(SearchMethod::kBayesian6dof, 0.02, 1, 5, 2.0));
+  study.tilted.push_back(run(SearchMethod::kSpiral6dof, 0.02, 0, 2, 6.0));
+  study.tilted.push_back(run(SearchMethod::kSpiral6dof, 0.02, 1, 2, 6.0));
+  study.surveyed.push_back(run(SearchMethod::kBayesian6dof, 0.02, 0, 5, 1.0));
+  study.surveyed.push_back(run(SearchMethod::kBayesian6dof, 0.02, 1, 6, 1.0));
+  study.surveyed.push_back(run(SearchMethod::kSpiral6dof, 0.02, 0, 4, 3.0));
+  study.surveyed.push_back(run(SearchMethod::kSpiral6dof, 0.02, 1, 4, 3.0));
+  study.surveyed_source = "surveyed.toml";
+  std::ostringstream md;
+  write_tilt_sections(md, tilted, study, options, "###", "tilt/");
+  const std::string text = md.str();
+  CHECK(text.find("### A surveyed artifact") != std::string::npos);
+  CHECK(text.find("`surveyed.toml`") != std::string::npos);
+  // bayesian-6dof: n_f 4 +- t_1 sqrt(2) / sqrt(2) = 12.71 tilted, 5.5 +- t_1 0.5 = 6.35
+  // surveyed, change 1.5 +- 6.35; t_i 3 +- 12.71 tilted, 1 +- 0 surveyed, change -2 +- 12.71.
+  CHECK(text.find("| bayesian-6dof | 4.00 +- 12.71 | 5.50 +- 6.35 | 1.50 +- 6.35 | 3.00 +- 12.71 "
+                  "| 1.00 +- 0.00 | -2.00 +- 12.71 |") != std::string::npos);
+  CHECK(text.find("| spiral-6dof | 2.00 +- 0.00 | 4.00 +- 0.00 | 2.00 +- 0.00 | 6.00 +- 0.00 | "
+                  "3.00 +- 0.00 | -3.00 +- 0.00 |") != std::string::npos);
+  WHEN("the study ran without a surveyed twin") {
+    study.surveyed.clear();
+    std::ostringstream without;
+    write_tilt_sections(without, tilted, study, options, "###", "tilt/");
+    THEN("there is no such section") {
+      CHECK(without.str().find("surveyed artifact") == std::string::npos);
+    }
+  }
+}
+
+SCENARIO("a surveyed twin on other seeds is refused before any run") {
+  Scenario tilted;
+  tilted.source = "tilted.toml";
+  Scenario surveyed = tilted;
+  surveyed.source = "surveyed.toml";
+  surveyed.experiment.seed = tilted.experiment.seed + 1;
+  // Its runs would meet other worlds than their tilted twins: no pairing to report.
+  REQUIRE_THROWS_WITH(run_tilt_study(tilted, TiltStudyOptions(), &surveyed),
+                      Catch::Contains("surveyed.toml: its [experiment] seed is not tilted.toml's"));
+}

@@ -193,7 +193,10 @@ void log_startup_fault(RunLog& log, const char* device, const char* message) {
 struct LoopThread {
   ControlLoop* loop = nullptr;
   RunLog* log = nullptr;
-  const RealtimeReport* realtime = nullptr;
+  RealtimeReport* realtime = nullptr;
+  // Headless: warnings on stderr. Under the console stderr is the console's own terminal, and a
+  // line written there lands in the middle of the ncurses screen: the caller shows it instead.
+  bool warn_on_stderr = true;
   RunOutcome outcome = RunOutcome::kDeviceFault;
 };
 
@@ -207,7 +210,9 @@ void run_loop_thread(void* p) {
   std::size_t n = format_note(0, 0.0, text.data(), line.data(), line.size());
   static_cast<void>(t.log->append(line.data(), n, false));
   if (t.realtime->warning[0] != '\0') {
-    std::fprintf(stderr, "fidseek: warning: %s\n", t.realtime->warning.data());
+    if (t.warn_on_stderr) {
+      std::fprintf(stderr, "fidseek: warning: %s\n", t.realtime->warning.data());
+    }
     std::snprintf(text.data(), text.size(), "realtime warning: %s", t.realtime->warning.data());
     n = format_note(0, 0.0, text.data(), line.data(), line.size());
     static_cast<void>(t.log->append(line.data(), n, false));
@@ -216,10 +221,14 @@ void run_loop_thread(void* p) {
 }
 
 // One run with devices that are up and its mission built: the loop, the summary. The devices
-// stay up.
+// stay up. Headless (no console) it reports its start, warnings and outcome on stderr; under
+// the console it writes nothing there (the console's screen) and leaves the run's real-time
+// report in *realtime_out for the console to show.
 RunOutcome run_one(const FirmwareConfig& config, mission::FiducialSearchMission& mission,
                    const RealtimeReport& startup, RobotDevices& d, RunLog& log,
-                   OperatorConsole* console, std::FILE* out) {
+                   OperatorConsole* console, std::FILE* out,
+                   RealtimeReport* realtime_out = nullptr) {
+  const bool headless = console == nullptr;
   MonotonicClock clock;
   const double epoch = clock.now();
   {
@@ -237,11 +246,13 @@ RunOutcome run_one(const FirmwareConfig& config, mission::FiducialSearchMission&
   ControlCycle cycle(devices, mission, &log, frame, epoch);
   ControlLoop loop(cycle, config.control, clock, console, &log, &stop_requested);
   log_identity(d.identity, log);
-  std::fprintf(stderr, "fidseek: running (%s at %.2f cm/s, %.0f Hz), log %s\n",
-               mission::to_string(config.mission.method), config.mission.base_speed * 100.0,
-               config.control.rate_hz, log.folder().c_str());
+  if (headless) {
+    std::fprintf(stderr, "fidseek: running (%s at %.2f cm/s, %.0f Hz), log %s\n",
+                 mission::to_string(config.mission.method), config.mission.base_speed * 100.0,
+                 config.control.rate_hz, log.folder().c_str());
+  }
   RealtimeReport realtime = startup;  // memory locking was done once, at start-up
-  LoopThread thread{&loop, &log, &realtime};
+  LoopThread thread{&loop, &log, &realtime, headless};
   run_realtime(config.realtime, realtime, &run_loop_thread, &thread);
   const RunOutcome outcome = thread.outcome;
   if (console != nullptr) {  // the last cycle's events and the stop reason
@@ -268,8 +279,13 @@ RunOutcome run_one(const FirmwareConfig& config, mission::FiducialSearchMission&
   summary.scheduling = realtime.summary.data();
   summary.devices = &d.identity;
   emit_summary(summary, &log, out);
-  std::fprintf(stderr, "fidseek: %s%s%s\n", to_string(outcome),
-               cycle.stop_reason()[0] != '\0' ? ": " : "", cycle.stop_reason());
+  if (headless) {
+    std::fprintf(stderr, "fidseek: %s%s%s\n", to_string(outcome),
+                 cycle.stop_reason()[0] != '\0' ? ": " : "", cycle.stop_reason());
+  }
+  if (realtime_out != nullptr) {
+    *realtime_out = realtime;
+  }
   return outcome;
 }
 
@@ -566,8 +582,12 @@ int run_console_session(const FirmwareConfig& config) {
     op.set_fault(nullptr);
     op.set_run_folder(log->folder().c_str());
     {
-      const RunOutcome outcome =
-          run_one(run_config, *mission, realtime, *devices, *log, &op, nullptr);
+      RealtimeReport run_realtime_report;
+      const RunOutcome outcome = run_one(run_config, *mission, realtime, *devices, *log, &op,
+                                         nullptr, &run_realtime_report);
+      if (run_realtime_report.warning[0] != '\0') {
+        model->note(run_realtime_report.warning.data());  // what the system refused, and why
+      }
       model->note(to_string(outcome));
       run_just_finished = outcome == RunOutcome::kFinished;
       if (outcome == RunOutcome::kEmergencyStop) {

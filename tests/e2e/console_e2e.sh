@@ -72,6 +72,10 @@ wait_for "[[ -s '$WORK/fidseek.exit' ]]" 10 || { keys y; wait_for "[[ -s '$WORK/
   die "'q' did not end the session: $(pane)"
 [[ "$(cat "$WORK/fidseek.exit")" == 0 ]] || die "fidseek exited $(cat "$WORK/fidseek.exit")"
 grep -q 'session ended (operator quit)' "$WORK/fidseek.err" || die "no 'session ended' message"
+# stderr is the console's terminal: a line written there during the session lands in the middle
+# of the ncurses screen (this test sends it to a file, an operator's tty does not).
+written="$(grep -E '^fidseek: (running|finished|aborted|emergency-stop|signalled|device-fault|mission-fault|loop-stalled|timed-out|warning)' "$WORK/fidseek.err")" &&
+  die "the firmware wrote on the console's terminal during the session: $written"
 
 for folder in "$WORK"/logs/*/; do
   method=$(sed -n '1s/.* method \([a-z]*\) .*/\1/p' "$folder/events.log")

@@ -9,6 +9,7 @@ target_sources(fidseek_console PRIVATE
   number_text.cpp
   wrap_text.cpp
   fiducial_table.cpp
+  survey_text.cpp
   event_text.cpp
   console_model.cpp
   text_grid.cpp

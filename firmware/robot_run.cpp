@@ -13,6 +13,7 @@
 #include "algorithms/common/version.hpp"
 #include "console/console_model.hpp"
 #include "console/console_screen.hpp"
+#include "console/survey_text.hpp"
 #include "drivers/sensor/sensor_input.hpp"
 #include "firmware/console_operator.hpp"
 #include "firmware/control_cycle.hpp"
@@ -422,6 +423,10 @@ int run_console_session(const FirmwareConfig& config) {
   const DeviceLabels labels = device_labels(devices->identity);
   op.set_device_labels(labels.base.data(), labels.arm.data(), labels.sensor.data());
   model->note("devices up: r starts a run, SPACE is the e-stop");
+  char leans[console::kLogLineLength];
+  if (console::format_surveyed_leans(config.mission.tilt.tube_leans, leans, sizeof leans)) {
+    model->note(leans);  // what the 6DOF methods will lean each tube's search on
+  }
 
   int exit_code = kExitCompleted;
   MonotonicClock clock;

@@ -23,8 +23,8 @@ constexpr double kMaxBaseSpeed = 0.03;  // m/s, console/console_config.hpp max_s
 constexpr double kMaxJointSpeed = 5.8;  // rad/s, MX-28 no-load speed
 // MX goal acceleration (register 73): 254 counts of 8.583 deg/s^2 at most.
 constexpr double kMaxJointAcceleration = 254.0 * 8.583 * 3.14159265358979323846 / 180.0;
-// A point waits at least one 100 Hz control cycle: the mission sees it only at a step, and the
-// bayesian plans would score a point that takes no time at all without bound.
+// A point waits at least a control cycle at the default 100 Hz: the mission sees it only at a
+// step, and the bayesian plans would score a point that takes no time at all without bound.
 constexpr double kMinSettleTime = 0.01;       // s
 constexpr double kMaxSettleTime = 1.0;        // s
 constexpr double kCollimatorHeight = 0.0667;  // m, DESIGN.md "Simulated world"

@@ -619,6 +619,9 @@ void FiducialSearchMission::follow_plan(const MissionInputs& in, MissionOutputs&
   stage_ = Stage::kSearch;
   record.state = FiducialState::kSearching;
   ++record.plans;
+  if (waypoints_.empty() || t >= waypoints_.back().settled) {
+    retry_after_ = t + kReplanBackoff;  // over as soon as made: not again every cycle
+  }
   emit(out, first ? EventKind::kSearchStarted : EventKind::kReplanned, t,
        static_cast<int>(waypoints_.size()));
   follow_plan(in, out);

@@ -96,6 +96,9 @@ void add_paper_command(CLI::App& app, const CommonOptions& common) {
     if (options->tilt) {
       tilted = load_scenario(options->tilted);
       surveyed = load_surveyed(options->tilt_study);
+      if (surveyed) {
+        check_surveyed_twin(*tilted, *surveyed);  // before the paper's and hard worlds run
+      }
     }
     std::vector<WorldRuns> worlds;
     worlds.push_back(run_world("paper", load_scenario_option(common.scenario), options->repetitions,

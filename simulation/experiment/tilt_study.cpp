@@ -1,5 +1,6 @@
 #include "simulation/experiment/tilt_study.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <iterator>
@@ -77,6 +78,12 @@ void write_ladder_table(std::ostream& md, const TiltStudy& study, RunMetric metr
   }
 }
 
+// A paired change with the number of pairs: a run without a hit has no t_i, so fewer runs pair
+// than either column averages.
+std::string paired(const MeanInterval& d) {
+  return interval(d, 2) + " (" + std::to_string(d.count) + " pairs)";
+}
+
 // The surveyed twin against the tilted world, method by method, each run paired with the run
 // of the same speed and repetition there (the same world).
 void write_surveyed_section(std::ostream& md, const TiltStudy& study, const std::string& heading) {
@@ -91,13 +98,38 @@ void write_surveyed_section(std::ostream& md, const TiltStudy& study, const std:
     for (const RunMetric metric : {RunMetric::kIntercepted, RunMetric::kMeanSearchTime}) {
       md << ' ' << interval(mean_interval(run_values(study.tilted, m, metric)), 2) << " | "
          << interval(mean_interval(run_values(study.surveyed, m, metric)), 2) << " | "
-         << interval(paired_difference(study.surveyed, m, study.tilted, m, metric), 2) << " |";
+         << paired(paired_difference(study.surveyed, m, study.tilted, m, metric)) << " |";
     }
     md << '\n';
   }
 }
 
 }  // namespace
+
+void check_surveyed_twin(const Scenario& tilted, const Scenario& surveyed) {
+  const auto differs = [&](const char* what) {
+    throw ScenarioError(surveyed.source + ": its " + what + " is not " + tilted.source +
+                        "'s, so its runs would not pair with the tilted ones");
+  };
+  const ExperimentPlan& a = tilted.experiment;
+  const ExperimentPlan& b = surveyed.experiment;
+  if (a.seed != b.seed) {
+    differs("[experiment] seed");
+  }
+  if (a.speeds != b.speeds || a.heading != b.heading) {
+    differs("[experiment] speeds or heading");
+  }
+  if (tilted.world.fiducials.size() != surveyed.world.fiducials.size() ||
+      !std::equal(tilted.world.fiducials.begin(), tilted.world.fiducials.end(),
+                  surveyed.world.fiducials.begin())) {
+    differs("[fiducials] layout");
+  }
+  if (tilted.world.tube_tilt_sigma != surveyed.world.tube_tilt_sigma ||
+      tilted.world.artifact_roll != surveyed.world.artifact_roll ||
+      tilted.world.artifact_pitch != surveyed.world.artifact_pitch) {
+    differs("[artifact] tilt");
+  }
+}
 
 Scenario tilt_rung(const Scenario& tilted, double sigma_rad) {
   Scenario s = tilted;
@@ -118,9 +150,8 @@ Scenario tilt_rung(const Scenario& tilted, double sigma_rad) {
 TiltStudy run_tilt_study(const Scenario& tilted, const TiltStudyOptions& options,
                          const Scenario* surveyed) {
   TiltStudy study;
-  if (surveyed != nullptr && surveyed->experiment.seed != tilted.experiment.seed) {
-    throw ScenarioError(surveyed->source + ": its [experiment] seed is not " + tilted.source +
-                        "'s, so its runs would not pair with the tilted ones");
+  if (surveyed != nullptr) {
+    check_surveyed_twin(tilted, *surveyed);
   }
   std::cerr << "tilt: the tilted world, " << options.repetitions << " repetitions\n";
   study.tilted = sweep_all_methods(tilted, options.repetitions, options.threads);

@@ -51,8 +51,14 @@ inline constexpr mission::SearchMethod kSurveyedMethods[] = {mission::SearchMeth
 // 0 and the artifact is tilted (no proportion to scale by).
 [[nodiscard]] Scenario tilt_rung(const Scenario& tilted, double sigma_rad);
 
-// Runs the study (progress lines on stderr); the surveyed twin too when given. Throws
-// ScenarioError when the twin's base seed is not the tilted world's (its runs would not pair).
+// Throws ScenarioError, naming what differs, unless `surveyed` can be the twin of `tilted`: the
+// same base seed, speeds (a run's seed follows the speed's place in the list), heading, layout,
+// tube tilt and plate tilt, so the same (speed, repetition) meets the same world. What else a
+// twin shares (every error of the world) tests/integration/survey_test.cpp checks run by run.
+void check_surveyed_twin(const Scenario& tilted, const Scenario& surveyed);
+
+// Runs the study (progress lines on stderr); the surveyed twin too when given
+// (check_surveyed_twin first, before any run).
 [[nodiscard]] TiltStudy run_tilt_study(const Scenario& tilted, const TiltStudyOptions& options,
                                        const Scenario* surveyed = nullptr);
 

@@ -11,6 +11,7 @@
 #include "simulation/experiment/tilt_study.hpp"
 
 using namespace fidseek::sim;
+using fidseek::Vec2;
 using fidseek::mission::FiducialState;
 using fidseek::mission::SearchMethod;
 
@@ -169,10 +170,11 @@ SCENARIO("the 6DOF study's surveyed section pairs each run with its tilted twin"
   CHECK(text.find("`surveyed.toml`") != std::string::npos);
   // bayesian-6dof: n_f 4 +- t_1 sqrt(2) / sqrt(2) = 12.71 tilted, 5.5 +- t_1 0.5 = 6.35
   // surveyed, change 1.5 +- 6.35; t_i 3 +- 12.71 tilted, 1 +- 0 surveyed, change -2 +- 12.71.
-  CHECK(text.find("| bayesian-6dof | 4.00 +- 12.71 | 5.50 +- 6.35 | 1.50 +- 6.35 | 3.00 +- 12.71 "
-                  "| 1.00 +- 0.00 | -2.00 +- 12.71 |") != std::string::npos);
-  CHECK(text.find("| spiral-6dof | 2.00 +- 0.00 | 4.00 +- 0.00 | 2.00 +- 0.00 | 6.00 +- 0.00 | "
-                  "3.00 +- 0.00 | -3.00 +- 0.00 |") != std::string::npos);
+  CHECK(text.find("| bayesian-6dof | 4.00 +- 12.71 | 5.50 +- 6.35 | 1.50 +- 6.35 (2 pairs) | "
+                  "3.00 +- 12.71 | 1.00 +- 0.00 | -2.00 +- 12.71 (2 pairs) |") !=
+        std::string::npos);
+  CHECK(text.find("| spiral-6dof | 2.00 +- 0.00 | 4.00 +- 0.00 | 2.00 +- 0.00 (2 pairs) | "
+                  "6.00 +- 0.00 | 3.00 +- 0.00 | -3.00 +- 0.00 (2 pairs) |") != std::string::npos);
   WHEN("the study ran without a surveyed twin") {
     study.surveyed.clear();
     std::ostringstream without;
@@ -183,13 +185,33 @@ SCENARIO("the 6DOF study's surveyed section pairs each run with its tilted twin"
   }
 }
 
-SCENARIO("a surveyed twin on other seeds is refused before any run") {
+SCENARIO("a surveyed twin of other worlds is refused before any run") {
   Scenario tilted;
   tilted.source = "tilted.toml";
+  tilted.experiment.speeds = {0.01, 0.02};
+  tilted.world.tube_tilt_sigma = 0.07;
   Scenario surveyed = tilted;
   surveyed.source = "surveyed.toml";
-  surveyed.experiment.seed = tilted.experiment.seed + 1;
   // Its runs would meet other worlds than their tilted twins: no pairing to report.
-  REQUIRE_THROWS_WITH(run_tilt_study(tilted, TiltStudyOptions(), &surveyed),
-                      Catch::Contains("surveyed.toml: its [experiment] seed is not tilted.toml's"));
+  WHEN("its base seed differs") {
+    surveyed.experiment.seed = tilted.experiment.seed + 1;
+    REQUIRE_THROWS_WITH(
+        run_tilt_study(tilted, TiltStudyOptions(), &surveyed),
+        Catch::Contains("surveyed.toml: its [experiment] seed is not tilted.toml's"));
+  }
+  WHEN("its speeds come in another order (a run's seed follows the speed's place)") {
+    surveyed.experiment.speeds = {0.02, 0.01};
+    REQUIRE_THROWS_WITH(check_surveyed_twin(tilted, surveyed),
+                        Catch::Contains("[experiment] speeds or heading"));
+  }
+  WHEN("its tubes stand upright (another world, e.g. hard.toml, on the same seed)") {
+    surveyed.world.tube_tilt_sigma = 0.0;
+    REQUIRE_THROWS_WITH(check_surveyed_twin(tilted, surveyed), Catch::Contains("[artifact] tilt"));
+  }
+  WHEN("its layout differs") {
+    static_cast<void>(surveyed.world.fiducials.push_back(Vec2(0.9, 0.3)));
+    REQUIRE_THROWS_WITH(check_surveyed_twin(tilted, surveyed),
+                        Catch::Contains("[fiducials] layout"));
+  }
+  WHEN("it is the same worlds") { CHECK_NOTHROW(check_surveyed_twin(tilted, surveyed)); }
 }

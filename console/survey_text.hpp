@@ -1,8 +1,8 @@
 #pragma once
 // The log pane's line for a surveyed artifact: each tube's lean from vertical as the firmware
 // configuration gives it ([fiducials] lean_x_rad / lean_y_rad, mission_config.hpp
-// TiltConfig::tube_leans), so the operator sees at start-up which leans the 6DOF methods will
-// use, against the gauge readings they came from:
+// TiltConfig::tube_leans), so the operator sees at start-up that the survey was read and how
+// far each tube leans, the figure the 6DOF methods will search about:
 //
 //   surveyed tube leans, deg: f1 5.7 f2 0.0 f3 12.6 (6DOF methods)
 //

@@ -147,15 +147,52 @@ BringUp bring_up(const FirmwareConfig& config, RobotDevices& d) {
   return {};
 }
 
-void emit_summary(const RunSummary& summary, RunLog* log, std::FILE* out) {
+// Where a run's messages go: stderr when headless; under the console its log pane, since stderr
+// is the console's own terminal and a line written there lands in the middle of the ncurses
+// screen. A long message goes to the pane in pieces, split after "; ", so nothing is cut.
+struct MessageSink {
+  console::ConsoleModel* console = nullptr;
+
+  void say(const char* text) const {
+    if (console == nullptr) {
+      std::fprintf(stderr, "fidseek: %s\n", text);
+      return;
+    }
+    constexpr std::size_t kPiece = console::kLogLineLength - 8;  // room beside the time stamp
+    std::array<char, kPiece> piece{};
+    const char* rest = text;
+    while (*rest != '\0') {
+      std::size_t n = std::strlen(rest);
+      if (n >= kPiece) {  // the last "; " that fits, else a hard cut
+        n = kPiece - 1;
+        for (std::size_t k = kPiece - 1; k > 1; --k) {
+          if (rest[k - 2] == ';' && rest[k - 1] == ' ') {
+            n = k;
+            break;
+          }
+        }
+      }
+      std::memcpy(piece.data(), rest, n);
+      piece[n] = '\0';
+      static_cast<void>(console->note(piece.data()));
+      rest += n;
+    }
+  }
+};
+
+void emit_summary(const RunSummary& summary, RunLog* log, std::FILE* out,
+                  const MessageSink& sink = MessageSink{}) {
   static std::array<char, kMaxSummaryLength> text;
   const std::size_t n = format_summary_json(summary, text.data(), text.size());
   if (n == 0) {
-    std::fprintf(stderr, "fidseek: the summary does not fit its buffer\n");
+    sink.say("the summary does not fit its buffer");
     return;
   }
   if (log != nullptr && !log->write_summary(text.data(), n)) {
-    std::fprintf(stderr, "fidseek: cannot write the summary: %s\n", log->last_error());
+    std::array<char, 512> message{};
+    std::snprintf(message.data(), message.size(), "cannot write the summary: %s",
+                  log->last_error());
+    sink.say(message.data());
   }
   if (out != nullptr) {
     std::fwrite(text.data(), 1, n, out);
@@ -163,11 +200,12 @@ void emit_summary(const RunSummary& summary, RunLog* log, std::FILE* out) {
   }
 }
 
-std::unique_ptr<RunLog> open_run_log(const FirmwareConfig& config) {
+std::unique_ptr<RunLog> open_run_log(const FirmwareConfig& config,
+                                     const MessageSink& sink = MessageSink{}) {
   auto log = std::make_unique<RunLog>(config.log.dir, mission::to_string(config.mission.method),
                                       std::time(nullptr));
   if (!config.source.empty() && !log->copy_config(config.source)) {
-    std::fprintf(stderr, "fidseek: %s\n", log->last_error());
+    sink.say(log->last_error());
   }
   // The header: what a replay needs beside config.toml (the command line's overrides).
   std::array<char, kMaxRecordLength> line{};
@@ -195,9 +233,9 @@ struct LoopThread {
   ControlLoop* loop = nullptr;
   RunLog* log = nullptr;
   RealtimeReport* realtime = nullptr;
-  // Headless: warnings on stderr. Under the console stderr is the console's own terminal, and a
-  // line written there lands in the middle of the ncurses screen: the caller shows it instead.
-  bool warn_on_stderr = true;
+  // Run in the loop's thread while the session's thread waits for it: the console is not
+  // touched by two threads at once.
+  const MessageSink* sink = nullptr;
   RunOutcome outcome = RunOutcome::kDeviceFault;
 };
 
@@ -211,9 +249,8 @@ void run_loop_thread(void* p) {
   std::size_t n = format_note(0, 0.0, text.data(), line.data(), line.size());
   static_cast<void>(t.log->append(line.data(), n, false));
   if (t.realtime->warning[0] != '\0') {
-    if (t.warn_on_stderr) {
-      std::fprintf(stderr, "fidseek: warning: %s\n", t.realtime->warning.data());
-    }
+    std::snprintf(text.data(), text.size(), "warning: %s", t.realtime->warning.data());
+    t.sink->say(text.data());
     std::snprintf(text.data(), text.size(), "realtime warning: %s", t.realtime->warning.data());
     n = format_note(0, 0.0, text.data(), line.data(), line.size());
     static_cast<void>(t.log->append(line.data(), n, false));
@@ -222,14 +259,13 @@ void run_loop_thread(void* p) {
 }
 
 // One run with devices that are up and its mission built: the loop, the summary. The devices
-// stay up. Headless (no console) it reports its start, warnings and outcome on stderr; under
-// the console it writes nothing there (the console's screen) and leaves the run's real-time
-// report in *realtime_out for the console to show.
+// stay up. Its messages go to `sink` (MessageSink: stderr, or the console's log pane); its
+// start and outcome only headless, since the console shows both already.
 RunOutcome run_one(const FirmwareConfig& config, mission::FiducialSearchMission& mission,
                    const RealtimeReport& startup, RobotDevices& d, RunLog& log,
                    OperatorConsole* console, std::FILE* out,
-                   RealtimeReport* realtime_out = nullptr) {
-  const bool headless = console == nullptr;
+                   const MessageSink& sink = MessageSink{}) {
+  const bool headless = sink.console == nullptr;
   MonotonicClock clock;
   const double epoch = clock.now();
   {
@@ -253,7 +289,7 @@ RunOutcome run_one(const FirmwareConfig& config, mission::FiducialSearchMission&
                  config.control.rate_hz, log.folder().c_str());
   }
   RealtimeReport realtime = startup;  // memory locking was done once, at start-up
-  LoopThread thread{&loop, &log, &realtime, headless};
+  LoopThread thread{&loop, &log, &realtime, &sink};
   run_realtime(config.realtime, realtime, &run_loop_thread, &thread);
   const RunOutcome outcome = thread.outcome;
   if (console != nullptr) {  // the last cycle's events and the stop reason
@@ -279,13 +315,10 @@ RunOutcome run_one(const FirmwareConfig& config, mission::FiducialSearchMission&
   summary.statistics = &loop.statistics();
   summary.scheduling = realtime.summary.data();
   summary.devices = &d.identity;
-  emit_summary(summary, &log, out);
+  emit_summary(summary, &log, out, sink);
   if (headless) {
     std::fprintf(stderr, "fidseek: %s%s%s\n", to_string(outcome),
                  cycle.stop_reason()[0] != '\0' ? ": " : "", cycle.stop_reason());
-  }
-  if (realtime_out != nullptr) {
-    *realtime_out = realtime;
   }
   return outcome;
 }
@@ -419,11 +452,12 @@ int run_console_session(const FirmwareConfig& config) {
     return kExitUsage;
   }
   ConsoleOperator op(*model, screen.get());
+  const MessageSink sink{model.get()};  // from here on stderr is the screen
   op.set_config_file(config.source.c_str());
   const DeviceLabels labels = device_labels(devices->identity);
   op.set_device_labels(labels.base.data(), labels.arm.data(), labels.sensor.data());
   model->note("devices up: r starts a run, SPACE is the e-stop");
-  char leans[console::kLogLineLength];
+  char leans[console::kLogLineLength - 8];  // note() stamps the time in front
   if (console::format_surveyed_leans(config.mission.tilt.tube_leans, leans, sizeof leans)) {
     model->note(leans);  // what the 6DOF methods will lean each tube's search on
   }
@@ -573,7 +607,7 @@ int run_console_session(const FirmwareConfig& config) {
     std::unique_ptr<RunLog> log;
     std::unique_ptr<mission::FiducialSearchMission> mission;
     try {
-      log = open_run_log(run_config);
+      log = open_run_log(run_config, sink);
       mission =
           std::make_unique<mission::FiducialSearchMission>(run_config.mission, probe->reach());
     } catch (const std::exception& e) {
@@ -587,12 +621,8 @@ int run_console_session(const FirmwareConfig& config) {
     op.set_fault(nullptr);
     op.set_run_folder(log->folder().c_str());
     {
-      RealtimeReport run_realtime_report;
-      const RunOutcome outcome = run_one(run_config, *mission, realtime, *devices, *log, &op,
-                                         nullptr, &run_realtime_report);
-      if (run_realtime_report.warning[0] != '\0') {
-        model->note(run_realtime_report.warning.data());  // what the system refused, and why
-      }
+      const RunOutcome outcome =
+          run_one(run_config, *mission, realtime, *devices, *log, &op, nullptr, sink);
       model->note(to_string(outcome));
       run_just_finished = outcome == RunOutcome::kFinished;
       if (outcome == RunOutcome::kEmergencyStop) {

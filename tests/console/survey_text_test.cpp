@@ -37,7 +37,9 @@ SCENARIO("the surveyed leans are listed in degrees from vertical, tube by tube")
       CHECK(format_surveyed_leans(leans, small, needed));
     }
   }
-  GIVEN("the most a configuration allows: 16 tubes leaning 0.5 rad (28.6 deg)") {
+  GIVEN(
+      "the longest line a configuration allows: 16 tubes, each with two digits before the point") {
+    // 0.5 rad on one axis is 28.6 deg (both axes at 0.5 rad, 37.7 deg, print as long).
     for (std::size_t i = 0; i < kMaxFiducials; ++i) {
       static_cast<void>(leans.push_back(Vec2(std::tan(0.5), 0.0)));
     }

@@ -20,7 +20,6 @@ constexpr std::size_t kDetailRow = 5;  // and the row below it
 constexpr std::size_t kMinMapBoxRows = 6;
 constexpr std::size_t kLogIndent = 7;  // "%6.1f ": a log line's time stamp
 constexpr std::size_t kSeparatorColumn = kTableColumn + kFiducialRowWidth + 1;
-constexpr double kPi = 3.14159265358979323846;
 
 // Writes segments left to right on one row, two spaces apart, clipped at the row's end.
 class RowWriter {
@@ -86,8 +85,6 @@ Style link_style(LinkState state) {
   }
   return Style::kNormal;
 }
-
-double radians_to_degrees(double a) { return a * 180.0 / kPi; }
 
 // `value` in at most `width` characters (format_fixed_width), without its leading padding.
 const char* fixed_field(double value, int width, int max_decimals, char (&out)[16]) {

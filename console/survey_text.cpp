@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "console/display_units.hpp"
+
 namespace fidseek::console {
 
 bool format_surveyed_leans(const FixedVector<Vec2, mission::kMaxFiducials>& leans, char* out,
@@ -14,7 +16,6 @@ bool format_surveyed_leans(const FixedVector<Vec2, mission::kMaxFiducials>& lean
   if (leans.empty()) {
     return false;
   }
-  constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
   std::size_t used = 0;
   const auto append = [&](int written) {
     if (written < 0 || used + static_cast<std::size_t>(written) >= out_size) {
@@ -25,7 +26,7 @@ bool format_surveyed_leans(const FixedVector<Vec2, mission::kMaxFiducials>& lean
   };
   bool fits = append(std::snprintf(out, out_size, "surveyed tube leans, deg:"));
   for (std::size_t i = 0; fits && i < leans.size(); ++i) {
-    const double lean = std::atan(std::hypot(leans[i].x(), leans[i].y())) * kDegreesPerRadian;
+    const double lean = radians_to_degrees(std::atan(std::hypot(leans[i].x(), leans[i].y())));
     fits = append(std::snprintf(out + used, out_size - used, " f%zu %.1f", i + 1, lean));
   }
   fits = fits && append(std::snprintf(out + used, out_size - used, " (6DOF methods)"));

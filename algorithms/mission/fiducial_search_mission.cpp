@@ -244,7 +244,6 @@ void FiducialSearchMission::step(const MissionInputs& in, MissionOutputs& out) {
   out.events.clear();
   out.events_overflowed = false;
   out.arm.send = false;
-  planned_this_step_ = false;
   if (phase_ == MissionPhase::kIdle) {
     start(in, out);
   }
@@ -604,10 +603,9 @@ void FiducialSearchMission::follow_plan(const MissionInputs& in, MissionOutputs&
     observe_misses(in);
   }
   const bool plan_done = waypoints_.empty() || t >= waypoints_.back().settled;
-  if (!plan_done || t < retry_after_ || planned_this_step_) {
-    return;  // at most one plan per step: a plan over as soon as made waits for the next
+  if (!plan_done || t < retry_after_) {
+    return;
   }
-  planned_this_step_ = true;
   const bool first = stage_ == Stage::kApproach;
   const search::SearchStatus status = plan_search(in);
   if (status != search::SearchStatus::kOk) {
@@ -620,7 +618,9 @@ void FiducialSearchMission::follow_plan(const MissionInputs& in, MissionOutputs&
   record.state = FiducialState::kSearching;
   ++record.plans;
   if (waypoints_.empty() || t >= waypoints_.back().settled) {
-    retry_after_ = t + kReplanBackoff;  // over as soon as made: not again every cycle
+    // Over as soon as made (every point already where the tool is): it backs off as a failed
+    // plan does, so neither the call below nor the next cycles plan again at once.
+    retry_after_ = t + kReplanBackoff;
   }
   emit(out, first ? EventKind::kSearchStarted : EventKind::kReplanned, t,
        static_cast<int>(waypoints_.size()));

@@ -217,7 +217,6 @@ class FiducialSearchMission {
   // The approach to the current fiducial could not be planned and a kPlanFailed said why (once
   // per fiducial: it is retried every kReplanBackoff until the fiducial leaves reach).
   bool approach_failure_told_ = false;
-  bool planned_this_step_ = false;  // a step's work is bounded: one search plan at most
 
   // An interception's filter observation, waiting for the falling edge (stochastic method).
   struct PendingObservation {

@@ -19,10 +19,11 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegree = kPi / 180.0;
 
-std::vector<RunResult> sweep_all_methods(const Scenario& scenario, int repetitions,
-                                         unsigned threads) {
+template <typename Methods>
+std::vector<RunResult> sweep_methods(const Scenario& scenario, const Methods& methods,
+                                     int repetitions, unsigned threads) {
   SweepSpec spec = sweep_from_scenario(scenario);
-  spec.methods.assign(std::begin(mission::kAllSearchMethods), std::end(mission::kAllSearchMethods));
+  spec.methods.assign(std::begin(methods), std::end(methods));
   spec.repetitions = repetitions;
   spec.threads = threads;
   return run_sweep(scenario, spec);
@@ -154,21 +155,19 @@ TiltStudy run_tilt_study(const Scenario& tilted, const TiltStudyOptions& options
     check_surveyed_twin(tilted, *surveyed);
   }
   std::cerr << "tilt: the tilted world, " << options.repetitions << " repetitions\n";
-  study.tilted = sweep_all_methods(tilted, options.repetitions, options.threads);
+  study.tilted =
+      sweep_methods(tilted, mission::kAllSearchMethods, options.repetitions, options.threads);
   if (surveyed != nullptr) {
     std::cerr << "tilt: the surveyed world, " << options.repetitions << " repetitions\n";
-    SweepSpec spec = sweep_from_scenario(*surveyed);
-    spec.methods.assign(std::begin(kSurveyedMethods), std::end(kSurveyedMethods));
-    spec.repetitions = options.repetitions;
-    spec.threads = options.threads;
-    study.surveyed = run_sweep(*surveyed, spec);
+    study.surveyed =
+        sweep_methods(*surveyed, kSurveyedMethods, options.repetitions, options.threads);
     study.surveyed_source = surveyed->source;
   }
   for (const double sigma : options.sigmas_deg) {
     std::cerr << "tilt: ladder rung " << sigma << " deg\n";
-    study.ladder.push_back(
-        TiltRung{sigma, sweep_all_methods(tilt_rung(tilted, sigma * kDegree),
-                                          options.ladder_repetitions, options.threads)});
+    study.ladder.push_back(TiltRung{
+        sigma, sweep_methods(tilt_rung(tilted, sigma * kDegree), mission::kAllSearchMethods,
+                             options.ladder_repetitions, options.threads)});
   }
   return study;
 }

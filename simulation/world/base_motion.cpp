@@ -70,6 +70,13 @@ void BaseMotion::step(double h) {
   const Ramp heading = ramp_toward(odometry_.heading, heading_target, dynamics_.max_turn_rate, h);
   const double odometry_mid_heading = heading.integral / h;
   const double wheel_distance = speed.integral;
+  // A base at rest stays put: the jitter is a rolling effect (tread slip, caster shimmy, the
+  // floor passing under the wheels), and a stopped Pioneer holds its wheels still, so neither
+  // its position nor its heading creeps, and the jitter processes wait for the wheels to turn.
+  if (wheel_distance == 0.0 && speed.end_value == 0.0 && heading_gap == 0.0) {
+    true_velocity_ = Vec2::Zero();
+    return;
+  }
 
   odometry_.position +=
       wheel_distance * Vec2(std::cos(odometry_mid_heading), std::sin(odometry_mid_heading));

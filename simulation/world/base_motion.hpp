@@ -18,6 +18,8 @@
 // speed-scale error s ~ N(0, sigma_s^2). Jitter j_v, j_th: first-order Gauss-Markov processes
 // (stationary sigma, time constant tau), started from their stationary distribution and advanced
 // exactly for any step h: j <- phi j + sigma sqrt(1 - phi^2) n, phi = exp(-h / tau), n ~ N(0,1).
+// Jitter is a rolling effect: over a step with the wheels at rest and not turning, neither pose
+// moves and the jitter processes do not advance (a stopped base does not creep).
 // Heading drift w_th: a random walk in the distance driven d, w_th(0) = 0,
 // w_th <- w_th + sigma_w sqrt(|dd|) n: the left/right rolling radii change along the floor
 // (tile joints, dust, tyre temperature), so the heading the wheels hold wanders and an error

@@ -159,6 +159,7 @@ SCENARIO("the velocity jitter is a Gauss-Markov process with the stated sigma an
     double sum_start = 0.0, sum_end = 0.0, sum_cross = 0.0;
     for (int k = 0; k < kRuns; ++k) {
       BaseMotion base(BaseDynamics{}, errors, BasePose{}, static_cast<std::uint64_t>(k));
+      base.command(0.02, 0.0);  // jitter is a rolling effect: the wheels must turn
       const double start = base.speed_jitter();
       run(base, 0.5, 0.01);  // the discretisation is exact for any step, here 10 ms
       const double end = base.speed_jitter();
@@ -173,6 +174,39 @@ SCENARIO("the velocity jitter is a Gauss-Markov process with the stated sigma an
     THEN("the correlation over one tau is exp(-1) = 0.368 (standard error 0.02, accept 0.07)") {
       const double correlation = sum_cross / std::sqrt(sum_start * sum_end);
       REQUIRE(correlation == Approx(0.3679).margin(0.07));
+    }
+  }
+}
+
+SCENARIO("a base at rest does not creep: the jitter acts only while the wheels roll") {
+  GIVEN(
+      "the paper's jitter (0.3 mm/s, 0.02 deg) and a base that drove 1 s at 2 cm/s, then stopped") {
+    BaseErrorModel errors = no_errors();
+    errors.speed_jitter_sigma = 0.0003;
+    errors.heading_jitter_sigma = 0.00035;
+    BaseMotion base(BaseDynamics{}, errors, BasePose{}, 11);
+    base.command(0.02, 0.0);
+    run(base, 1.0, 0.01);
+    base.command(0.0, 0.0);
+    run(base, 1.0, 0.01);  // the 2 cm/s ramp down takes 67 ms
+    REQUIRE(base.wheel_speed() == 0.0);
+    const BasePose stopped = base.true_pose();
+    const double jitter = base.speed_jitter();
+    WHEN("it stands for 60 s") {
+      run(base, 60.0, 0.01);
+      THEN("its position and heading are exactly those it stopped at, and nothing moves") {
+        // Rolling, the same jitter integrated over 60 s would wander by about
+        // sigma sqrt(2 tau t) = 0.3 mm/s * sqrt(60 s^2) = 2.3 mm.
+        CHECK(base.true_pose().position == stopped.position);
+        CHECK(base.true_pose().heading == stopped.heading);
+        CHECK(base.true_velocity() == Vec2::Zero());
+        CHECK(base.speed_jitter() == jitter);
+      }
+      AND_WHEN("it drives on") {
+        base.command(0.02, 0.0);
+        run(base, 1.0, 0.01);
+        THEN("the jitter moves again") { CHECK(base.speed_jitter() != jitter); }
+      }
     }
   }
 }

@@ -473,6 +473,7 @@ int run_console_session(const FirmwareConfig& config) {
   // (tool_over_tube.hpp). The first idle cycle's poll after the run gives the line's level.
   ToolOverTube tool_over_tube;
   bool run_just_finished = false;
+  bool last_found = false;  // the finished run's last fiducial fired: the arm holds at its tube
   const auto latch = [&](const char* cause) {
     devices->base.latch_motors_off();
     op.set_emergency_stopped(true);
@@ -508,15 +509,20 @@ int run_console_session(const FirmwareConfig& config) {
         devices->sensor->source().poll(edges.data(), edges.size(), now);
     if (run_just_finished) {
       run_just_finished = false;
-      tool_over_tube.run_finished(poll.active);
+      tool_over_tube.run_finished(poll.active, last_found);
       if (poll.active) {
         model->note(
             "the run ended with the sensor on: the tool holds over a tube; p parks the arm");
       }
     }
     const bool held_over_tube = tool_over_tube.update(now, poll.active);
+    if (tool_over_tube.came_on()) {
+      model->note("sensor on: the tool holds over the last run's tube; p parks the arm");
+    }
     if (tool_over_tube.left_tube()) {
-      model->note("sensor reads off: the tool has left the tube");
+      model->note(tool_over_tube.holding()
+                      ? "sensor reads off; the arm still holds over the tube, p parks it"
+                      : "sensor reads off: the tool has left the tube");
     }
     link_status(sensor_link, poll.health == drivers::SensorHealth::kOk || held_over_tube,
                 devices->sensor->source().message());
@@ -620,11 +626,14 @@ int run_console_session(const FirmwareConfig& config) {
     }
     op.set_fault(nullptr);
     op.set_run_folder(log->folder().c_str());
+    tool_over_tube = ToolOverTube{};  // the run moves the arm: whatever it held over is gone
     {
       const RunOutcome outcome =
           run_one(run_config, *mission, realtime, *devices, *log, &op, nullptr, sink);
       model->note(to_string(outcome));
       run_just_finished = outcome == RunOutcome::kFinished;
+      last_found = !mission->records().empty() &&
+                   mission->records().back().state == mission::FiducialState::kIntercepted;
       if (outcome == RunOutcome::kEmergencyStop) {
         latch("operator: emergency stop during the run");
       }

@@ -1,6 +1,7 @@
-// Between runs, a sensor that reads on after a finished run is the tool over its tube until the
-// line reads off or the park move's time is over (firmware/tool_over_tube.hpp). Times by hand:
-// the farthest joint 1.2 rad from zero at the park speed 0.3 rad/s takes 4 s, plus 1 s settle.
+// Between runs, a sensor that reads on after a run that finished at a tube is the tool over that
+// tube for as long as the arm holds, and until the park move's time is over once p parks it
+// (firmware/tool_over_tube.hpp). Times by hand: the farthest joint 1.2 rad from zero at the park
+// speed 0.3 rad/s takes 4 s, plus 1 s settle.
 #include "firmware/tool_over_tube.hpp"
 
 #include <catch2/catch.hpp>
@@ -12,42 +13,78 @@ SCENARIO("a finished run with the sensor on holds the tool over a tube") {
   GIVEN("no run yet") {
     THEN("an active line is not the tool over a tube") { CHECK_FALSE(tube.update(1.0, true)); }
   }
-  GIVEN("a run finished with the sensor off") {
-    tube.run_finished(false);
-    THEN("a line that comes on later is not exempt") { CHECK_FALSE(tube.update(20.0, true)); }
+  GIVEN("a run finished with the sensor off and its last fiducial missed") {
+    tube.run_finished(false, false);
+    THEN("a line that comes on later is not exempt") {
+      CHECK_FALSE(tube.update(20.0, true));
+      CHECK_FALSE(tube.came_on());
+      CHECK_FALSE(tube.holding());
+    }
   }
   GIVEN("a run finished with the sensor on") {
-    tube.run_finished(true);
+    tube.run_finished(true, true);
     THEN("the line on is the tube for as long as the arm holds, however long") {
+      CHECK(tube.holding());
       CHECK(tube.update(10.0, true));
+      CHECK_FALSE(tube.came_on());  // the run's end said so already
       CHECK(tube.update(1000.0, true));
       CHECK_FALSE(tube.left_tube());
     }
-    WHEN("the line reads off (the arm moved, or the beam left the reflector)") {
+    WHEN("the beam flickers at the reflector's edge while the arm holds") {
       REQUIRE(tube.update(10.0, true));
       CHECK_FALSE(tube.update(10.01, false));
-      THEN("it says so once, and a line on after that is a stuck sensor") {
-        CHECK(tube.left_tube());
-        CHECK_FALSE(tube.update(10.02, true));
+      CHECK(tube.left_tube());
+      THEN("a line on again is still the tube, and the flicker is said once, not each time") {
+        CHECK(tube.update(10.02, true));
+        CHECK_FALSE(tube.came_on());
+        CHECK_FALSE(tube.update(10.03, false));
         CHECK_FALSE(tube.left_tube());
+        CHECK(tube.update(500.0, true));
+        CHECK_FALSE(tube.came_on());
       }
     }
     WHEN("p parks the arm at t = 100 s with the farthest joint 1.2 rad out, at 0.3 rad/s") {
+      REQUIRE(tube.update(99.0, true));
       tube.parking(100.0, 1.2, 0.3);
-      THEN("the line may stay on until 100 + 4 + 1 = 105 s, not after") {
+      THEN("the line may stay on until 100 + 4 + 1 = 105 s, not after, nor again later") {
+        CHECK_FALSE(tube.holding());
         CHECK(tube.update(104.9, true));
         CHECK_FALSE(tube.update(105.1, true));
         CHECK_FALSE(tube.left_tube());
+        CHECK_FALSE(tube.update(106.0, false));
+        CHECK_FALSE(tube.update(107.0, true));
       }
-      THEN("the line going off while it parks ends it at once") {
+      THEN("the line going off while it parks is the tool leaving the tube, said once") {
         CHECK(tube.update(101.0, true));
         CHECK_FALSE(tube.update(102.0, false));
         CHECK(tube.left_tube());
+        CHECK(tube.update(102.5, true));  // the beam crosses the reflector's edge on its way up
+        CHECK_FALSE(tube.update(103.0, false));
+        CHECK_FALSE(tube.left_tube());
+      }
+    }
+  }
+  GIVEN("a run that found its last fiducial but ended with the line off (the base still rolling)") {
+    tube.run_finished(false, true);
+    CHECK_FALSE(tube.update(1.0, false));
+    WHEN("the beam settles onto the reflector 40 s later, the arm still holding") {
+      THEN("the line on is that tube, said once, not a stuck sensor") {
+        CHECK(tube.update(40.0, true));
+        CHECK(tube.came_on());
+        CHECK(tube.update(60.0, true));
+        CHECK_FALSE(tube.came_on());
+      }
+    }
+    WHEN("p parks the arm first") {
+      tube.parking(5.0, 1.2, 0.3);
+      THEN("a line on after the park move's 5 s is a stuck sensor") {
+        CHECK(tube.update(9.9, true));
+        CHECK_FALSE(tube.update(10.1, true));
       }
     }
   }
   GIVEN("the arm parked with no tube held") {
-    tube.run_finished(false);
+    tube.run_finished(false, false);
     tube.parking(5.0, 1.2, 0.3);
     THEN("parking grants nothing") { CHECK_FALSE(tube.update(6.0, true)); }
   }

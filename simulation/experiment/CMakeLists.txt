@@ -4,6 +4,7 @@ add_library(fidseek_experiment STATIC
   confidence.cpp
   json_writer.cpp
   method_comparison.cpp
+  miss_anatomy.cpp
   miss_reason.cpp
   mission_from_scenario.cpp
   mission_run.cpp

@@ -8,9 +8,11 @@
 
 #include "simulation/experiment/confidence.hpp"
 #include "simulation/experiment/method_comparison.hpp"
+#include "simulation/experiment/miss_anatomy.hpp"
 #include "simulation/experiment/report_files.hpp"
 #include "simulation/experiment/results.hpp"
 #include "simulation/experiment/sweep.hpp"
+#include "simulation/world/collimator.hpp"
 
 namespace fidseek::sim {
 
@@ -105,6 +107,25 @@ void write_surveyed_section(std::ostream& md, const TiltStudy& study, const std:
   }
 }
 
+// Where the 6DOF methods lose fiducials in the tilted world (miss_anatomy.hpp).
+void write_miss_section(std::ostream& md, const Scenario& tilted, const TiltStudy& study,
+                        const std::string& heading) {
+  const double acceptance =
+      Collimator(tilted.world.collimator, tilted.world.beam).acceptance_half_angle();
+  md << '\n'
+     << heading
+     << " Where the 6DOF methods lose fiducials\n\nEach tube of the tilted world's runs by "
+        "what came before it (after a hit the filter has measured the base's error) and by "
+        "its tilt: past "
+     << fixed(acceptance / kDegree, 1)
+     << " deg a tool-down beam cannot see it. The fiducials lost per run sum to the layout's count "
+        "less n_f.\n";
+  for (const mission::SearchMethod m : kSurveyedMethods) {
+    md << "\n`" << mission::to_string(m) << "`:\n\n";
+    write_miss_anatomy(md, tally_misses(study.tilted, m, acceptance), acceptance);
+  }
+}
+
 }  // namespace
 
 void check_surveyed_twin(const Scenario& tilted, const Scenario& surveyed) {
@@ -187,6 +208,7 @@ void write_tilt_sections(std::ostream& md, const Scenario& tilted, const TiltStu
         "`spiral-6dof` is the filter's spiral repeated at five tool leans.\n\n"
      << heading << " The tilted world\n\n";
   write_method_comparison(md, {WorldRuns{"tilted", tilted.source, study.tilted}});
+  write_miss_section(md, tilted, study, heading);
   md << "\n"
      << heading
      << " Against tube tilt\n\nEach rung: the tubes' lean sigma per axis, the plate's roll "

@@ -1,0 +1,70 @@
+#include "simulation/experiment/miss_anatomy.hpp"
+
+#include "simulation/experiment/report_files.hpp"
+
+namespace fidseek::sim {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+const char* context_name(std::size_t context) {
+  switch (static_cast<TubeContext>(context)) {
+    case TubeContext::kFirst:
+      return "the run's first tube";
+    case TubeContext::kAfterHit:
+      return "after a hit";
+    case TubeContext::kAfterMiss:
+      return "after a miss";
+  }
+  return "?";
+}
+
+}  // namespace
+
+MissAnatomy tally_misses(const std::vector<RunResult>& results, mission::SearchMethod method,
+                         double acceptance_rad) {
+  MissAnatomy anatomy;
+  for (const RunResult& run : results) {
+    if (run.spec.method != method) {
+      continue;
+    }
+    ++anatomy.runs;
+    TubeContext context = TubeContext::kFirst;
+    for (const FiducialOutcome& tube : run.fiducials) {
+      const bool found = tube.record.state == mission::FiducialState::kIntercepted;
+      MissCell& cell =
+          anatomy.cells[static_cast<std::size_t>(context)][tube.tube_tilt > acceptance_rad ? 1 : 0];
+      ++cell.tubes;
+      cell.found += found ? 1 : 0;
+      context = found ? TubeContext::kAfterHit : TubeContext::kAfterMiss;
+    }
+  }
+  return anatomy;
+}
+
+void write_miss_anatomy(std::ostream& md, const MissAnatomy& anatomy, double acceptance_rad) {
+  const std::string limit = fixed(acceptance_rad * 180.0 / kPi, 1);
+  md << "| tube | tilt (deg) | found / tubes | found | fiducials lost per run |\n"
+        "|---|---|---|---|---|\n";
+  for (std::size_t context = 0; context < anatomy.cells.size(); ++context) {
+    for (std::size_t past = 0; past < 2; ++past) {
+      const MissCell& cell = anatomy.cells[context][past];
+      md << "| " << context_name(context) << " | " << (past != 0 ? "> " : "<= ") << limit << " | "
+         << cell.found << " / " << cell.tubes << " | "
+         << (cell.tubes > 0
+                 ? fixed(100.0 * static_cast<double>(cell.found) / static_cast<double>(cell.tubes),
+                         0) +
+                       " %"
+                 : std::string("-"))
+         << " | "
+         << (anatomy.runs > 0 ? fixed(static_cast<double>(cell.tubes - cell.found) /
+                                          static_cast<double>(anatomy.runs),
+                                      2)
+                              : std::string("-"))
+         << " |\n";
+    }
+  }
+}
+
+}  // namespace fidseek::sim

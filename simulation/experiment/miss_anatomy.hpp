@@ -1,0 +1,43 @@
+#pragma once
+// Where a method loses fiducials in a tilted world: each tube's outcome by what came before it
+// (the run's first tube, one after a hit, one after a miss) and by how far it leans (within a
+// tool-down beam's acceptance angle, or past it), summed over a method's runs.
+//
+// Why these two splits. After a hit the filter has measured the base's error, so the next
+// tube's position is known to a few millimetres; after a miss it has not, and the error has
+// grown with the distance driven. A tube leaning past the acceptance half-angle
+// atan(2 (R - r_b) / H) (collimator.hpp) is invisible to a tool-down beam wherever it points,
+// so only a tilted tool finds it. Found / searched per cell, and the fiducials per run each
+// cell costs (its misses over the number of runs), which sum to 6 - n_f.
+
+#include <array>
+#include <cstddef>
+#include <ostream>
+#include <vector>
+
+#include "simulation/experiment/mission_run.hpp"
+
+namespace fidseek::sim {
+
+enum class TubeContext : std::size_t { kFirst = 0, kAfterHit = 1, kAfterMiss = 2 };
+
+struct MissCell {
+  std::size_t tubes = 0;
+  std::size_t found = 0;
+};
+
+struct MissAnatomy {
+  std::size_t runs = 0;
+  // [context][0: tilt within the acceptance angle, 1: past it]
+  std::array<std::array<MissCell, 2>, 3> cells{};
+};
+
+// The tally of `method`'s runs in `results`; `acceptance_rad` splits the tubes' tilt.
+[[nodiscard]] MissAnatomy tally_misses(const std::vector<RunResult>& results,
+                                       mission::SearchMethod method, double acceptance_rad);
+
+// A markdown table of the tally: context, tilt, found / tubes, the share found, and the
+// fiducials per run the cell's misses cost.
+void write_miss_anatomy(std::ostream& md, const MissAnatomy& anatomy, double acceptance_rad);
+
+}  // namespace fidseek::sim

@@ -1,0 +1,71 @@
+// Where a method loses fiducials (simulation/experiment/miss_anatomy.hpp), from runs whose
+// tubes and outcomes are set by hand, so every count and share is worked out here.
+#include "simulation/experiment/miss_anatomy.hpp"
+
+#include <catch2/catch.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace fidseek::sim;
+using fidseek::mission::FiducialState;
+using fidseek::mission::SearchMethod;
+
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+// A run of `method` whose tubes lean `tilts_deg` and were found where `found` says.
+RunResult run(SearchMethod method, const std::vector<double>& tilts_deg,
+              const std::vector<bool>& found) {
+  RunResult r;
+  r.spec.method = method;
+  for (std::size_t k = 0; k < tilts_deg.size(); ++k) {
+    FiducialOutcome f;
+    f.tube_tilt = tilts_deg[k] * kDegree;
+    f.record.state = found[k] ? FiducialState::kIntercepted : FiducialState::kMissed;
+    r.intercepted += found[k] ? 1 : 0;
+    r.fiducials.push_back(f);
+  }
+  return r;
+}
+
+}  // namespace
+
+SCENARIO("a method's lost fiducials by what came before each tube and by its tilt") {
+  const double acceptance = 9.1 * kDegree;
+  // Run A: 2 (found), 12 (missed), 3 (found after the miss), 10 (found after a hit).
+  // Run B: 11 (missed), 4 (missed after a miss), 1 (found after a miss), 5 (found after a hit).
+  // A spiral-6dof run that must not count: every tube missed.
+  const std::vector<RunResult> results = {
+      run(SearchMethod::kBayesian6dof, {2, 12, 3, 10}, {true, false, true, true}),
+      run(SearchMethod::kBayesian6dof, {11, 4, 1, 5}, {false, false, true, true}),
+      run(SearchMethod::kSpiral6dof, {2, 2, 2, 2}, {false, false, false, false})};
+  const MissAnatomy a = tally_misses(results, SearchMethod::kBayesian6dof, acceptance);
+  const auto cell = [&](TubeContext c, int past) {
+    return a.cells[static_cast<std::size_t>(c)][static_cast<std::size_t>(past)];
+  };
+  THEN("each tube falls in its cell, the other method's runs in none") {
+    CHECK(a.runs == 2);
+    CHECK(cell(TubeContext::kFirst, 0).tubes == 1);  // A's 2 deg
+    CHECK(cell(TubeContext::kFirst, 0).found == 1);
+    CHECK(cell(TubeContext::kFirst, 1).tubes == 1);  // B's 11 deg
+    CHECK(cell(TubeContext::kFirst, 1).found == 0);
+    CHECK(cell(TubeContext::kAfterHit, 0).tubes == 1);  // B's 5 deg
+    CHECK(cell(TubeContext::kAfterHit, 0).found == 1);
+    CHECK(cell(TubeContext::kAfterHit, 1).tubes == 2);  // A's 12 (missed) and 10 (found)
+    CHECK(cell(TubeContext::kAfterHit, 1).found == 1);
+    CHECK(cell(TubeContext::kAfterMiss, 0).tubes == 3);  // A's 3, B's 4 and 1
+    CHECK(cell(TubeContext::kAfterMiss, 0).found == 2);
+    CHECK(cell(TubeContext::kAfterMiss, 1).tubes == 0);
+  }
+  THEN("the table prints found / tubes, the share, and the misses per run (3 over 2 runs)") {
+    std::ostringstream md;
+    write_miss_anatomy(md, a, acceptance);
+    const std::string text = md.str();
+    CHECK(text.find("| the run's first tube | > 9.1 | 0 / 1 | 0 % | 0.50 |") != std::string::npos);
+    CHECK(text.find("| after a hit | > 9.1 | 1 / 2 | 50 % | 0.50 |") != std::string::npos);
+    CHECK(text.find("| after a miss | <= 9.1 | 2 / 3 | 67 % | 0.50 |") != std::string::npos);
+    CHECK(text.find("| after a miss | > 9.1 | 0 / 0 | - | 0.00 |") != std::string::npos);
+  }
+}

@@ -17,6 +17,9 @@
 #                      arm (the servos at 0 rad at the emulator); a sensor held on by serve
 #                      (SIGUSR1) shows FAULT with its cause and clears once released
 #                      (console_recovery_e2e.sh, ~16 s)
+#   e2e_console_over_tube the console at 80x24: a run to its end, then the sensor held on by
+#                      serve: over the last run's tube no FAULT, r refused, FAULT once p has
+#                      parked the arm; off a tube a FAULT at once (console_over_tube_e2e.sh)
 #   e2e_faults         the simulator killed mid-run, then restarted (fault_e2e.sh)
 #   e2e_fault_injection garbage, byte loss, delays and pauses on the Pioneer and Dynamixel links
 #                      through a pty man-in-the-middle, each fault's outcome and stop time
@@ -38,7 +41,7 @@ set(FIDSEEK_E2E_ENV
   "SCENARIO=${PROJECT_SOURCE_DIR}/simulation/scenarios/short.toml"
   "CONFIG=${CMAKE_CURRENT_SOURCE_DIR}/short.fidseek.toml"
   "LANG=C.UTF-8")
-foreach(script mission console console_latch console_recovery faults)
+foreach(script mission console console_latch console_recovery console_over_tube faults)
   add_test(NAME e2e_${script}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}_e2e.sh)
   set_tests_properties(e2e_${script} PROPERTIES

@@ -1,0 +1,86 @@
+#!/bin/bash
+# A sensor on after a finished run, in one console session at 80x24 against fidseek-sim serve
+# --world (firmware/tool_over_tube.hpp), as an operator meets it:
+#   1. r runs the short mission to its end; the run's summary says whether its last fiducial
+#      fired (the arm then holds over that tube);
+#   2. serve holds the sensor line on (SIGUSR1) for 3 s, three times this test's stuck-sensor
+#      bound ([sensor] stuck_after_s = 1 s):
+#      - the last fiducial found: no FAULT, the sensor slot says "on tube", and r is refused
+#        with its reason, no run folder opened; p parks the arm, and once the park move's
+#        time is over (the servos at 0 rad, plus its 1 s) the line still on is a stuck sensor:
+#        FAULT with the driver's cause;
+#      - the last fiducial missed: the line on is a stuck sensor at once (FAULT);
+#   3. the line released (SIGUSR2), the fault clears; q ends the session with exit 0.
+source "$(dirname "$0")/e2e_lib.sh"
+e2e_setup e2e-over-tube
+export LANG=C.UTF-8
+TMUX_SOCKET="$WORK/tmux.sock"
+devices="$WORK/robot"
+serve_err="$devices.serve.err"
+
+sed 's/^kind = "socket"$/kind = "socket"\nstuck_after_s = 1.0/' "$CONFIG" >"$WORK/short.fidseek.toml"
+grep -q '^stuck_after_s = 1.0$' "$WORK/short.fidseek.toml" || die "could not set stuck_after_s"
+CONFIG="$WORK/short.fidseek.toml"
+
+header() { pane | head -n 1; }
+links() { pane | sed -n '2p'; }
+detail() { pane | sed -n '6,7p' | tr '\n' ' '; }
+runs() { find "$WORK/logs" -mindepth 1 -maxdepth 1 -type d 2>/dev/null | wc -l; }
+last_arm() { grep ' arm ' "$serve_err" | tail -n 1; }
+parked() {
+  [[ "$1" == *"moving=no"* ]] || return 1
+  sed -n 's/.*joints_rad=\([-0-9.,]*\).*/\1/p' <<<"$1" |
+    awk -F, '{ for (i = 1; i <= 7; ++i) if ($i > 0.02 || $i < -0.02) exit 1; exit !(NF == 7) }'
+}
+stuck_fault() {
+  [[ "$(detail)" == *'active for more than 1.000 s without a break: sensor stuck on?'* ]] &&
+    header | grep -q FAULT
+}
+
+start_serve "$devices"
+start_console_in_tmux "$devices" 80 24
+
+# 1. A run to its end.
+keys r
+wait_for "header | grep -q RUNNING" 10 || die "'r' did not start a run: $(pane)"
+wait_for "! header | grep -q RUNNING" 60 || die "the run did not end: $(pane)"
+header | grep -q FINISHED || die "the run did not finish: $(pane)"
+folder=$(find "$WORK/logs" -mindepth 1 -maxdepth 1 -type d | head -n 1)
+last=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["fiducials"][-1]["state"])' \
+  "$folder/summary.json") || die "no summary in $folder"
+echo "over_tube_e2e: the run finished, its last fiducial $last"
+
+# 2. The line held on.
+kill -USR1 "$SERVE_PID"
+wait_for "grep -q 'sensor .*held=on' '$serve_err'" 5 || die "serve did not hold the sensor on"
+if [[ "$last" == intercepted ]]; then
+  sleep 3
+  header | grep -q FAULT && die "the tool over its tube is shown as a FAULT: $(pane)"
+  links | grep -q 'on tube' || die "the sensor slot does not say 'on tube': $(links)"
+  before=$(runs)
+  keys r
+  wait_for "pane | grep -q 'start refused: the sensor'" 5 ||
+    die "r was not refused with the sensor on over the tube: $(pane)"
+  sleep 0.5
+  header | grep -q RUNNING && die "r started a run with the sensor on: $(pane)"
+  [[ "$(runs)" == "$before" ]] || die "the refused r opened a run folder"
+  echo "over_tube_e2e: 3 s on over the tube: no FAULT, '$(links | grep -o 'sensor.*')', r refused"
+  keys p
+  wait_for "pane | grep -q 'arm parking'" 5 || die "'p' did not say it parks: $(pane)"
+  wait_for "parked \"\$(last_arm)\"" 20 || die "the servos did not reach the park pose: $(last_arm)"
+  # The exemption ends 1 s after the park move's own time; the servos' lag and a host pause
+  # may add a little.
+  wait_for stuck_fault 5 || die "the line still on after the park is not a stuck-sensor FAULT: $(pane)"
+  echo "over_tube_e2e: parked with the line on: $(header | cut -c1-40) / $(detail)"
+else
+  wait_for stuck_fault 5 || die "a line on after a run that ended off a tube is not a FAULT: $(pane)"
+  echo "over_tube_e2e: no tube held: the line on is a FAULT: $(detail)"
+fi
+
+# 3. Released.
+kill -USR2 "$SERVE_PID"
+wait_for "pane | grep -q 'fault cleared'" 5 || die "the fault did not clear: $(pane)"
+keys q
+wait_for "[[ -s '$WORK/fidseek.exit' ]]" 10 || die "'q' did not end the session: $(pane)"
+[[ "$(cat "$WORK/fidseek.exit")" == 0 ]] || die "fidseek exited $(cat "$WORK/fidseek.exit")"
+echo "over_tube_e2e: passed"

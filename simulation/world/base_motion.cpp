@@ -73,7 +73,9 @@ void BaseMotion::step(double h) {
   // A base at rest stays put: the jitter is a rolling effect (tread slip, caster shimmy, the
   // floor passing under the wheels), and a stopped Pioneer holds its wheels still, so neither
   // its position nor its heading creeps, and the jitter processes wait for the wheels to turn.
-  if (wheel_distance == 0.0 && speed.end_value == 0.0 && heading_gap == 0.0) {
+  // (The heading's own test is whether it changed: a gap of an ulp that the odometry heading
+  // cannot absorb, once it has wound past a turn, is no turn.)
+  if (wheel_distance == 0.0 && speed.end_value == 0.0 && heading.end_value == odometry_.heading) {
     true_velocity_ = Vec2::Zero();
     return;
   }

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
+#include <random>
 
 using fidseek::Vec2;
 using fidseek::sim::BaseDynamics;
@@ -208,5 +209,31 @@ SCENARIO("a base at rest does not creep: the jitter acts only while the wheels r
         THEN("the jitter moves again") { CHECK(base.speed_jitter() != jitter); }
       }
     }
+  }
+}
+
+SCENARIO("a base that has turned in place, across +-pi and past whole turns, rests when it stops") {
+  GIVEN("2000 bases with the paper's jitter, each turned in place to 6 random headings") {
+    BaseErrorModel errors = no_errors();
+    errors.speed_jitter_sigma = 0.0003;
+    errors.heading_jitter_sigma = 0.00035;
+    std::mt19937_64 draw(5);
+    std::uniform_real_distribution<double> heading(-4.0 * 3.14159265358979323846,
+                                                   4.0 * 3.14159265358979323846);
+    int crept = 0;
+    for (int k = 0; k < 2000; ++k) {
+      BaseMotion base(BaseDynamics{}, errors, BasePose{}, static_cast<std::uint64_t>(k));
+      for (int turn = 0; turn < 6; ++turn) {
+        base.command(0.0, heading(draw));
+        run(base, 2.0, 0.01);  // pi at 1.74 rad/s takes 1.8 s
+      }
+      const BasePose stopped = base.true_pose();
+      run(base, 1.0, 0.01);
+      if (!(base.true_pose().position == stopped.position) ||
+          base.true_pose().heading != stopped.heading) {
+        ++crept;
+      }
+    }
+    THEN("none of them creeps or turns once the turn is over") { CHECK(crept == 0); }
   }
 }

@@ -192,6 +192,7 @@ void ControlCycle::safe_stop(double now_s, RunOutcome why, const char* device,
     arm_held = devices_.arm.write_goal(arm_.joints, JointVector::Constant(kHoldSpeed)) ==
                DeviceStatus::kOk;
   }
+  arm_held_ = arm_held;
   char text[kMaxMessageLength];
   format_message(text, sizeof text, "stop (%s): base %s, arm %s", to_string(why),
                  base_stopped                           ? "STOP sent"

@@ -73,6 +73,9 @@ class ControlCycle {
   [[nodiscard]] RunOutcome outcome() const { return outcome_; }
   // Why the run stopped ("" while running or after a clean finish).
   [[nodiscard]] const char* stop_reason() const { return reason_.data(); }
+  // The stop sent the arm a hold at its present position (false: no position was ever read, or
+  // the write failed, and the arm keeps its last goal).
+  [[nodiscard]] bool arm_held() const { return arm_held_; }
   [[nodiscard]] std::uint64_t cycles() const { return cycle_; }
   [[nodiscard]] double epoch() const { return epoch_s_; }
   [[nodiscard]] const mission::MissionInputs& inputs() const { return in_; }
@@ -99,6 +102,7 @@ class ControlCycle {
   std::array<drivers::SensorEdge, mission::kMaxEdgesPerStep> edges_{};
   ArmReading arm_{};
   bool arm_known_ = false;  // arm_ holds a position read from the servos
+  bool arm_held_ = false;   // safe_stop() held the arm where it was
   bool base_sent_ = false;
   mission::BaseCommand last_base_;
   RunOutcome outcome_ = RunOutcome::kRunning;

@@ -260,11 +260,12 @@ void run_loop_thread(void* p) {
 
 // One run with devices that are up and its mission built: the loop, the summary. The devices
 // stay up. Its messages go to `sink` (MessageSink: stderr, or the console's log pane); its
-// start and outcome only headless, since the console shows both already.
+// start and outcome only headless, since the console shows both already. `arm_held`, when
+// given, says whether the stop held the arm at its present position.
 RunOutcome run_one(const FirmwareConfig& config, mission::FiducialSearchMission& mission,
                    const RealtimeReport& startup, RobotDevices& d, RunLog& log,
                    OperatorConsole* console, std::FILE* out,
-                   const MessageSink& sink = MessageSink{}) {
+                   const MessageSink& sink = MessageSink{}, bool* arm_held = nullptr) {
   const bool headless = sink.console == nullptr;
   MonotonicClock clock;
   const double epoch = clock.now();
@@ -319,6 +320,9 @@ RunOutcome run_one(const FirmwareConfig& config, mission::FiducialSearchMission&
   if (headless) {
     std::fprintf(stderr, "fidseek: %s%s%s\n", to_string(outcome),
                  cycle.stop_reason()[0] != '\0' ? ": " : "", cycle.stop_reason());
+  }
+  if (arm_held != nullptr) {
+    *arm_held = cycle.arm_held();
   }
   return outcome;
 }
@@ -469,11 +473,12 @@ int run_console_session(const FirmwareConfig& config) {
   // base's motors stay off, reconnects do not ENABLE, no run starts, until the operator's reset.
   std::uint64_t e_stop_ignored_until = 0;  // SIP sequence
   double start_confirmed_until = 0.0;      // a second r before this starts anyway
-  // A sensor on after a finished run: the tool over a tube, not a stuck sensor
-  // (tool_over_tube.hpp). The first idle cycle's poll after the run gives the line's level.
+  // A sensor on after a finished run: the tool over a tube, not a stuck sensor, for as long
+  // as the arm holds the run's last pose (tool_over_tube.hpp). The first idle cycle's poll
+  // after the run gives the line's level.
   ToolOverTube tool_over_tube;
   bool run_just_finished = false;
-  bool last_found = false;  // the finished run's last fiducial fired: the arm holds at its tube
+  bool last_found = false;  // the run's last fiducial fired and the stop held the arm there
   const auto latch = [&](const char* cause) {
     devices->base.latch_motors_off();
     op.set_emergency_stopped(true);
@@ -628,11 +633,14 @@ int run_console_session(const FirmwareConfig& config) {
     op.set_run_folder(log->folder().c_str());
     tool_over_tube = ToolOverTube{};  // the run moves the arm: whatever it held over is gone
     {
+      bool arm_held = false;
       const RunOutcome outcome =
-          run_one(run_config, *mission, realtime, *devices, *log, &op, nullptr, sink);
+          run_one(run_config, *mission, realtime, *devices, *log, &op, nullptr, sink, &arm_held);
       model->note(to_string(outcome));
       run_just_finished = outcome == RunOutcome::kFinished;
-      last_found = !mission->records().empty() &&
+      // Held, the tool stays where the last fiducial fired; not held, it keeps its last goal
+      // and may be moving off the tube.
+      last_found = arm_held && !mission->records().empty() &&
                    mission->records().back().state == mission::FiducialState::kIntercepted;
       if (outcome == RunOutcome::kEmergencyStop) {
         latch("operator: emergency stop during the run");

@@ -25,13 +25,14 @@ class ToolOverTube {
   static constexpr double kSettleS = 1.0;
 
   // A run finished. `sensor_active`: the line's level at the first idle poll after it;
-  // `last_found`: the run's last fiducial was intercepted, so the arm holds where it fired.
+  // `last_found`: the run's last fiducial was intercepted and the stop held the arm there.
   void run_finished(bool sensor_active, bool last_found) {
     over_tube_ = sensor_active;
     said_off_ = false;
     said_on_ = sensor_active;  // the caller says that one itself
     holds_at_tube_ = sensor_active || last_found;
-    until_s_ = holds_at_tube_ ? std::numeric_limits<double>::infinity() : 0.0;
+    until_s_ = holds_at_tube_ ? std::numeric_limits<double>::infinity()
+                              : -std::numeric_limits<double>::infinity();
   }
 
   // The park goal went out at now_s; the farthest joint has `travel_rad` to go at `speed_rad_s`.
@@ -52,7 +53,7 @@ class ToolOverTube {
     const bool exempt = now_s <= until_s_;
     if (exempt && sensor_active) {
       over_tube_ = true;
-      came_on_ = !said_on_;
+      came_on_ = holds_at_tube_ && !said_on_;  // while parking, the log says it parks already
       said_on_ = true;
     }
     if (over_tube_ && !sensor_active) {
@@ -62,7 +63,7 @@ class ToolOverTube {
     }
     if (!exempt) {
       over_tube_ = false;
-      until_s_ = 0.0;
+      until_s_ = -std::numeric_limits<double>::infinity();
     }
     return over_tube_;
   }
@@ -83,7 +84,7 @@ class ToolOverTube {
   bool came_on_ = false;
   bool said_on_ = false;
   bool holds_at_tube_ = false;  // the arm still holds the pose a run ended at, over a tube
-  double until_s_ = 0.0;        // an active line is the tube until then
+  double until_s_ = -std::numeric_limits<double>::infinity();  // the line is the tube till then
 };
 
 }  // namespace fidseek::firmware

@@ -137,6 +137,7 @@ SCENARIO("a device fault stops the base, holds the arm and is logged") {
       CHECK(rig.base.speed() == 0.0);
       CHECK(rig.arm.last_goal == held);
       CHECK(rig.arm.last_speed == fidseek::kinematics::JointVector::Constant(kHoldSpeed));
+      CHECK(rig.cycle.arm_held());
       CHECK(std::string(rig.cycle.stop_reason()) == "base: fake base: link lost");
       CHECK(rig.log.text().find("F 301 3 base fake base: link lost\n") != std::string::npos);
       CHECK(rig.log.durable_lines >= durable_before + 2);  // the fault and the stop note
@@ -173,6 +174,16 @@ SCENARIO("a device fault stops the base, holds the arm and is logged") {
       CHECK(rig.base.stops == 1);
       CHECK(rig.arm.last_goal == held);
       CHECK(std::string(rig.cycle.stop_reason()) == "arm: fake arm: elbow_pitch overload");
+      CHECK(rig.cycle.arm_held());
+    }
+  }
+  GIVEN("a servo reports a fault and the hold cannot be written either") {
+    rig.arm.fail_read = true;
+    rig.arm.fail_write = true;
+    CHECK(rig.cycle.step(kEpoch + 3.0, OperatorIntent::kNone) == RunOutcome::kDeviceFault);
+    THEN("the stop says the arm was not held (it keeps its last goal)") {
+      CHECK(rig.base.stops == 1);
+      CHECK_FALSE(rig.cycle.arm_held());
     }
   }
   GIVEN("the sensor is disconnected") {
@@ -364,7 +375,7 @@ SCENARIO("the whole loop, timing and statistics included, allocates nothing") {
 namespace {
 
 struct LoopOnItsThread {
-  ControlLoop* loop;
+  ControlLoop* loop = nullptr;
   RunOutcome outcome = RunOutcome::kRunning;
   std::size_t allocations = 0;
 };

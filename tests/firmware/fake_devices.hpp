@@ -130,6 +130,9 @@ class FakeArm final : public firmware::ArmDevice {
   DeviceStatus write_goal(const JointVector& goal, const JointVector& speed) override {
     calls_.add('W');
     ++writes;
+    if (fail_write) {
+      return DeviceStatus::kFault;
+    }
     last_goal = goal;
     last_speed = speed;
     joints = goal;
@@ -141,6 +144,7 @@ class FakeArm final : public firmware::ArmDevice {
   JointVector last_goal = JointVector::Constant(-9.0);
   JointVector last_speed = JointVector::Zero();
   bool fail_read = false;
+  bool fail_write = false;
   int writes = 0;
 
  private:

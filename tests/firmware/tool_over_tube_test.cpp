@@ -11,7 +11,11 @@ using fidseek::firmware::ToolOverTube;
 SCENARIO("a finished run with the sensor on holds the tool over a tube") {
   ToolOverTube tube;
   GIVEN("no run yet") {
-    THEN("an active line is not the tool over a tube") { CHECK_FALSE(tube.update(1.0, true)); }
+    THEN("an active line is not the tool over a tube, at any time") {
+      CHECK_FALSE(tube.update(0.0, true));
+      CHECK_FALSE(tube.update(-5.0, true));
+      CHECK_FALSE(tube.update(1.0, true));
+    }
   }
   GIVEN("a run finished with the sensor off and its last fiducial missed") {
     tube.run_finished(false, false);
@@ -79,6 +83,7 @@ SCENARIO("a finished run with the sensor on holds the tool over a tube") {
       tube.parking(5.0, 1.2, 0.3);
       THEN("a line on after the park move's 5 s is a stuck sensor") {
         CHECK(tube.update(9.9, true));
+        CHECK_FALSE(tube.came_on());  // the arm is parking: not 'holds over the tube'
         CHECK_FALSE(tube.update(10.1, true));
       }
     }

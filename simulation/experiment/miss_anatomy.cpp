@@ -33,6 +33,9 @@ MissAnatomy tally_misses(const std::vector<RunResult>& results, mission::SearchM
     TubeContext context = TubeContext::kFirst;
     for (const FiducialOutcome& tube : run.fiducials) {
       const bool found = tube.record.state == mission::FiducialState::kIntercepted;
+      if (!found && tube.record.state != mission::FiducialState::kMissed) {
+        break;  // the run ended (a fault, its time) before this tube was decided
+      }
       MissCell& cell =
           anatomy.cells[static_cast<std::size_t>(context)][tube.tube_tilt > acceptance_rad ? 1 : 0];
       ++cell.tubes;

@@ -8,7 +8,9 @@
 // grown with the distance driven. A tube leaning past the acceptance half-angle
 // atan(2 (R - r_b) / H) (collimator.hpp) is invisible to a tool-down beam wherever it points,
 // so only a tilted tool finds it. Found / searched per cell, and the fiducials per run each
-// cell costs (its misses over the number of runs), which sum to 6 - n_f.
+// cell costs (its misses over the number of runs), which sum to the layout's count less n_f.
+// A run that ended before a tube was decided (a fault, its time limit) is tallied up to the
+// last tube it decided.
 
 #include <array>
 #include <cstddef>

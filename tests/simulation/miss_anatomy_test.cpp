@@ -30,6 +30,18 @@ RunResult run(SearchMethod method, const std::vector<double>& tilts_deg,
   return r;
 }
 
+// The same, the run cut off (a fault, its time limit) with tube `cut` still being searched and
+// the rest pending.
+RunResult cut_run(SearchMethod method, const std::vector<double>& tilts_deg,
+                  const std::vector<bool>& found, std::size_t cut) {
+  RunResult r = run(method, tilts_deg, found);
+  r.fiducials[cut].record.state = FiducialState::kSearching;
+  for (std::size_t k = cut + 1; k < r.fiducials.size(); ++k) {
+    r.fiducials[k].record.state = FiducialState::kPending;
+  }
+  return r;
+}
+
 }  // namespace
 
 SCENARIO("a method's lost fiducials by what came before each tube and by its tilt") {
@@ -58,6 +70,18 @@ SCENARIO("a method's lost fiducials by what came before each tube and by its til
     CHECK(cell(TubeContext::kAfterMiss, 0).tubes == 3);  // A's 3, B's 4 and 1
     CHECK(cell(TubeContext::kAfterMiss, 0).found == 2);
     CHECK(cell(TubeContext::kAfterMiss, 1).tubes == 0);
+  }
+  THEN("a run cut off counts only the tubes it decided, and counts as a run") {
+    std::vector<RunResult> with_cut = results;
+    // Found (2 deg), missed (3 deg), then cut while searching the third: two tubes tallied.
+    with_cut.push_back(
+        cut_run(SearchMethod::kBayesian6dof, {2, 3, 4, 5}, {true, false, false, false}, 2));
+    const MissAnatomy b = tally_misses(with_cut, SearchMethod::kBayesian6dof, acceptance);
+    CHECK(b.runs == 3);
+    CHECK(b.cells[0][0].tubes == 2);  // A's and the cut run's first tube
+    CHECK(b.cells[1][0].tubes == 2);  // B's 5 deg and the cut run's 3 deg, missed
+    CHECK(b.cells[1][0].found == 1);
+    CHECK(b.cells[2][0].tubes == 3);  // unchanged: the cut tube is not "after a miss"
   }
   THEN("the table prints found / tubes, the share, and the misses per run (3 over 2 runs)") {
     std::ostringstream md;

@@ -478,7 +478,7 @@ int run_console_session(const FirmwareConfig& config) {
   // after the run gives the line's level.
   ToolOverTube tool_over_tube;
   bool run_just_finished = false;
-  bool last_found = false;  // the run's last fiducial fired and the stop held the arm there
+  bool ended_at_tube = false;  // the run's last fiducial fired and the stop held the arm there
   const auto latch = [&](const char* cause) {
     devices->base.latch_motors_off();
     op.set_emergency_stopped(true);
@@ -514,8 +514,8 @@ int run_console_session(const FirmwareConfig& config) {
         devices->sensor->source().poll(edges.data(), edges.size(), now);
     if (run_just_finished) {
       run_just_finished = false;
-      tool_over_tube.run_finished(poll.active, last_found);
-      if (poll.active) {
+      tool_over_tube.run_finished(poll.active, ended_at_tube);
+      if (poll.active && ended_at_tube) {
         model->note(
             "the run ended with the sensor on: the tool holds over a tube; p parks the arm");
       }
@@ -640,8 +640,8 @@ int run_console_session(const FirmwareConfig& config) {
       run_just_finished = outcome == RunOutcome::kFinished;
       // Held, the tool stays where the last fiducial fired; not held, it keeps its last goal
       // and may be moving off the tube.
-      last_found = arm_held && !mission->records().empty() &&
-                   mission->records().back().state == mission::FiducialState::kIntercepted;
+      ended_at_tube = arm_held && !mission->records().empty() &&
+                      mission->records().back().state == mission::FiducialState::kIntercepted;
       if (outcome == RunOutcome::kEmergencyStop) {
         latch("operator: emergency stop during the run");
       }

@@ -14,7 +14,8 @@
 // that reads off while the arm holds does not end the exemption. Parking does, bounded by the
 // park move's duration (the farthest joint's travel at the park speed, plus 1 s of settling): a
 // line on once the arm is up is a stuck sensor, and a fault. A run that ended anywhere else
-// (its last fiducial missed, the sensor off at its end) grants nothing.
+// (its last fiducial missed, or a stop that could not hold the arm) grants nothing, whatever
+// the line reads.
 
 #include <limits>
 
@@ -25,12 +26,13 @@ class ToolOverTube {
   static constexpr double kSettleS = 1.0;
 
   // A run finished. `sensor_active`: the line's level at the first idle poll after it;
-  // `last_found`: the run's last fiducial was intercepted and the stop held the arm there.
-  void run_finished(bool sensor_active, bool last_found) {
-    over_tube_ = sensor_active;
+  // `at_tube`: the run's last fiducial was intercepted and the stop held the arm there. A line
+  // on after a run that did not end so is unexplained: no exemption.
+  void run_finished(bool sensor_active, bool at_tube) {
+    holds_at_tube_ = at_tube;
+    over_tube_ = at_tube && sensor_active;
     said_off_ = false;
-    said_on_ = sensor_active;  // the caller says that one itself
-    holds_at_tube_ = sensor_active || last_found;
+    said_on_ = over_tube_;  // the caller says that one itself
     until_s_ = holds_at_tube_ ? std::numeric_limits<double>::infinity()
                               : -std::numeric_limits<double>::infinity();
   }

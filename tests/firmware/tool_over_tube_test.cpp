@@ -25,6 +25,15 @@ SCENARIO("a finished run with the sensor on holds the tool over a tube") {
       CHECK_FALSE(tube.holding());
     }
   }
+  GIVEN("a run finished with the sensor on, but its last fiducial missed or the arm not held") {
+    tube.run_finished(true, false);
+    THEN("the line on is unexplained: not exempt, now or later") {
+      CHECK_FALSE(tube.holding());
+      CHECK_FALSE(tube.update(1.0, true));
+      CHECK_FALSE(tube.came_on());
+      CHECK_FALSE(tube.update(100.0, true));
+    }
+  }
   GIVEN("a run finished with the sensor on") {
     tube.run_finished(true, true);
     THEN("the line on is the tube for as long as the arm holds, however long") {

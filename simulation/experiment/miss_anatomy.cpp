@@ -25,6 +25,7 @@ const char* context_name(std::size_t context) {
 MissAnatomy tally_misses(const std::vector<RunResult>& results, mission::SearchMethod method,
                          double acceptance_rad) {
   MissAnatomy anatomy;
+  anatomy.acceptance_rad = acceptance_rad;
   for (const RunResult& run : results) {
     if (run.spec.method != method) {
       continue;
@@ -46,8 +47,8 @@ MissAnatomy tally_misses(const std::vector<RunResult>& results, mission::SearchM
   return anatomy;
 }
 
-void write_miss_anatomy(std::ostream& md, const MissAnatomy& anatomy, double acceptance_rad) {
-  const std::string limit = fixed(acceptance_rad * 180.0 / kPi, 1);
+void write_miss_anatomy(std::ostream& md, const MissAnatomy& anatomy) {
+  const std::string limit = fixed(anatomy.acceptance_rad * 180.0 / kPi, 1);
   md << "| tube | tilt (deg) | found / tubes | found | fiducials lost per run |\n"
         "|---|---|---|---|---|\n";
   for (std::size_t context = 0; context < anatomy.cells.size(); ++context) {

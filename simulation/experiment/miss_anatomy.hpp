@@ -29,6 +29,7 @@ struct MissCell {
 };
 
 struct MissAnatomy {
+  double acceptance_rad = 0.0;  // the tilt that splits the tubes
   std::size_t runs = 0;
   // [context][0: tilt within the acceptance angle, 1: past it]
   std::array<std::array<MissCell, 2>, 3> cells{};
@@ -40,6 +41,6 @@ struct MissAnatomy {
 
 // A markdown table of the tally: context, tilt, found / tubes, the share found, and the
 // fiducials per run the cell's misses cost.
-void write_miss_anatomy(std::ostream& md, const MissAnatomy& anatomy, double acceptance_rad);
+void write_miss_anatomy(std::ostream& md, const MissAnatomy& anatomy);
 
 }  // namespace fidseek::sim

@@ -122,7 +122,7 @@ void write_miss_section(std::ostream& md, const Scenario& tilted, const TiltStud
         "less n_f.\n";
   for (const mission::SearchMethod m : kSurveyedMethods) {
     md << "\n`" << mission::to_string(m) << "`:\n\n";
-    write_miss_anatomy(md, tally_misses(study.tilted, m, acceptance), acceptance);
+    write_miss_anatomy(md, tally_misses(study.tilted, m, acceptance));
   }
 }
 

@@ -85,7 +85,7 @@ SCENARIO("a method's lost fiducials by what came before each tube and by its til
   }
   THEN("the table prints found / tubes, the share, and the misses per run (3 over 2 runs)") {
     std::ostringstream md;
-    write_miss_anatomy(md, a, acceptance);
+    write_miss_anatomy(md, a);
     const std::string text = md.str();
     CHECK(text.find("| the run's first tube | > 9.1 | 0 / 1 | 0 % | 0.50 |") != std::string::npos);
     CHECK(text.find("| after a hit | > 9.1 | 1 / 2 | 50 % | 0.50 |") != std::string::npos);

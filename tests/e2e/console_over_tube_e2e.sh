@@ -18,20 +18,9 @@ TMUX_SOCKET="$WORK/tmux.sock"
 devices="$WORK/robot"
 serve_err="$devices.serve.err"
 
-sed 's/^kind = "socket"$/kind = "socket"\nstuck_after_s = 1.0/' "$CONFIG" >"$WORK/short.fidseek.toml"
-grep -q '^stuck_after_s = 1.0$' "$WORK/short.fidseek.toml" || die "could not set stuck_after_s"
-CONFIG="$WORK/short.fidseek.toml"
+stuck_bound_1s
 
-header() { pane | head -n 1; }
 links() { pane | sed -n '2p'; }
-detail() { pane | sed -n '6,7p' | tr '\n' ' '; }
-runs() { find "$WORK/logs" -mindepth 1 -maxdepth 1 -type d 2>/dev/null | wc -l; }
-last_arm() { grep ' arm ' "$serve_err" | tail -n 1; }
-parked() {
-  [[ "$1" == *"moving=no"* ]] || return 1
-  sed -n 's/.*joints_rad=\([-0-9.,]*\).*/\1/p' <<<"$1" |
-    awk -F, '{ for (i = 1; i <= 7; ++i) if ($i > 0.02 || $i < -0.02) exit 1; exit !(NF == 7) }'
-}
 stuck_fault() {
   [[ "$(detail)" == *'active for more than 1.000 s without a break: sensor stuck on?'* ]] &&
     header | grep -q FAULT
@@ -57,17 +46,17 @@ if [[ "$last" == intercepted ]]; then
   sleep 3
   header | grep -q FAULT && die "the tool over its tube is shown as a FAULT: $(pane)"
   links | grep -q 'on tube' || die "the sensor slot does not say 'on tube': $(links)"
-  before=$(runs)
+  before=$(run_folders)
   keys r
   wait_for "pane | grep -q 'start refused: the sensor'" 5 ||
     die "r was not refused with the sensor on over the tube: $(pane)"
   sleep 0.5
   header | grep -q RUNNING && die "r started a run with the sensor on: $(pane)"
-  [[ "$(runs)" == "$before" ]] || die "the refused r opened a run folder"
+  [[ "$(run_folders)" == "$before" ]] || die "the refused r opened a run folder"
   echo "over_tube_e2e: 3 s on over the tube: no FAULT, '$(links | grep -o 'sensor.*')', r refused"
   keys p
   wait_for "pane | grep -q 'arm parking'" 5 || die "'p' did not say it parks: $(pane)"
-  wait_for "parked \"\$(last_arm)\"" 20 || die "the servos did not reach the park pose: $(last_arm)"
+  wait_for "arm_parked \"\$(last_arm)\"" 20 || die "the servos did not reach the park pose: $(last_arm)"
   # The exemption ends 1 s after the park move's own time; the servos' lag and a host pause
   # may add a little.
   wait_for stuck_fault 5 || die "the line still on after the park is not a stuck-sensor FAULT: $(pane)"

@@ -23,23 +23,10 @@ TMUX_SOCKET="$WORK/tmux.sock"
 devices="$WORK/robot"
 serve_err="$devices.serve.err"
 
-# The test's own copy of the configuration: the stuck-sensor bound 1 s (the robot's 5 s would
-# only make the test wait), everything else as in short.fidseek.toml.
-sed 's/^kind = "socket"$/kind = "socket"\nstuck_after_s = 1.0/' "$CONFIG" >"$WORK/short.fidseek.toml"
-grep -q '^stuck_after_s = 1.0$' "$WORK/short.fidseek.toml" || die "could not set stuck_after_s"
-CONFIG="$WORK/short.fidseek.toml"
+stuck_bound_1s  # the test's own copy of the configuration
 
 last_base() { grep ' base ' "$serve_err" | tail -n 1; }
 base_x() { sed -n 's/.* x_m=\([-0-9.]*\) .*/\1/p' <<<"$1"; }
-last_arm() { grep ' arm ' "$serve_err" | tail -n 1; }
-# True when the arm line $1 is at rest with every joint within 0.02 rad of 0.
-parked() {
-  [[ "$1" == *"moving=no"* ]] || return 1
-  sed -n 's/.*joints_rad=\([-0-9.,]*\).*/\1/p' <<<"$1" |
-    awk -F, '{ for (i = 1; i <= 7; ++i) if ($i > 0.02 || $i < -0.02) exit 1; exit !(NF == 7) }'
-}
-runs() { find "$WORK/logs" -mindepth 1 -maxdepth 1 -type d 2>/dev/null | wc -l; }
-header() { pane | head -n 1; }
 
 start_serve "$devices"
 start_console_in_tmux "$devices" 80 24
@@ -73,35 +60,34 @@ wait_for "last_base | grep -q 'setpoint_v_m_s=0.0000.*rest=yes'" 5 ||
   die "the base did not stop after the abort"
 away=$(awk -v x="$(base_x "$(last_base)")" -v s="$start_x" 'BEGIN { printf "%.3f", x - s }')
 awk -v a="$away" 'BEGIN { exit !(a >= 0.03) }' || die "the base drove only $away m before the abort"
-before=$(runs)
+before=$(run_folders)
 keys r
 wait_for "pane | grep -q 'start refused'" 5 || die "a run away from the start was not refused: $(pane)"
 # The reason is on screen in full: its last words are there too, not cut at the pane's edge.
 pane | grep -q 'if it is back' || die "the refusal is cut: $(pane)"
 sleep 0.5
 header | grep -q RUNNING && die "the refused r started a run: $(pane)"
-[[ "$(runs)" == "$before" ]] || die "the refused r opened a run folder"
+[[ "$(run_folders)" == "$before" ]] || die "the refused r opened a run folder"
 echo "recovery_e2e: base ${away} m past its start: r refused, reason on screen:"
 pane | grep -A3 'start refused' | sed 's/.*│ *//; s/^/    /'
 keys r
 wait_for "header | grep -q RUNNING" 10 || die "the second r did not confirm the start: $(pane)"
-[[ "$(runs)" == "$((before + 1))" ]] || die "the confirmed run has no run folder"
+[[ "$(run_folders)" == "$((before + 1))" ]] || die "the confirmed run has no run folder"
 keys a
 wait_for "! header | grep -q RUNNING" 5 || die "'a' did not end the confirmed run: $(pane)"
 echo "recovery_e2e: a second r within 10 s confirmed it: the run started from there"
 
 # 3. Park the arm.
 wait_for "last_arm | grep -q 'moving=no'" 10 || die "the arm did not come to rest: $(last_arm)"
-parked "$(last_arm)" && die "the arm was already at the park pose: the test would prove nothing"
+arm_parked "$(last_arm)" && die "the arm was already at the park pose: the test would prove nothing"
 keys p
 wait_for "pane | grep -q 'arm parking'" 5 || die "'p' did not say it parks: $(pane)"
-wait_for "parked \"\$(last_arm)\"" 20 || die "the servos did not reach the park pose: $(last_arm)"
+wait_for "arm_parked \"\$(last_arm)\"" 20 || die "the servos did not reach the park pose: $(last_arm)"
 echo "recovery_e2e: p: the servos at rest at the park pose: $(last_arm | sed 's/.*joints_rad=//')"
 
 # 4. A stuck sensor.
 kill -USR1 "$SERVE_PID"
 wait_for "grep -q 'sensor .*held=on' '$serve_err'" 5 || die "serve did not hold the sensor on"
-detail() { pane | sed -n '6,7p' | tr '\n' ' '; }
 # The bound is 1 s; the FAULT with its cause on the two detail rows, whole words on each.
 wait_for "[[ \"\$(detail)\" == *'active for more than 1.000 s without a break: sensor stuck on?'* ]]" 5 ||
   die "the detail rows do not show the stuck sensor's cause: $(detail)"

@@ -11,12 +11,19 @@
 #   pane / keys ARGS...     the console's screen as text / keys typed into it (tmux session
 #                           "fidseek" on $TMUX_SOCKET)
 #   session_clock           the header's "session X s" on the screen now
+#   header / detail         the console's header row / its two fault-detail rows as one line
+#   run_folders             how many run folders $WORK/logs holds
+#   last_arm / arm_parked L serve's last arm line (start_serve's DIR.serve.err) / true when the
+#                           arm line L is at rest with every joint within 0.02 rad of 0
+#   stuck_bound_1s          CONFIG becomes a copy with [sensor] stuck_after_s = 1 s (the robot's
+#                           5 s would only make a test wait), everything else as it was
 set -u
 
 : "${FIDSEEK:?}" "${FIDSEEK_SIM:?}" "${SCENARIO:?}" "${CONFIG:?}"
 E2E_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 STARTED_PIDS=()
 SERVE_PID=""
+SERVE_ERR=""
 
 e2e_setup() {
   WORK="$(mktemp -d "/tmp/fidseek-$1.XXXXXX")"
@@ -79,6 +86,7 @@ start_serve() {
   "${SERVE_PRIORITY[@]}" "$FIDSEEK_SIM" serve --world --scenario "$SCENARIO" --link-dir "$dir" "$@" \
     >"$dir.serve.out" 2>>"$dir.serve.err" &
   SERVE_PID=$!
+  SERVE_ERR="$dir.serve.err"
   STARTED_PIDS+=("$SERVE_PID")
   wait_for "grep -q '\"pioneer\"' '$dir.serve.out'" 10 || die "serve did not print its ports"
   wait_for "[[ -S '$dir/sensor.sock' ]]" 5 || die "serve has no sensor socket"
@@ -123,3 +131,19 @@ start_console_in_tmux() {
 pane() { tmux -S "$TMUX_SOCKET" capture-pane -p -t fidseek; }
 keys() { tmux -S "$TMUX_SOCKET" send-keys -t fidseek "$@"; }
 session_clock() { pane | sed -n 's/.*session \([0-9.]*\) s.*/\1/p' | head -n 1; }
+header() { pane | head -n 1; }
+detail() { pane | sed -n '6,7p' | tr '\n' ' '; }
+run_folders() { find "$WORK/logs" -mindepth 1 -maxdepth 1 -type d 2>/dev/null | wc -l; }
+
+last_arm() { grep ' arm ' "$SERVE_ERR" | tail -n 1; }
+arm_parked() {
+  [[ "$1" == *"moving=no"* ]] || return 1
+  sed -n 's/.*joints_rad=\([-0-9.,]*\).*/\1/p' <<<"$1" |
+    awk -F, '{ for (i = 1; i <= 7; ++i) if ($i > 0.02 || $i < -0.02) exit 1; exit !(NF == 7) }'
+}
+
+stuck_bound_1s() {
+  sed 's/^kind = "socket"$/kind = "socket"\nstuck_after_s = 1.0/' "$CONFIG" >"$WORK/stuck-1s.fidseek.toml"
+  grep -q '^stuck_after_s = 1.0$' "$WORK/stuck-1s.fidseek.toml" || die "could not set stuck_after_s"
+  CONFIG="$WORK/stuck-1s.fidseek.toml"
+}

@@ -337,6 +337,7 @@ void FiducialSearchMission::settle_observation(const MissionInputs& in) {
       const double t_mid = 0.5 * (pending_.rising_time + edge.time);
       update_filter(t_mid, pending_.fiducial - rotate(pending_.heading, mid));
       pending_.active = false;
+      drop_plans_older_than_hit();
       return;
     }
   }
@@ -345,7 +346,36 @@ void FiducialSearchMission::settle_observation(const MissionInputs& in) {
     update_filter(pending_.rising_time,
                   pending_.fiducial - rotate(pending_.heading, pending_.rising_ground));
     pending_.active = false;
+    drop_plans_older_than_hit();
   }
+}
+
+void FiducialSearchMission::wait_for_reach_again() {
+  // Out of reach but not passed: a filter update (the last hit's observation settling) has put
+  // the tube back ahead of the reach, the base being behind its dead reckoning. It has not been
+  // missed; wait for it as before its approach. The moves already sent stand.
+  records_[current_].state = FiducialState::kPending;
+  stage_ = Stage::kWaitForReach;
+  waypoints_.clear();
+  next_waypoint_ = 0;
+  reached_waypoints_ = 0;
+  observed_waypoints_ = 0;
+  retry_after_ = 0.0;
+}
+
+void FiducialSearchMission::drop_plans_older_than_hit() {
+  // The falling edge often comes only once the arm has left the opening for the next
+  // fiducial, whose approach, belief and plan were then made from the filter before the hit:
+  // after a search that took long, its prior a few centimetres wide where the hit has since
+  // narrowed it to millimetres. Start them again from the filter with the hit; the moves
+  // already sent are kept (the arm is on its way), the misses seen since are dropped with the
+  // belief they were told to.
+  if (pending_.index == current_ || stage_ == Stage::kWaitForReach) {
+    return;  // still the fiducial hit, or nothing planned for the next one yet
+  }
+  belief_active_ = false;
+  waypoints_.truncate(next_waypoint_);
+  retry_after_ = 0.0;
 }
 
 bool FiducialSearchMission::intercept(double edge_time, const MissionInputs& in,
@@ -371,6 +401,7 @@ bool FiducialSearchMission::intercept(double edge_time, const MissionInputs& in,
     // rising edge comes as the beam enters the opening, up to its radius before the axis along
     // the motion; the observation waits for the falling edge (settle_observation).
     pending_.active = true;
+    pending_.index = current_;
     pending_.fiducial = config_.fiducials[current_];
     pending_.rising_time = edge_time;
     pending_.rising_ground = ground;
@@ -596,7 +627,11 @@ void FiducialSearchMission::follow_plan(const MissionInputs& in, MissionOutputs&
     ++reached_waypoints_;
   }
   if (!in_reach(current_, t, in)) {
-    miss(t, out);
+    if (passed(current_, t, in)) {
+      miss(t, out);
+    } else {
+      wait_for_reach_again();
+    }
     return;
   }
   if (belief_active_) {

@@ -109,6 +109,7 @@ class FiducialSearchMission {
   [[nodiscard]] Vec2 believed_base_position(double t, const MissionInputs& in) const;
   [[nodiscard]] double believed_heading(const MissionInputs& in) const;
   [[nodiscard]] const estimation::ConstantVelocityFilter& filter() const { return filter_; }
+  [[nodiscard]] double filter_time() const { return filter_time_; }  // its last update (s)
   // The bayesian belief over the base's position error for the current fiducial.
   [[nodiscard]] const search::BeliefGrid<search::kBayesianGridSide>& belief() const {
     return belief_;
@@ -138,6 +139,10 @@ class FiducialSearchMission {
   [[nodiscard]] Vec2 tool_lean_at(double edge_time, const MissionInputs& in) const;
   void update_filter(double t, const Vec2& z);
   void settle_observation(const MissionInputs& in);
+  // The hit's observation has reached the filter: whatever the next fiducial planned before it
+  // (and the belief it started) came from the filter without that hit.
+  void drop_plans_older_than_hit();
+  void wait_for_reach_again();  // out of reach ahead, not passed: not a miss
   void wait_for_reach(const MissionInputs& in, MissionOutputs& out);
   void follow_plan(const MissionInputs& in, MissionOutputs& out);
   void miss(double t, MissionOutputs& out);
@@ -221,6 +226,7 @@ class FiducialSearchMission {
   // An interception's filter observation, waiting for the falling edge (stochastic method).
   struct PendingObservation {
     bool active = false;
+    std::size_t index = 0;  // the fiducial hit
     Vec2 fiducial = Vec2::Zero();
     double rising_time = 0.0;
     Vec2 rising_ground = Vec2::Zero();  // tool ground point in B at the rising edge

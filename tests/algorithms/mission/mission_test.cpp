@@ -415,3 +415,66 @@ SCENARIO("each tube is searched about its own surveyed lean") {
     }
   }
 }
+
+SCENARIO("the next fiducial's search starts from the filter with the last hit in it") {
+  // The hit's observation waits for the falling edge (the chord's midpoint), which comes only
+  // once the arm has left the opening for the next fiducial: that fiducial's approach, and the
+  // belief it starts, come before the hit is in the filter. The base truly starts 30 mm behind
+  // its dead reckoning (the start known to 15 mm), and the second tube, 80 mm on, comes into
+  // reach as the first is hit. The hit moves the believed base back by those 30 mm, which
+  // puts the second tube back ahead of the reach: not yet reached, so not missed.
+  const Vec2 first(0.40, 0.34);
+  const Vec2 second(0.48, 0.34);
+  MissionConfig config = one_fiducial(SearchMethod::kBayesian, first, 0.03);
+  static_cast<void>(config.fiducials.push_back(second));
+  config.start_position_sigma = 0.015;
+  FiducialSearchMission mission(config);
+  ScriptedWorld world = world_for(config, first);
+  world.true_fiducials.push_back(second);
+  world.base_start = Vec2(-0.030, 0.0);
+  double variance_at_hit = -1.0;       // the filter's along-track variance at the first hit,
+  double variance_at_approach = -1.0;  // at the second's first approach,
+  double variance_at_search = -1.0;    // and when its search started
+  double belief_time = -1.0;           // its last approach: where its belief was started
+  double search_half_extent = -1.0;    // the second search's belief, along the track
+  double filter_half_extent = -1.0;    // a belief started then from the filter as it is now
+  int second_approaches = 0;
+  static_cast<void>(run(mission, world, 120.0, [&](const MissionEvent& e) {
+    const double variance = mission.filter().covariance()(0, 0);
+    if (e.kind == EventKind::kIntercepted && e.fiducial == 0) {
+      variance_at_hit = variance;
+    }
+    if (e.kind == EventKind::kApproach && e.fiducial == 1) {
+      if (second_approaches++ == 0) {
+        variance_at_approach = variance;
+      }
+      belief_time = e.time;
+    }
+    if (e.kind == EventKind::kSearchStarted && e.fiducial == 1) {
+      variance_at_search = variance;
+      search_half_extent = mission.belief().half_extent_u();
+      fidseek::estimation::ConstantVelocityFilter predicted = mission.filter();
+      REQUIRE(predicted.predict(belief_time - mission.filter_time()) ==
+              fidseek::estimation::FilterStatus::kOk);
+      const double aim = config.bayesian.aim_sigma;
+      fidseek::search::BeliefGrid<fidseek::search::kBayesianGridSide> fresh;
+      REQUIRE(fresh.reset(
+                  predicted.position_marginal().covariance + aim * aim * fidseek::Mat2::Identity(),
+                  0.0, config.bayesian.grid) == fidseek::search::SearchStatus::kOk);
+      filter_half_extent = fresh.half_extent_u();
+    }
+  }));
+  THEN("the first approach came before the hit reached the filter; the search came after") {
+    REQUIRE(mission.records()[0].state == FiducialState::kIntercepted);
+    REQUIRE(variance_at_hit > 0.0);
+    CHECK(variance_at_approach == variance_at_hit);  // the hit was not yet in the filter
+    // The hit narrowed the filter from 15 mm to ~5 mm (hit and aim).
+    CHECK(variance_at_search < 0.25 * variance_at_hit);
+    AND_THEN("the second tube was waited for again, not missed, and searched from the hit") {
+      CHECK(second_approaches == 2);
+      CHECK(mission.records()[1].state == FiducialState::kIntercepted);
+      REQUIRE(search_half_extent > 0.0);
+      CHECK(search_half_extent == Approx(filter_half_extent).epsilon(1e-9));
+    }
+  }
+}

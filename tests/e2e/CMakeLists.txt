@@ -20,6 +20,9 @@
 #   e2e_console_over_tube the console at 80x24: a run to its end, then the sensor held on by
 #                      serve: over the last run's tube no FAULT, r refused, FAULT once p has
 #                      parked the arm; off a tube a FAULT at once (console_over_tube_e2e.sh)
+#   e2e_console_over_missed_tube the same with the last tube 10 cm from where the robot's
+#                      layout says: the run ends with it missed, and the line on is a FAULT
+#                      at once (console_over_tube_e2e.sh, LAST_TUBE=missed)
 #   e2e_faults         the simulator killed mid-run, then restarted (fault_e2e.sh)
 #   e2e_fault_injection garbage, byte loss, delays and pauses on the Pioneer and Dynamixel links
 #                      through a pty man-in-the-middle, each fault's outcome and stop time
@@ -58,6 +61,17 @@ endforeach()
 add_test(NAME e2e_mission_protocol2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mission_e2e.sh)
 set_tests_properties(e2e_mission_protocol2 PROPERTIES
   ENVIRONMENT "${FIDSEEK_E2E_ENV};DYNAMIXEL_PROTOCOL=2;METHODS=stochastic"
+  TIMEOUT 240
+  LABELS e2e
+  SKIP_RETURN_CODE 77
+  RUN_SERIAL TRUE)
+
+# The over-tube script with the last tube misplaced in the robot's layout, so its run ends with
+# that tube missed.
+add_test(NAME e2e_console_over_missed_tube
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/console_over_tube_e2e.sh)
+set_tests_properties(e2e_console_over_missed_tube PROPERTIES
+  ENVIRONMENT "${FIDSEEK_E2E_ENV};LAST_TUBE=missed"
   TIMEOUT 240
   LABELS e2e
   SKIP_RETURN_CODE 77

@@ -9,7 +9,8 @@
 #        with its reason, no run folder opened; p parks the arm, and once the park move's
 #        time is over (the servos at 0 rad, plus its 1 s) the line still on is a stuck sensor:
 #        FAULT with the driver's cause;
-#      - the last fiducial missed: the line on is a stuck sensor at once (FAULT);
+#      - the last fiducial missed: the line on is a stuck sensor at once (FAULT); LAST_TUBE=missed
+#        makes the run end so (e2e_console_over_missed_tube);
 #   3. the line released (SIGUSR2), the fault clears; q ends the session with exit 0.
 source "$(dirname "$0")/e2e_lib.sh"
 e2e_setup e2e-over-tube
@@ -19,6 +20,14 @@ devices="$WORK/robot"
 serve_err="$devices.serve.err"
 
 stuck_bound_1s
+# LAST_TUBE=missed: the robot's layout puts the last tube 10 cm across the track from where it
+# stands (a fiducial table typed wrong), so its search looks where it is not, a beam crossing
+# the real tube is another reflector to the 8 cm gate, and the run ends with that tube missed:
+# the branch where a line on grants no hold. Unset, the run decides (it finds all three).
+if [[ "${LAST_TUBE:-}" == missed ]]; then
+  sed -i 's/^y_m = \[0.34, 0.32, 0.35\]$/y_m = [0.34, 0.32, 0.45]/' "$CONFIG"
+  grep -q '^y_m = \[0.34, 0.32, 0.45\]$' "$CONFIG" || die "could not move the last tube in $CONFIG"
+fi
 
 links() { pane | sed -n '2p'; }
 stuck_fault() {
@@ -38,6 +47,9 @@ folder=$(find "$WORK/logs" -mindepth 1 -maxdepth 1 -type d | head -n 1)
 last=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["fiducials"][-1]["state"])' \
   "$folder/summary.json") || die "no summary in $folder"
 echo "over_tube_e2e: the run finished, its last fiducial $last"
+if [[ "${LAST_TUBE:-}" == missed && "$last" != missed ]]; then
+  die "the last tube, 10 cm from where the robot looks, was not missed but $last"
+fi
 
 # 2. The line held on.
 kill -USR1 "$SERVE_PID"

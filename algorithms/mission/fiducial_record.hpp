@@ -13,7 +13,7 @@ enum class FiducialState : std::uint8_t {
   kApproaching,  // moving to its expected position
   kSearching,    // running a search plan
   kIntercepted,  // the sensor fired over it
-  kMissed,       // it left reach without a hit
+  kMissed,       // it left reach behind the arm, or where it cannot come back, without a hit
 };
 
 const char* to_string(FiducialState state);

@@ -162,6 +162,27 @@ bool FiducialSearchMission::passed(std::size_t i, double t, const MissionInputs&
   return along < 0.0 && !in_reach(i, t, in);
 }
 
+bool FiducialSearchMission::ahead_of_reach(std::size_t i, double t, const MissionInputs& in) const {
+  const Vec2 point = fiducial_in_base(i, t, in);
+  const Vec2 from_mount = point - kinematics::mount_axis_in_base(config_.arm.mount);
+  const bool forward = config_.base_speed >= 0.0;
+  const double along = forward ? from_mount.x() : -from_mount.x();
+  if (!(along > 0.0) || in_reach(i, t, in)) {
+    return false;
+  }
+  // Will it cross the reach as the base drives on? Walk it back along the drive, 5 mm a step,
+  // to an outer radius past abeam of the mount axis (kinematics/reach.hpp: nothing farther is
+  // in reach). A sideways correction can put it where it never will.
+  const Vec2 back(forward ? -1.0 : 1.0, 0.0);
+  constexpr double kStep = 0.005;  // m, under the reach's own 1 cm scan
+  for (double s = kStep; s <= along + reach_.outer_radius; s += kStep) {
+    if (kinematics::within_reach(reach_, config_.arm.mount, point + s * back)) {
+      return true;
+    }
+  }
+  return false;
+}
+
 Vec2 FiducialSearchMission::base_velocity_in_base(const MissionInputs& in) const {
   if (!config_.compensate_base_motion) {
     return Vec2::Zero();
@@ -351,30 +372,38 @@ void FiducialSearchMission::settle_observation(const MissionInputs& in) {
 }
 
 void FiducialSearchMission::wait_for_reach_again() {
-  // Out of reach but not passed: a filter update (the last hit's observation settling) has put
-  // the tube back ahead of the reach, the base being behind its dead reckoning. It has not been
-  // missed; wait for it as before its approach. The moves already sent stand.
-  records_[current_].state = FiducialState::kPending;
+  // A filter update (the last hit's observation settling) has put the tube back ahead of the
+  // reach, the base being behind its dead reckoning. It has not been missed: wait for it as
+  // before its approach, and time its search from the new approach's arrival. The moves
+  // already sent stand; a belief keeps what it has seen (its misses are still misses).
+  FiducialRecord& record = records_[current_];
+  record.state = FiducialState::kPending;
+  record.arrival_time = -1.0;
   stage_ = Stage::kWaitForReach;
   waypoints_.clear();
   next_waypoint_ = 0;
   reached_waypoints_ = 0;
   observed_waypoints_ = 0;
   retry_after_ = 0.0;
+  spiral_lean_index_ = 0;
+  path_observed_ = false;
 }
 
 void FiducialSearchMission::drop_plans_older_than_hit() {
-  // The falling edge often comes only once the arm has left the opening for the next
-  // fiducial, whose approach, belief and plan were then made from the filter before the hit:
-  // after a search that took long, its prior a few centimetres wide where the hit has since
-  // narrowed it to millimetres. Start them again from the filter with the hit; the moves
-  // already sent are kept (the arm is on its way), the misses seen since are dropped with the
-  // belief they were told to.
-  if (pending_.index == current_ || stage_ == Stage::kWaitForReach) {
-    return;  // still the fiducial hit, or nothing planned for the next one yet
-  }
+  // By now the mission has moved on (a hit ends its fiducial), and the falling edge often
+  // comes only once the arm has left the opening for the next fiducial, whose approach, belief
+  // and plan were then made from the filter before the hit: after a search that took long, its
+  // prior a few centimetres wide where the hit has since narrowed it to millimetres. Start them
+  // again from the filter with the hit: the belief (also one carried past a miss since the
+  // hit) is dropped with the misses it was told, the moves already sent are kept (the arm is
+  // on its way), the rest of the plan is made again.
   belief_active_ = false;
-  waypoints_.truncate(next_waypoint_);
+  spiral_lean_index_ = 0;
+  if (stage_ == Stage::kWaitForReach) {
+    return;  // nothing planned for the next one yet
+  }
+  // A failed plan leaves next_waypoint_ past an emptied plan.
+  waypoints_.truncate(std::min(next_waypoint_, waypoints_.size()));
   retry_after_ = 0.0;
 }
 
@@ -401,7 +430,6 @@ bool FiducialSearchMission::intercept(double edge_time, const MissionInputs& in,
     // rising edge comes as the beam enters the opening, up to its radius before the axis along
     // the motion; the observation waits for the falling edge (settle_observation).
     pending_.active = true;
-    pending_.index = current_;
     pending_.fiducial = config_.fiducials[current_];
     pending_.rising_time = edge_time;
     pending_.rising_ground = ground;
@@ -627,10 +655,10 @@ void FiducialSearchMission::follow_plan(const MissionInputs& in, MissionOutputs&
     ++reached_waypoints_;
   }
   if (!in_reach(current_, t, in)) {
-    if (passed(current_, t, in)) {
-      miss(t, out);
-    } else {
+    if (ahead_of_reach(current_, t, in)) {
       wait_for_reach_again();
+    } else {
+      miss(t, out);
     }
     return;
   }

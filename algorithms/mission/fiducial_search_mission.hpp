@@ -27,7 +27,9 @@
 //   intercepted  e_i and t_i recorded; filter methods: the filter is updated with the base position
 //                the hit implies, z = p_i - R(theta) g, g the tool's ground point in B from the
 //                arm's joints at the edge time (DESIGN.md "Observation").
-//   missed       p_i left reach (or was passed) without a hit.
+//   missed       p_i was passed (left the reach behind the arm), or left it where it cannot
+//                come back, without a hit. A tube put back ahead of the reach by a filter
+//                update (a hit's observation settling) is waited for again, not missed.
 // After the last fiducial the base stops. An abort request stops the base and holds the arm; a
 // sensor on for longer than sensor_stuck_after is a fault that does the same.
 //
@@ -142,7 +144,7 @@ class FiducialSearchMission {
   // The hit's observation has reached the filter: whatever the next fiducial planned before it
   // (and the belief it started) came from the filter without that hit.
   void drop_plans_older_than_hit();
-  void wait_for_reach_again();  // out of reach ahead, not passed: not a miss
+  void wait_for_reach_again();  // out of reach ahead of the arm: not a miss
   void wait_for_reach(const MissionInputs& in, MissionOutputs& out);
   void follow_plan(const MissionInputs& in, MissionOutputs& out);
   void miss(double t, MissionOutputs& out);
@@ -151,6 +153,8 @@ class FiducialSearchMission {
   [[nodiscard]] Vec2 fiducial_in_base(std::size_t i, double t, const MissionInputs& in) const;
   [[nodiscard]] bool in_reach(std::size_t i, double t, const MissionInputs& in) const;
   [[nodiscard]] bool passed(std::size_t i, double t, const MissionInputs& in) const;
+  // Out of reach ahead of the arm, on a line that crosses the reach as the base drives on.
+  [[nodiscard]] bool ahead_of_reach(std::size_t i, double t, const MissionInputs& in) const;
   [[nodiscard]] Vec2 base_velocity_in_base(const MissionInputs& in) const;
   [[nodiscard]] search::SearchStatus plan_approach(const MissionInputs& in);
   [[nodiscard]] search::SearchStatus plan_search(const MissionInputs& in);
@@ -226,7 +230,6 @@ class FiducialSearchMission {
   // An interception's filter observation, waiting for the falling edge (stochastic method).
   struct PendingObservation {
     bool active = false;
-    std::size_t index = 0;  // the fiducial hit
     Vec2 fiducial = Vec2::Zero();
     double rising_time = 0.0;
     Vec2 rising_ground = Vec2::Zero();  // tool ground point in B at the rising edge

@@ -155,25 +155,25 @@ bool FiducialSearchMission::in_reach(std::size_t i, double t, const MissionInput
   return kinematics::within_reach(reach_, config_.arm.mount, fiducial_in_base(i, t, in));
 }
 
+double FiducialSearchMission::along_drive(const Vec2& point_base) const {
+  const Vec2 from_mount = point_base - kinematics::mount_axis_in_base(config_.arm.mount);
+  return config_.base_speed >= 0.0 ? from_mount.x() : -from_mount.x();
+}
+
 bool FiducialSearchMission::passed(std::size_t i, double t, const MissionInputs& in) const {
-  const Vec2 from_mount =
-      fiducial_in_base(i, t, in) - kinematics::mount_axis_in_base(config_.arm.mount);
-  const double along = config_.base_speed >= 0.0 ? from_mount.x() : -from_mount.x();
-  return along < 0.0 && !in_reach(i, t, in);
+  return along_drive(fiducial_in_base(i, t, in)) < 0.0 && !in_reach(i, t, in);
 }
 
 bool FiducialSearchMission::ahead_of_reach(std::size_t i, double t, const MissionInputs& in) const {
   const Vec2 point = fiducial_in_base(i, t, in);
-  const Vec2 from_mount = point - kinematics::mount_axis_in_base(config_.arm.mount);
-  const bool forward = config_.base_speed >= 0.0;
-  const double along = forward ? from_mount.x() : -from_mount.x();
+  const double along = along_drive(point);
   if (!(along > 0.0) || in_reach(i, t, in)) {
     return false;
   }
   // Will it cross the reach as the base drives on? Walk it back along the drive, 5 mm a step,
   // to an outer radius past abeam of the mount axis (kinematics/reach.hpp: nothing farther is
   // in reach). A sideways correction can put it where it never will.
-  const Vec2 back(forward ? -1.0 : 1.0, 0.0);
+  const Vec2 back(config_.base_speed >= 0.0 ? -1.0 : 1.0, 0.0);
   constexpr double kStep = 0.005;  // m, under the reach's own 1 cm scan
   for (double s = kStep; s <= along + reach_.outer_radius; s += kStep) {
     if (kinematics::within_reach(reach_, config_.arm.mount, point + s * back)) {
@@ -355,20 +355,20 @@ void FiducialSearchMission::settle_observation(const MissionInputs& in) {
       // nearest the tube's axis along the relative motion, so the entry bias cancels.
       const Vec2 ground_falling = ground_point_at(edge.time, in);
       const Vec2 mid = 0.5 * (pending_.rising_ground + ground_falling);
-      const double t_mid = 0.5 * (pending_.rising_time + edge.time);
-      update_filter(t_mid, pending_.fiducial - rotate(pending_.heading, mid));
-      pending_.active = false;
-      drop_plans_older_than_hit();
+      settle_pending(0.5 * (pending_.rising_time + edge.time), mid);
       return;
     }
   }
   if (in.time - pending_.rising_time > config_.observation_timeout) {
     // No falling edge (the arm came to rest over the opening): the rising edge is all there is.
-    update_filter(pending_.rising_time,
-                  pending_.fiducial - rotate(pending_.heading, pending_.rising_ground));
-    pending_.active = false;
-    drop_plans_older_than_hit();
+    settle_pending(pending_.rising_time, pending_.rising_ground);
   }
+}
+
+void FiducialSearchMission::settle_pending(double t, const Vec2& ground) {
+  update_filter(t, pending_.fiducial - rotate(pending_.heading, ground));
+  pending_.active = false;
+  drop_plans_older_than_hit();
 }
 
 void FiducialSearchMission::wait_for_reach_again() {
@@ -379,6 +379,10 @@ void FiducialSearchMission::wait_for_reach_again() {
   FiducialRecord& record = records_[current_];
   record.state = FiducialState::kPending;
   record.arrival_time = -1.0;
+  wait_with_no_plan();
+}
+
+void FiducialSearchMission::wait_with_no_plan() {
   stage_ = Stage::kWaitForReach;
   waypoints_.clear();
   next_waypoint_ = 0;
@@ -460,15 +464,8 @@ void FiducialSearchMission::next_fiducial(double t, MissionOutputs& out) {
     belief_active_ =
         tilt_belief_->respread_lean(lean_prior(current_ + 1)) == search::SearchStatus::kOk;
   }
-  spiral_lean_index_ = 0;
-  path_observed_ = false;
   ++current_;
-  observed_waypoints_ = 0;
-  stage_ = Stage::kWaitForReach;
-  waypoints_.clear();
-  next_waypoint_ = 0;
-  reached_waypoints_ = 0;
-  retry_after_ = 0.0;
+  wait_with_no_plan();
   approach_failure_told_ = false;
   if (current_ >= records_.size()) {
     stop(MissionPhase::kFinished, EventKind::kRunFinished, t, out);

@@ -144,7 +144,9 @@ class FiducialSearchMission {
   // The hit's observation has reached the filter: whatever the next fiducial planned before it
   // (and the belief it started) came from the filter without that hit.
   void drop_plans_older_than_hit();
-  void wait_for_reach_again();  // out of reach ahead of the arm: not a miss
+  void settle_pending(double t, const Vec2& ground);  // the filter takes the hit at t, ground (B)
+  void wait_for_reach_again();                        // out of reach ahead of the arm: not a miss
+  void wait_with_no_plan();  // the current fiducial's plan cleared, waiting for its reach
   void wait_for_reach(const MissionInputs& in, MissionOutputs& out);
   void follow_plan(const MissionInputs& in, MissionOutputs& out);
   void miss(double t, MissionOutputs& out);
@@ -152,6 +154,8 @@ class FiducialSearchMission {
 
   [[nodiscard]] Vec2 fiducial_in_base(std::size_t i, double t, const MissionInputs& in) const;
   [[nodiscard]] bool in_reach(std::size_t i, double t, const MissionInputs& in) const;
+  // How far ahead of the mount axis along the drive a point of B is (m; < 0 behind it).
+  [[nodiscard]] double along_drive(const Vec2& point_base) const;
   [[nodiscard]] bool passed(std::size_t i, double t, const MissionInputs& in) const;
   // Out of reach ahead of the arm, on a line that crosses the reach as the base drives on.
   [[nodiscard]] bool ahead_of_reach(std::size_t i, double t, const MissionInputs& in) const;

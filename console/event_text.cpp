@@ -58,6 +58,9 @@ bool format_event(const mission::MissionEvent& event, const ConsoleSnapshot& sna
     case EventKind::kMissed:
       written = std::snprintf(out, out_size, "f%d MISSED", f);
       break;
+    case EventKind::kWaitingForReach:
+      written = std::snprintf(out, out_size, "f%d ahead of reach again: waiting", f);
+      break;
     case EventKind::kPlanFailed:
       written = std::snprintf(out, out_size, "f%d no plan: %s", f,
                               search::to_string(static_cast<search::SearchStatus>(event.code)));

@@ -371,7 +371,7 @@ void FiducialSearchMission::settle_pending(double t, const Vec2& ground) {
   drop_plans_older_than_hit();
 }
 
-void FiducialSearchMission::wait_for_reach_again() {
+void FiducialSearchMission::wait_for_reach_again(double t, MissionOutputs& out) {
   // A filter update (the last hit's observation settling) has put the tube back ahead of the
   // reach, the base being behind its dead reckoning. It has not been missed: wait for it as
   // before its approach, and time its search from the new approach's arrival. The moves
@@ -380,6 +380,7 @@ void FiducialSearchMission::wait_for_reach_again() {
   record.state = FiducialState::kPending;
   record.arrival_time = -1.0;
   wait_with_no_plan();
+  emit(out, EventKind::kWaitingForReach, t);
 }
 
 void FiducialSearchMission::wait_with_no_plan() {
@@ -653,7 +654,7 @@ void FiducialSearchMission::follow_plan(const MissionInputs& in, MissionOutputs&
   }
   if (!in_reach(current_, t, in)) {
     if (ahead_of_reach(current_, t, in)) {
-      wait_for_reach_again();
+      wait_for_reach_again(t, out);
     } else {
       miss(t, out);
     }

@@ -29,7 +29,8 @@
 //                arm's joints at the edge time (DESIGN.md "Observation").
 //   missed       p_i was passed (left the reach behind the arm), or left it where it cannot
 //                come back, without a hit. A tube put back ahead of the reach by a filter
-//                update (a hit's observation settling) is waited for again, not missed.
+//                update (a hit's observation settling) is waited for again, not missed
+//                (kWaitingForReach, then a second kApproach).
 // After the last fiducial the base stops. An abort request stops the base and holds the arm; a
 // sensor on for longer than sensor_stuck_after is a fault that does the same.
 //
@@ -145,7 +146,8 @@ class FiducialSearchMission {
   // (and the belief it started) came from the filter without that hit.
   void drop_plans_older_than_hit();
   void settle_pending(double t, const Vec2& ground);  // the filter takes the hit at t, ground (B)
-  void wait_for_reach_again();                        // out of reach ahead of the arm: not a miss
+  // Out of reach ahead of the arm: not a miss (kWaitingForReach).
+  void wait_for_reach_again(double t, MissionOutputs& out);
   void wait_with_no_plan();  // the current fiducial's plan cleared, waiting for its reach
   void wait_for_reach(const MissionInputs& in, MissionOutputs& out);
   void follow_plan(const MissionInputs& in, MissionOutputs& out);

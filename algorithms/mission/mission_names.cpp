@@ -25,6 +25,8 @@ const char* to_string(EventKind kind) {
       return "foreign_reflector";
     case EventKind::kMissed:
       return "missed";
+    case EventKind::kWaitingForReach:
+      return "waiting_for_reach";
     case EventKind::kPlanFailed:
       return "plan_failed";
     case EventKind::kSensorStuck:

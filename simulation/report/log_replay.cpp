@@ -125,8 +125,9 @@ ReplayResult replay_run(const RunLogContents& log) {
       } else if (e.kind == EventKind::kPointReached && active != nullptr && e.point >= 0 &&
                  static_cast<std::size_t>(e.point) < active->points.size()) {
         active->points[static_cast<std::size_t>(e.point)].reached = true;
-      } else if (e.kind == EventKind::kIntercepted || e.kind == EventKind::kMissed) {
-        active = nullptr;
+      } else if (e.kind == EventKind::kIntercepted || e.kind == EventKind::kMissed ||
+                 e.kind == EventKind::kWaitingForReach) {
+        active = nullptr;  // the plan is over (a wait's plan was dropped: a new approach follows)
       }
     }
     if (active != nullptr) {

@@ -95,6 +95,14 @@ SCENARIO("Mission events become log lines with their time") {
       CHECK(std::string(log.line(log.size() - 1)) == "   3.0 f1 MISSED");
     }
   }
+  GIVEN("the second fiducial put back ahead of the reach by a hit's observation") {
+    ConsoleSnapshot s = two_fiducials(6.0);
+    static_cast<void>(s.events.push_back(event(EventKind::kWaitingForReach, 6.0, 1)));
+    model.update(s);
+    THEN("the line says it is waited for, not missed") {
+      CHECK(newest(model) == "   6.0 f2 ahead of reach again: waiting");
+    }
+  }
   GIVEN("a failed plan with status kNoReachablePoint") {
     ConsoleSnapshot s = two_fiducials(4.0);
     static_cast<void>(s.events.push_back(

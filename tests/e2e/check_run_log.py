@@ -19,8 +19,8 @@ import re
 import sys
 
 EVENT_KINDS = {"run_started", "approach", "search_started", "point_reached", "replanned",
-               "intercepted", "foreign_reflector", "missed", "plan_failed", "sensor_stuck",
-               "run_finished", "run_aborted"}
+               "intercepted", "foreign_reflector", "missed", "waiting_for_reach", "plan_failed",
+               "sensor_stuck", "run_finished", "run_aborted"}
 DEVICES = {"base", "arm", "sensor", "loop", "signal", "operator"}
 
 

@@ -439,6 +439,9 @@ SCENARIO("the next fiducial's search starts from the filter with the last hit in
   double search_half_extent = -1.0;    // the second search's belief, along the track
   double filter_half_extent = -1.0;    // a belief started then from the filter as it is now
   int second_approaches = 0;
+  std::vector<double> approach_times;  // the second tube's
+  std::vector<double> wait_times;      // its kWaitingForReach events
+  bool pending_with_no_plan_at_wait = false;
   static_cast<void>(run(mission, world, 120.0, [&](const MissionEvent& e) {
     const double variance = mission.filter().covariance()(0, 0);
     if (e.kind == EventKind::kIntercepted && e.fiducial == 0) {
@@ -449,6 +452,13 @@ SCENARIO("the next fiducial's search starts from the filter with the last hit in
         variance_at_approach = variance;
       }
       belief_time = e.time;
+      approach_times.push_back(e.time);
+    }
+    if (e.kind == EventKind::kWaitingForReach) {
+      REQUIRE(e.fiducial == 1);
+      wait_times.push_back(e.time);
+      pending_with_no_plan_at_wait =
+          mission.records()[1].state == FiducialState::kPending && mission.plan().empty();
     }
     if (e.kind == EventKind::kSearchStarted && e.fiducial == 1) {
       variance_at_search = variance;
@@ -472,6 +482,13 @@ SCENARIO("the next fiducial's search starts from the filter with the last hit in
     CHECK(variance_at_search < 0.25 * variance_at_hit);
     AND_THEN("the second tube was waited for again, not missed, and searched from the hit") {
       CHECK(second_approaches == 2);
+      // The log says why there is a second approach: one wait, between the two, with the
+      // tube pending and its plan dropped.
+      REQUIRE(wait_times.size() == 1);
+      REQUIRE(approach_times.size() == 2);
+      CHECK(wait_times[0] > approach_times[0]);
+      CHECK(wait_times[0] <= approach_times[1]);
+      CHECK(pending_with_no_plan_at_wait);
       CHECK(mission.records()[1].state == FiducialState::kIntercepted);
       REQUIRE(search_half_extent > 0.0);
       CHECK(search_half_extent == Approx(filter_half_extent).epsilon(1e-9));

@@ -59,7 +59,7 @@ bool format_event(const mission::MissionEvent& event, const ConsoleSnapshot& sna
       written = std::snprintf(out, out_size, "f%d MISSED", f);
       break;
     case EventKind::kWaitingForReach:
-      written = std::snprintf(out, out_size, "f%d ahead of reach again: waiting", f);
+      written = std::snprintf(out, out_size, "f%d out of reach ahead: waiting", f);
       break;
     case EventKind::kPlanFailed:
       written = std::snprintf(out, out_size, "f%d no plan: %s", f,

@@ -77,8 +77,9 @@ enum class EventKind : std::uint8_t {
   kIntercepted,       // the sensor fired: fiducial found
   kForeignReflector,  // the sensor fired far from the fiducial searched for: ignored
   kMissed,            // the fiducial left reach without a hit
-  // A hit's observation moved the believed base back and put the fiducial ahead of the reach
-  // again: its plan is dropped and it is waited for (a second kApproach follows), not missed.
+  // The fiducial is out of reach ahead of the arm, on a line that crosses the reach as the
+  // base drives on (a hit's observation moved the believed base back): its plan is dropped and
+  // it is waited for, not missed; a second kApproach follows.
   kWaitingForReach,
   kPlanFailed,   // planning failed (status in `code`)
   kSensorStuck,  // the sensor stayed on too long: the run stops

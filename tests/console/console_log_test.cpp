@@ -100,7 +100,7 @@ SCENARIO("Mission events become log lines with their time") {
     static_cast<void>(s.events.push_back(event(EventKind::kWaitingForReach, 6.0, 1)));
     model.update(s);
     THEN("the line says it is waited for, not missed") {
-      CHECK(newest(model) == "   6.0 f2 ahead of reach again: waiting");
+      CHECK(newest(model) == "   6.0 f2 out of reach ahead: waiting");
     }
   }
   GIVEN("a failed plan with status kNoReachablePoint") {

@@ -487,7 +487,7 @@ SCENARIO("the next fiducial's search starts from the filter with the last hit in
       REQUIRE(wait_times.size() == 1);
       REQUIRE(approach_times.size() == 2);
       CHECK(wait_times[0] > approach_times[0]);
-      CHECK(wait_times[0] <= approach_times[1]);
+      CHECK(wait_times[0] < approach_times[1]);
       CHECK(pending_with_no_plan_at_wait);
       CHECK(mission.records()[1].state == FiducialState::kIntercepted);
       REQUIRE(search_half_extent > 0.0);

@@ -74,13 +74,10 @@ mission::MissionConfig mission_config_of(const RunLogContents& log) {
       firmware::load_config_text(*log.config_text, log.folder + "/config.toml");
   // The header carries what the command line may have overridden (firmware/README.md, Replay).
   mission::MissionConfig m = config.mission;
-  if (log.header.method == "stochastic") {
-    m.method = mission::SearchMethod::kStochastic;
-  } else if (log.header.method == "spiral") {
-    m.method = mission::SearchMethod::kSpiral;
-  } else {
+  if (!mission::parse_search_method(log.header.method.c_str(), m.method)) {
     throw std::runtime_error(log.folder + "/events.log: header names method '" + log.header.method +
-                             "', expected stochastic or spiral");
+                             "', not one of stochastic, spiral, bayesian, spiral-filter, "
+                             "bayesian-6dof, spiral-6dof");
   }
   m.base_speed = log.header.speed_m_s;
   m.base_heading = log.header.heading_rad;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "algorithms/kinematics/inverse_kinematics.hpp"
 #include "firmware/config_file.hpp"
@@ -32,33 +33,45 @@ const char* const kHeader =
 
 struct LoggedRun {
   test::TemporaryFolder folder;
-  mission::FiducialRecord record;  // the live mission's
-  int search_points = 0;           // the first search_started event's point count
+  mission::FiducialRecord record;                // the live mission's (the first fiducial's)
+  std::vector<mission::FiducialRecord> records;  // all of them
+  int search_points = 0;                         // the first search_started event's point count
 };
 
 void append(std::string& log, std::size_t n, const char* buffer) { log.append(buffer, n); }
 
-// Drives the mission against a world whose fiducial is 15 mm further along x than believed,
-// writing the log as the firmware does (header, I before the step, E after it, stop note).
-void fly(LoggedRun& run) {
-  const firmware::FirmwareConfig config = firmware::load_config_text(kConfig, "config.toml");
+// What a logged run is flown with: its configuration and the truth the scripted world hides.
+struct Flight {
+  const char* config_text = kConfig;
+  const char* header = kHeader;
+  std::vector<Vec2> true_fiducials;
+  Vec2 base_start = Vec2::Zero();  // where the base truly starts (W)
+  double max_time = 40.0;          // s
+};
+
+// Drives the mission against the flight's world, writing the log as the firmware does (header,
+// I before the step, E after it, stop note).
+void fly(LoggedRun& run, const Flight& flight) {
+  const firmware::FirmwareConfig config =
+      firmware::load_config_text(flight.config_text, "config.toml");
   mission::FiducialSearchMission mission(config.mission);
   test::ScriptedWorld world;
   world.arm = config.mission.arm;
   world.base_speed = config.mission.base_speed;
-  world.true_fiducials = {Vec2(0.415, 0.34)};
+  world.true_fiducials = flight.true_fiducials;
+  world.base_start = flight.base_start;
   const kinematics::ToolDownIk ik(config.mission.arm);
   world.joints = ik.ready_seed(Vec3(0.0, 0.25, -0.14));
   world.goal = world.joints;
 
   std::string log;
   char buffer[firmware::kMaxRecordLength];
-  append(log, firmware::format_note(0, 0.0, kHeader, buffer, sizeof buffer), buffer);
+  append(log, firmware::format_note(0, 0.0, flight.header, buffer, sizeof buffer), buffer);
   mission::MissionInputs in;
   mission::MissionOutputs out;
   world.advance(0.0, in);
   std::uint64_t cycle = 0;
-  while (!mission.done() && world.time < 40.0) {
+  while (!mission.done() && world.time < flight.max_time) {
     ++cycle;
     append(log, firmware::format_inputs(cycle, in, buffer, sizeof buffer), buffer);
     mission.step(in, out);
@@ -75,10 +88,18 @@ void fly(LoggedRun& run) {
          firmware::format_note(cycle, world.time, "stop (finished): base STOP sent", buffer,
                                sizeof buffer),
          buffer);
-  run.record = mission.records()[0];
+  run.records.assign(mission.records().begin(), mission.records().end());
+  run.record = run.records.front();
   std::ofstream(run.folder.path() + "/events.log") << log;
-  std::ofstream(run.folder.path() + "/config.toml") << kConfig;
+  std::ofstream(run.folder.path() + "/config.toml") << flight.config_text;
   std::ofstream(run.folder.path() + "/summary.json") << "{}\n";
+}
+
+// The spiral run: one fiducial 15 mm further along x than believed.
+void fly(LoggedRun& run) {
+  Flight flight;
+  flight.true_fiducials = {Vec2(0.415, 0.34)};
+  fly(run, flight);
 }
 
 std::string read(const std::string& path) {
@@ -171,6 +192,65 @@ SCENARIO("a logged spiral run replays to the mission's own decisions, plans and 
           CHECK(figures.intercepted == 1);
           CHECK(figures.worst_error == run.record.position_error);
         }
+      }
+    }
+  }
+}
+
+// The search-after-a-hit world of mission_test: bayesian at 3 cm/s, the base truly starting
+// 30 mm behind its dead reckoning (the start known to 15 mm), the second tube 80 mm past the
+// first. The first hit's observation moves the believed base back and puts the second tube
+// ahead of the reach again: it is waited for, and approached a second time.
+const char* const kWaitConfig =
+    "[fiducials]\nx_m = [0.40, 0.48]\ny_m = [0.34, 0.34]\n\n[mission]\nmethod = \"bayesian\"\n"
+    "speed_m_s = 0.03\nstart_position_sigma_m = 0.015\nstart_velocity_sigma_m_s = 0.0001\n";
+const char* const kWaitHeader =
+    "fidseek 0.1.0 run log v2: method bayesian speed_m_s 0.03 heading_rad 0 seed 1 rate_hz 100 "
+    "start_heading_rad 0 config config.toml";
+
+SCENARIO("a logged run with a wait for the reach replays to the same decisions and plans") {
+  GIVEN("a bayesian run whose second tube is put back ahead of the reach by the first hit") {
+    LoggedRun run;
+    Flight flight;
+    flight.config_text = kWaitConfig;
+    flight.header = kWaitHeader;
+    flight.true_fiducials = {Vec2(0.40, 0.34), Vec2(0.48, 0.34)};
+    flight.base_start = Vec2(-0.030, 0.0);
+    flight.max_time = 120.0;
+    fly(run, flight);
+    REQUIRE(run.records.size() == 2);
+    REQUIRE(run.records[0].state == mission::FiducialState::kIntercepted);
+    WHEN("its folder is read and replayed") {
+      const RunLogContents log = read_run_log(run.folder.path());
+      int waits = 0;
+      for (const LoggedEvent& e : log.events) {
+        waits += e.kind == "waiting_for_reach" ? 1 : 0;
+      }
+      const ReplayResult replay = replay_run(log);
+      THEN("the wait is logged once and replayed, the second tube's plans begin anew after it") {
+        REQUIRE(waits == 1);
+        INFO(replay.not_run);
+        REQUIRE(replay.ran);
+        CHECK(replay.matches_log);
+        REQUIRE(replay.records.size() == 2);
+        CHECK(replay.records[1].state == run.records[1].state);
+        CHECK(replay.records[1].plans == run.records[1].plans);
+        // The second tube's plans: an approach dropped at the wait, then an approach again
+        // before any search of it.
+        int approaches = 0;
+        bool searched_before_second_approach = false;
+        for (const ReplayedPlan& plan : replay.plans) {
+          if (plan.fiducial != 1) {
+            continue;
+          }
+          if (plan.kind == PlanKind::kApproach) {
+            ++approaches;
+          } else if (approaches < 2) {
+            searched_before_second_approach = true;
+          }
+        }
+        CHECK(approaches == 2);
+        CHECK_FALSE(searched_before_second_approach);
       }
     }
   }

@@ -77,7 +77,7 @@ struct ConfigOverrides {
   std::string cyton_port;
   std::string sensor_socket;  // also switches the sensor to kind "socket"
   std::string log_dir;
-  std::string method;     // "stochastic" or "spiral"
+  std::string method;     // a method name (mission_config.hpp to_string), from --method
   double speed_m_s = -1;  // from --speed in cm/s
 };
 

@@ -38,11 +38,13 @@ std::string miss_reason(std::size_t index, const mission::FiducialRecord& record
   }
   const int fiducial = static_cast<int>(index);
   bool approached = false;
+  int waits = 0;
   for (const mission::MissionEvent& e : events) {
     if (e.fiducial != fiducial) {
       continue;
     }
     approached = approached || e.kind == mission::EventKind::kApproach;
+    waits += e.kind == mission::EventKind::kWaitingForReach ? 1 : 0;
     if (e.kind == mission::EventKind::kPlanFailed && record.plans == 0) {
       const auto status = static_cast<search::SearchStatus>(e.code);
       return std::string("nothing could be planned: ") + search::to_string(status) + ": " +
@@ -55,8 +57,12 @@ std::string miss_reason(std::size_t index, const mission::FiducialRecord& record
   if (record.plans == 0) {
     return "it left the arm's reach during the approach, before a search plan";
   }
-  return "searched " + std::to_string(record.points_tried) + " points in " +
-         std::to_string(record.plans) + " plan(s) without a hit";
+  std::string reason = "searched " + std::to_string(record.points_tried) + " points in " +
+                       std::to_string(record.plans) + " plan(s) without a hit";
+  if (waits > 0) {  // kWaitingForReach: put back ahead of the reach after its approach
+    reason += ", waited for " + std::to_string(waits) + " time(s) out of reach ahead of the arm";
+  }
+  return reason;
 }
 
 }  // namespace fidseek::sim

@@ -1,7 +1,8 @@
 #pragma once
 // Why a fiducial of a simulated mission was missed, in words a person can act on, from the
 // mission's own events: no plan could be made (the planner's status and what usually causes
-// it), the fiducial never came within the arm's reach, or it was searched without a hit.
+// it), the fiducial never came within the arm's reach, or it was searched without a hit (and
+// how often it was waited for again, out of reach ahead of the arm).
 
 #include <string>
 #include <vector>

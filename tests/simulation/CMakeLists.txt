@@ -38,7 +38,8 @@ set_tests_properties("fidseek-sim messages: readable ranges, refused iterations,
 # belief `samples` prints; the reports' t intervals and paired differences, and the 6DOF
 # study's tables built from runs of known figures.
 fidseek_add_test(NAME experiment_tests SOURCES search_belief_test.cpp confidence_test.cpp
-  mission_from_scenario_test.cpp miss_anatomy_test.cpp LIBS fidseek_experiment)
+  mission_from_scenario_test.cpp miss_anatomy_test.cpp miss_reason_test.cpp
+  LIBS fidseek_experiment)
 target_compile_definitions(experiment_tests PRIVATE FIDSEEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Under ASan + UBSan (host-debug, -O1) every fidseek-sim process builds the arm's reach and runs

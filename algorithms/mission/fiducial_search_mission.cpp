@@ -372,8 +372,9 @@ void FiducialSearchMission::settle_pending(double t, const Vec2& ground) {
 }
 
 void FiducialSearchMission::wait_for_reach_again(double t, MissionOutputs& out) {
-  // A filter update (the last hit's observation settling) has put the tube back ahead of the
-  // reach, the base being behind its dead reckoning. It has not been missed: wait for it as
+  // Out of reach ahead of the arm, on a line that crosses the reach as the base drives on: a
+  // filter update (the last hit's observation settling) has moved the believed base back, or
+  // the tube's line passes inside the arm's inner reach. It has not been missed: wait for it as
   // before its approach, and time its search from the new approach's arrival. The moves
   // already sent stand; a belief keeps what it has seen (its misses are still misses).
   FiducialRecord& record = records_[current_];

@@ -72,14 +72,17 @@ const char* to_string(PlanKind kind) {
 mission::MissionConfig mission_config_of(const RunLogContents& log) {
   firmware::FirmwareConfig config =
       firmware::load_config_text(*log.config_text, log.folder + "/config.toml");
-  // The header carries what the command line may have overridden (firmware/README.md, Replay).
-  mission::MissionConfig m = config.mission;
-  if (!mission::parse_search_method(log.header.method.c_str(), m.method)) {
-    throw std::runtime_error(log.folder + "/events.log: header names method '" + log.header.method +
-                             "', not one of stochastic, spiral, bayesian, spiral-filter, "
-                             "bayesian-6dof, spiral-6dof");
+  // The header carries what the command line may have overridden (firmware/README.md, Replay),
+  // applied as the firmware applied it at start-up (and as firmware/run_replay.cpp does).
+  firmware::ConfigOverrides overrides;
+  overrides.method = log.header.method;
+  overrides.speed_m_s = log.header.speed_m_s;
+  try {
+    firmware::apply_overrides(overrides, config);
+  } catch (const firmware::ConfigError& e) {
+    throw std::runtime_error(log.folder + "/events.log: the header's " + e.what());
   }
-  m.base_speed = log.header.speed_m_s;
+  mission::MissionConfig m = config.mission;
   m.base_heading = log.header.heading_rad;
   m.seed = log.header.seed;
   return m;

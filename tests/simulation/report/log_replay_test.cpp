@@ -33,8 +33,7 @@ const char* const kHeader =
 
 struct LoggedRun {
   test::TemporaryFolder folder;
-  mission::FiducialRecord record;                // the live mission's (the first fiducial's)
-  std::vector<mission::FiducialRecord> records;  // all of them
+  std::vector<mission::FiducialRecord> records;  // the live mission's, one per fiducial
   int search_points = 0;                         // the first search_started event's point count
 };
 
@@ -89,7 +88,6 @@ void fly(LoggedRun& run, const Flight& flight) {
                                sizeof buffer),
          buffer);
   run.records.assign(mission.records().begin(), mission.records().end());
-  run.record = run.records.front();
   std::ofstream(run.folder.path() + "/events.log") << log;
   std::ofstream(run.folder.path() + "/config.toml") << flight.config_text;
   std::ofstream(run.folder.path() + "/summary.json") << "{}\n";
@@ -113,8 +111,9 @@ SCENARIO("a logged spiral run replays to the mission's own decisions, plans and 
   GIVEN("a spiral run whose fiducial lies 15 mm past where it is believed") {
     LoggedRun run;
     fly(run);
-    REQUIRE(run.record.state == mission::FiducialState::kIntercepted);
-    REQUIRE(run.record.plans >= 1);
+    REQUIRE(run.records.size() == 1);
+    REQUIRE(run.records[0].state == mission::FiducialState::kIntercepted);
+    REQUIRE(run.records[0].plans >= 1);
     WHEN("its folder is read and replayed") {
       const RunLogContents log = read_run_log(run.folder.path());
       const ReplayResult replay = replay_run(log);
@@ -123,10 +122,10 @@ SCENARIO("a logged spiral run replays to the mission's own decisions, plans and 
         REQUIRE(replay.ran);
         CHECK(replay.matches_log);
         REQUIRE(replay.records.size() == 1);
-        CHECK(replay.records[0].search_time == run.record.search_time);
-        CHECK(replay.records[0].position_error == run.record.position_error);
-        CHECK(replay.records[0].points_tried == run.record.points_tried);
-        CHECK(replay.records[0].plans == run.record.plans);
+        CHECK(replay.records[0].search_time == run.records[0].search_time);
+        CHECK(replay.records[0].position_error == run.records[0].position_error);
+        CHECK(replay.records[0].points_tried == run.records[0].points_tried);
+        CHECK(replay.records[0].plans == run.records[0].plans);
       }
       THEN("the first search lies on eq. 1's spiral about p_i, as many points as logged") {
         REQUIRE(replay.plans.size() >= 2);
@@ -172,8 +171,19 @@ SCENARIO("a logged spiral run replays to the mission's own decisions, plans and 
             }
           }
         }
-        CHECK(static_cast<int>(logged.size()) == run.record.points_tried);
+        CHECK(static_cast<int>(logged.size()) == run.records[0].points_tried);
         CHECK(reached == logged);
+      }
+      AND_WHEN("its header names a method there is none of") {
+        RunLogContents bad = log;
+        bad.header.method = "zigzag";
+        const ReplayResult refused = replay_run(bad);
+        THEN("the replay does not run and says which file and which method") {
+          CHECK_FALSE(refused.ran);
+          CHECK(refused.not_run.find("/events.log: the header's --method") != std::string::npos);
+          CHECK(refused.not_run.find("\"bayesian-6dof\"") != std::string::npos);
+          CHECK(refused.not_run.find("found \"zigzag\"") != std::string::npos);
+        }
       }
       AND_WHEN("it is reported") {
         RunReportInputs inputs;
@@ -190,7 +200,7 @@ SCENARIO("a logged spiral run replays to the mission's own decisions, plans and 
           CHECK(plans.find(" nan nan nan ") != std::string::npos);
           const RunFigures figures = run_figures(inputs);
           CHECK(figures.intercepted == 1);
-          CHECK(figures.worst_error == run.record.position_error);
+          CHECK(figures.worst_error == run.records[0].position_error);
         }
       }
     }

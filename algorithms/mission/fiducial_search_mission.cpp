@@ -146,6 +146,22 @@ Vec2 FiducialSearchMission::believed_base_position(double t, const MissionInputs
   return config_.start_position + direction * (config_.base_speed * (t - start_time_));
 }
 
+std::optional<estimation::PositionMarginal> FiducialSearchMission::belief_base_moments(
+    double t, const MissionInputs& in) const {
+  if (!uses_belief() || !belief_active_) {
+    return std::nullopt;
+  }
+  const double total = tilt_belief_ ? tilt_belief_->total() : belief_.total();
+  if (!(total > 0.0)) {
+    return std::nullopt;  // every hypothesis missed: nothing left to describe
+  }
+  const Mat2 g = error_growth().map(t - filter_time_);
+  const Vec2 mean_error = tilt_belief_ ? tilt_belief_->mean_error() : Vec2(belief_.mean() / total);
+  const Mat2 covariance = tilt_belief_ ? tilt_belief_->error_covariance() : belief_.covariance();
+  return estimation::PositionMarginal{believed_base_position(t, in) + g * mean_error,
+                                      g * covariance * g.transpose()};
+}
+
 Vec2 FiducialSearchMission::fiducial_in_base(std::size_t i, double t,
                                              const MissionInputs& in) const {
   return rotate(-believed_heading(in), config_.fiducials[i] - believed_base_position(t, in));

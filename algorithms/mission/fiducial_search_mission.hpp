@@ -40,6 +40,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 
 #include "algorithms/common/fixed_vector.hpp"
 #include "algorithms/common/random.hpp"
@@ -111,6 +112,11 @@ class FiducialSearchMission {
   // The believed base position in W at time t (see the top of this file).
   [[nodiscard]] Vec2 believed_base_position(double t, const MissionInputs& in) const;
   [[nodiscard]] double believed_heading(const MissionInputs& in) const;
+  // The bayesian methods' belief as a base position (W) at time t, for reports: the believed
+  // base plus G(t) m_e, covariance G Sigma_e G^T, with m_e and Sigma_e the belief's moments after
+  // the misses it was told (G: ErrorGrowth::map). Nothing while no belief is active.
+  [[nodiscard]] std::optional<estimation::PositionMarginal> belief_base_moments(
+      double t, const MissionInputs& in) const;
   [[nodiscard]] const estimation::ConstantVelocityFilter& filter() const { return filter_; }
   [[nodiscard]] double filter_time() const { return filter_time_; }  // its last update (s)
   // The bayesian belief over the base's position error for the current fiducial.

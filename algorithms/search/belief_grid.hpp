@@ -75,6 +75,16 @@ struct BeliefGridParams {
   double tail_scale = 2.5;     // kappa
 };
 
+// Cov = S / w - m m^T, m = sum(w e) / w, from a belief's total w, sum of w e and sum of w e e^T.
+[[nodiscard]] inline Mat2 moments_covariance(double total, const Vec2& weighted_sum,
+                                             const Mat2& weighted_square) {
+  if (!(total > 0.0)) {
+    return Mat2::Zero();
+  }
+  const Vec2 m = weighted_sum / total;
+  return weighted_square / total - m * m.transpose();
+}
+
 template <std::size_t N>
 class BeliefGrid {
  public:
@@ -392,6 +402,22 @@ class BeliefGrid {
       }
     }
     return m;
+  }
+  // Its second moment about zero, sum of w e e^T (W), for reports.
+  [[nodiscard]] Mat2 second_moment() const {
+    Mat2 m = Mat2::Zero();
+    for (std::size_t i = 0; i < N; ++i) {
+      for (std::size_t j = 0; j < N; ++j) {
+        const Vec2 e = cell_error(i, j);
+        m += weights_[i * N + j] * (e * e.transpose());
+      }
+    }
+    return m;
+  }
+  // Its covariance (W, m^2) as a normalised distribution, for reports: the moments of what the
+  // misses have left, not a Gaussian fitted to it. Zero for a belief with no mass.
+  [[nodiscard]] Mat2 covariance() const {
+    return moments_covariance(total(), mean(), second_moment());
   }
   [[nodiscard]] double cell_u() const { return cell_u_; }
   [[nodiscard]] double cell_w() const { return cell_w_; }

@@ -202,6 +202,16 @@ class TiltBelief {
     const double t = total();
     return t > 0.0 ? Vec2(m / t) : Vec2(Vec2::Zero());
   }
+  // The position error's covariance over every lean (W, m^2), for reports (belief_grid.hpp).
+  [[nodiscard]] Mat2 error_covariance() const {
+    Vec2 sum = Vec2::Zero();
+    Mat2 square = Mat2::Zero();
+    for (const Grid& layer : layers_) {
+      sum += layer.mean();
+      square += layer.second_moment();
+    }
+    return moments_covariance(total(), sum, square);
+  }
   [[nodiscard]] Vec2 mean_lean() const {
     Vec2 m = Vec2::Zero();
     for (std::size_t k = 0; k < kLayers; ++k) {

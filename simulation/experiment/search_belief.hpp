@@ -28,27 +28,15 @@ struct GridMoments {
   Mat2 covariance = Mat2::Zero();  // Cov[e], W (m^2)
 };
 
-// Mean and covariance of a belief grid's weights at the cells' centres.
+// Mean and covariance of a belief grid's weights at the cells' centres (belief_grid.hpp).
 template <std::size_t N>
 [[nodiscard]] GridMoments grid_moments(const search::BeliefGrid<N>& grid) {
   GridMoments m;
-  for (std::size_t i = 0; i < N; ++i) {
-    for (std::size_t j = 0; j < N; ++j) {
-      m.total += grid.weight(i, j);
-      m.mean += grid.weight(i, j) * grid.cell_error(i, j);
-    }
+  m.total = grid.total();
+  if (m.total > 0.0) {
+    m.mean = grid.mean() / m.total;
+    m.covariance = grid.covariance();
   }
-  if (!(m.total > 0.0)) {
-    return m;
-  }
-  m.mean /= m.total;
-  for (std::size_t i = 0; i < N; ++i) {
-    for (std::size_t j = 0; j < N; ++j) {
-      const Vec2 d = grid.cell_error(i, j) - m.mean;
-      m.covariance += grid.weight(i, j) * d * d.transpose();
-    }
-  }
-  m.covariance /= m.total;
   return m;
 }
 

@@ -41,6 +41,12 @@ ReplayedPlan capture_plan(const mission::FiducialSearchMission& m, const Mission
     // the wider prediction; the report says which.
     plan.has_covariance = true;
     plan.belief_covariance = m.filter().position_marginal().covariance;
+  } else if (const auto belief = m.belief_base_moments(why.time, in)) {
+    // The bayesian methods plan from their belief, the filter's prediction after the misses
+    // told to it: its mean and the moments of what is left.
+    plan.belief_mean = belief->mean;
+    plan.has_covariance = true;
+    plan.belief_covariance = belief->covariance;
   }
   const double heading = m.believed_heading(in);
   for (const mission::Waypoint& w : m.plan()) {

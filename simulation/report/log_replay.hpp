@@ -33,8 +33,9 @@ struct ReplayedPlan {
   double time = 0.0;  // mission clock (s)
   int fiducial = -1;
   // What the robot believed of its base when it planned: stochastic, the filter's mean
-  // predicted to `time` and the position covariance eq. 6 sampled; spiral, odometry (no
-  // covariance: the deterministic baseline has no filter).
+  // predicted to `time` and the position covariance eq. 6 sampled; the bayesian methods, their
+  // belief's mean and covariance after the misses told to it (not a Gaussian: its moments);
+  // the spirals, odometry or the filter's mean (no covariance: the spiral samples nothing).
   Vec2 belief_mean = Vec2::Zero();
   bool has_covariance = false;
   Mat2 belief_covariance = Mat2::Zero();

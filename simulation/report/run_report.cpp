@@ -441,6 +441,12 @@ void write_markdown(std::ostream& out, const RunReportInputs& in, const RunFigur
              in.replay.config.sampling == mission::SamplingCovariance::kPredicted) {
     out << "\n(sampling = predicted: the ellipse is the last update's covariance, narrower than "
            "the prediction the sampler drew from)\n";
+  } else if (in.replay.config.method == mission::SearchMethod::kBayesian ||
+             in.replay.config.method == mission::SearchMethod::kBayesian6dof) {
+    out << "\n(" << mission::to_string(in.replay.config.method)
+        << ": the base and ellipse are the belief's mean and 2σ moments when it planned, after "
+           "the misses told to it; its prior is the filter's prediction widened by the aim error "
+           "and a heavier tail, and what misses leave is no Gaussian)\n";
   }
 
   out << "\n## Simulated world's truth\n\n";

@@ -48,9 +48,10 @@ MissionConfig one_fiducial(SearchMethod method, const Vec2& believed, double spe
 }
 
 // Runs until the mission ends or max_time passes; returns the tally of its events, each also
-// handed to on_event as it happens (the mission as it stands right after the step).
+// handed to on_event as it happens (the mission as it stands right after the step, with the
+// inputs of that step).
 EventTally run(FiducialSearchMission& mission, ScriptedWorld& world, double max_time,
-               const std::function<void(const MissionEvent&)>& on_event = {}) {
+               const std::function<void(const MissionEvent&, const MissionInputs&)>& on_event) {
   EventTally tally;
   MissionInputs in;
   MissionOutputs out;
@@ -60,7 +61,7 @@ EventTally run(FiducialSearchMission& mission, ScriptedWorld& world, double max_
     world.apply(out);
     for (const auto& e : out.events) {
       if (on_event) {
-        on_event(e);
+        on_event(e, in);
       }
       tally.approaches += e.kind == EventKind::kApproach;
       tally.searches += e.kind == EventKind::kSearchStarted;
@@ -75,6 +76,15 @@ EventTally run(FiducialSearchMission& mission, ScriptedWorld& world, double max_
     world.advance(kStep, in);
   }
   return tally;
+}
+
+EventTally run(FiducialSearchMission& mission, ScriptedWorld& world, double max_time,
+               const std::function<void(const MissionEvent&)>& on_event = {}) {
+  return run(mission, world, max_time, [&](const MissionEvent& e, const MissionInputs&) {
+    if (on_event) {
+      on_event(e);
+    }
+  });
 }
 
 ScriptedWorld world_for(const MissionConfig& config, const Vec2& true_fiducial) {
@@ -493,5 +503,75 @@ SCENARIO("the next fiducial's search starts from the filter with the last hit in
       REQUIRE(search_half_extent > 0.0);
       CHECK(search_half_extent == Approx(filter_half_extent).epsilon(1e-9));
     }
+  }
+}
+
+SCENARIO("a report reads the bayesian belief as a base position with its moments") {
+  const Vec2 fiducial(0.40, 0.34);
+  MissionConfig config = one_fiducial(SearchMethod::kBayesian, fiducial, 0.03);
+  config.start_position_sigma = 0.01;
+  FiducialSearchMission mission(config);
+  ScriptedWorld world = world_for(config, fiducial);
+  world.sensor_works = false;  // every point misses
+  bool seen_approach = false;
+  bool seen_later_plan = false;
+  Vec2 approach_mean = Vec2::Zero();
+  Vec2 believed_base = Vec2::Zero();
+  fidseek::Mat2 approach_covariance = fidseek::Mat2::Zero();
+  fidseek::Mat2 prior = fidseek::Mat2::Zero();
+  double late_determinant = 0.0;
+  static_cast<void>(run(mission, world, 60.0, [&](const MissionEvent& e, const MissionInputs& in) {
+    const auto moments = mission.belief_base_moments(e.time, in);
+    if (e.kind == EventKind::kApproach && moments) {
+      seen_approach = true;
+      approach_mean = moments->mean;
+      approach_covariance = moments->covariance;
+      believed_base = mission.believed_base_position(e.time, in);
+      fidseek::estimation::ConstantVelocityFilter predicted = mission.filter();
+      REQUIRE(predicted.predict(e.time - mission.filter_time()) ==
+              fidseek::estimation::FilterStatus::kOk);
+      prior = predicted.position_marginal().covariance +
+              config.bayesian.aim_sigma * config.bayesian.aim_sigma * fidseek::Mat2::Identity();
+    }
+    if (e.kind == EventKind::kReplanned && moments && seen_approach && !seen_later_plan &&
+        mission.records()[0].points_tried >= 8) {
+      seen_later_plan = true;
+      late_determinant = moments->covariance.determinant();
+    }
+  }));
+  THEN("at the approach it is the filter's prior, widened by the grid's heavier tail") {
+    REQUIRE(seen_approach);
+    // The belief starts at the approach (G = I then), symmetric about the filter's mean.
+    CHECK((approach_mean - believed_base).norm() < 1e-9);
+    // The prior N(0, S) is the scale mixture (1 - eps) N(0, S) + eps N(0, kappa^2 S), eps 0.2,
+    // kappa 2.5, on a box +-3 wide sigmas per track axis (belief_grid.hpp). Per axis the core
+    // is whole (+-7.5 of its sigmas); the wide part keeps erf(3 / sqrt 2)^2 of its mass and
+    // 1 - 6 phi(3) / erf(3 / sqrt 2) = 0.97333 of its variance: the factor is
+    // (0.8 + 0.2 * 0.99461 * 6.25 * 0.97333) / (0.8 + 0.2 * 0.99461) = 2.0126.
+    const double k = 3.0;
+    const double kept = std::erf(k / std::sqrt(2.0));
+    const double variance = 1.0 - 2.0 * k * std::exp(-0.5 * k * k) / std::sqrt(2.0 * M_PI) / kept;
+    const double eps = config.bayesian.grid.tail_weight;
+    const double kappa2 = config.bayesian.grid.tail_scale * config.bayesian.grid.tail_scale;
+    const double factor =
+        ((1.0 - eps) + eps * kept * kept * kappa2 * variance) / ((1.0 - eps) + eps * kept * kept);
+    REQUIRE(std::abs(prior(0, 1)) < 1e-12);  // heading 0: the box is the grid's own axes
+    CHECK(approach_covariance(0, 0) == Approx(factor * prior(0, 0)).epsilon(1e-2));
+    CHECK(approach_covariance(1, 1) == Approx(factor * prior(1, 1)).epsilon(1e-2));
+  }
+  THEN("after eight misses it is no longer the prior: the misses moved mass to its edges") {
+    REQUIRE(seen_later_plan);
+    // A hole where the points were, mass pushed outward: wider than the prior it came from.
+    CHECK(late_determinant > approach_covariance.determinant());
+  }
+  THEN("a method without a belief has none to report") {
+    MissionConfig spiral = one_fiducial(SearchMethod::kSpiral, fiducial, 0.03);
+    FiducialSearchMission other(spiral);
+    ScriptedWorld w = world_for(spiral, fiducial);
+    bool any = false;
+    static_cast<void>(run(other, w, 20.0, [&](const MissionEvent& e, const MissionInputs& in) {
+      any = any || other.belief_base_moments(e.time, in).has_value();
+    }));
+    CHECK_FALSE(any);
   }
 }

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstddef>
+#include <memory>
 
 using fidseek::Mat2;
 using fidseek::Vec2;
@@ -357,6 +358,64 @@ SCENARIO("the summed-area table bounds a disc's mass by its box of cells") {
         }
       }
       CHECK(boxes_below_total > 100);
+    }
+  }
+}
+
+SCENARIO("a belief's covariance is the moments of what it holds, not of its prior") {
+  // One-dimensional Gaussian truncated at +-k sigma: variance sigma^2 (1 - 2 k phi(k) / erf(k /
+  // sqrt 2)), phi the standard normal density.
+  const auto truncated = [](double k) {
+    const double phi = std::exp(-0.5 * k * k) / std::sqrt(2.0 * M_PI);
+    return 1.0 - 2.0 * k * phi / std::erf(k / std::sqrt(2.0));
+  };
+  GIVEN("sigma 10 mm along and 5 mm across a track at 0.3 rad, +-3 sigma on 128 x 128 cells") {
+    const double heading = 0.3;
+    Mat2 r;
+    r << std::cos(heading), -std::sin(heading), std::sin(heading), std::cos(heading);
+    const Mat2 track = Vec2(1e-4, 2.5e-5).asDiagonal();
+    auto belief = std::make_unique<BeliefGrid<128>>();
+    BeliefGridParams params = plain_gaussian();
+    params.min_cell = 1e-4;  // the 1 mm default would widen both axes past +-3 sigma
+    REQUIRE(belief->reset(r * track * r.transpose(), heading, params) == SearchStatus::kOk);
+    THEN("it is R diag(0.9733 sigma_u^2, 0.9733 sigma_w^2) R^T: the box cuts both axes") {
+      // 1 - 6 phi(3) / erf(3 / sqrt 2) = 0.97333; the cells (0.47 mm, 0.23 mm) add h^2 / 12,
+      // 2e-4 of the variance.
+      const Mat2 expected = truncated(3.0) * r * track * r.transpose();
+      const Mat2 got = belief->covariance();
+      CHECK(got(0, 0) == Approx(expected(0, 0)).epsilon(1e-3));
+      CHECK(got(1, 1) == Approx(expected(1, 1)).epsilon(1e-3));
+      CHECK(got(0, 1) == Approx(expected(0, 1)).epsilon(1e-3));
+      CHECK(got(1, 0) == Approx(got(0, 1)));
+    }
+  }
+  GIVEN("sigma 10 mm isotropic, +-5 sigma, a miss with p_d = 0.9 over a 10 mm disc at its centre") {
+    auto belief = std::make_unique<BeliefGrid<128>>();
+    BeliefGridParams params = plain_gaussian();
+    params.extent_sigmas = 5.0;
+    params.min_cell = 1e-4;  // 0.78 mm cells, not the 1 mm default
+    REQUIRE(belief->reset(1e-4 * Mat2::Identity(), 0.0, params) == SearchStatus::kOk);
+    static_cast<void>(belief->observe_miss(Vec2::Zero(), 0.01, 0.9));
+    THEN("the hole widens it to sigma^2 (1 - p (1 - e^-a (1 + a))) / (1 - p (1 - e^-a))") {
+      // r^2 / sigma^2 is chi-square with 2 degrees of freedom: P(r <= c) = 1 - e^-a and
+      // E[r^2; r <= c] = 2 sigma^2 (1 - e^-a (1 + a)), a = c^2 / (2 sigma^2) = 0.5. Per axis
+      // half of E[r^2] over what is left: 1.0e-4 * 0.91883 / 0.64587 = 1.4226e-4. The disc is
+      // 12.8 cells across its radius; its cell-centre edge leaves ~0.5 % of its mass in doubt.
+      const double a = 0.5;
+      const double p = 0.9;
+      const double expected =
+          1e-4 * (1.0 - p * (1.0 - std::exp(-a) * (1.0 + a))) / (1.0 - p * (1.0 - std::exp(-a)));
+      const Mat2 got = belief->covariance();
+      CHECK(got(0, 0) == Approx(expected).epsilon(5e-3));
+      CHECK(got(1, 1) == Approx(expected).epsilon(5e-3));
+      CHECK(std::abs(got(0, 1)) < 1e-9);
+    }
+    THEN("a belief with no mass left has no covariance rather than a NaN") {
+      // A certain miss over a 1 m disc, the whole grid.
+      static_cast<void>(belief->observe_miss_unnormalised(belief->disc_map(Mat2::Identity()),
+                                                          Vec2::Zero(), 1.0, 1.0));
+      REQUIRE(belief->total() == 0.0);
+      CHECK(belief->covariance() == Mat2::Zero());
     }
   }
 }

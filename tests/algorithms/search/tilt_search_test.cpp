@@ -369,3 +369,42 @@ SCENARIO("the 6DOF plan leans once the upright hypotheses are searched, and neve
     CHECK(leaning > 0);
   }
 }
+
+SCENARIO("the position error's covariance counts every lean class with its own misses") {
+  GIVEN(
+      "sigma 10 mm isotropic over +-5 sigma, 3 x 3 lean classes 0.4 apart, and a miss with "
+      "p_d = 0.9 over a 10 mm disc at the centre, the beam leaning with the middle class") {
+    auto belief = std::make_unique<TiltBelief<128, 3>>();
+    BeliefGridParams params = no_tail();
+    params.extent_sigmas = 5.0;
+    params.min_cell = 1e-4;  // 0.78 mm cells, not the 1 mm default
+    LeanPrior prior;
+    prior.sigma = 0.4;
+    prior.step = 0.4;
+    prior.tube_height = kHeight;
+    REQUIRE(belief->reset(kSigma * kSigma * Mat2::Identity(), 0.0, params, prior) ==
+            SearchStatus::kOk);
+    const double untouched = belief->error_covariance()(0, 0);
+    static_cast<void>(belief->observe_miss(belief->disc_map(Mat2::Identity()), Vec2::Zero(),
+                                           Vec2::Zero(), 0.01, 0.9));
+    THEN("before it, sigma^2 in every class; after it, only the middle class has the hole") {
+      // +-5 sigma leaves 1.5e-5 of the variance out.
+      CHECK(untouched == Approx(kSigma * kSigma).epsilon(1e-3));
+      // The other classes' lenses are H 0.4 = 26.7 mm apart, more than 2c = 20 mm: empty. The
+      // middle class holds w = 1 / (1 + 2 e^-0.5)^2 = 0.2069 of the prior. In it, r^2 / sigma^2
+      // is chi-square(2): P(r <= c) = 1 - e^-a, E[r^2; r <= c] = 2 sigma^2 (1 - e^-a (1 + a)),
+      // a = c^2 / (2 sigma^2) = 0.5. Per axis, over what is left:
+      // sigma^2 (1 - w p (1 - e^-a (1 + a))) / (1 - w p (1 - e^-a)) = 1.0785e-4.
+      const double w = 1.0 / std::pow(1.0 + 2.0 * std::exp(-0.5), 2);
+      const double a = 0.5;
+      const double p = 0.9;
+      const double expected = kSigma * kSigma * (1.0 - w * p * (1.0 - std::exp(-a) * (1.0 + a))) /
+                              (1.0 - w * p * (1.0 - std::exp(-a)));
+      const Mat2 got = belief->error_covariance();
+      CHECK(got(0, 0) == Approx(expected).epsilon(2e-3));
+      CHECK(got(1, 1) == Approx(expected).epsilon(2e-3));
+      CHECK(std::abs(got(0, 1)) < 1e-9);
+      CHECK(belief->mean_error().norm() < 1e-9);
+    }
+  }
+}

@@ -262,6 +262,18 @@ SCENARIO("a logged run with a wait for the reach replays to the same decisions a
         CHECK(approaches == 2);
         CHECK_FALSE(searched_before_second_approach);
       }
+      THEN("every plan carries the belief it was made from: a 2-sigma ellipse to draw") {
+        REQUIRE(replay.ran);
+        REQUIRE_FALSE(replay.plans.empty());
+        for (const ReplayedPlan& plan : replay.plans) {
+          CHECK(plan.has_covariance);
+          // A covariance: finite, symmetric, positive definite.
+          CHECK(plan.belief_covariance.allFinite());
+          CHECK(std::abs(plan.belief_covariance(0, 1) - plan.belief_covariance(1, 0)) <=
+                1e-12 * plan.belief_covariance.trace());
+          CHECK(plan.belief_covariance.determinant() > 0.0);
+        }
+      }
     }
   }
 }

@@ -283,8 +283,11 @@ void write_figures(std::ostream& out, const RunReportInputs& in, const RunFigure
       << "set xrange [-45:45]\nset yrange [-45:45]\nset xtics 15\nset ytics 15\n"
       << "set multiplot layout " << rows << "," << columns << " title \"" << in.log.name
       << ": searches (filled: moved to, in order; pale: planned, not reached; grey: "
-         "compensated; red ring: 2σ region eq. 6 sampled; black: aperture; star: hit)\" "
-         "noenhanced font \",10\"\n";
+         "compensated; red ring: "
+      << (in.replay.config.method == mission::SearchMethod::kStochastic
+              ? "2σ region eq. 6 sampled"
+              : "2σ of the belief planned from")
+      << "; black: aperture; star: hit)\" noenhanced font \",10\"\n";
   for (const FiducialLine& f : figures.fiducials) {
     const std::string i = std::to_string(f.index);
     // Column `c` (m, W) as mm from p_i along x or y.

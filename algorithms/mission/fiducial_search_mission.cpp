@@ -113,9 +113,7 @@ FiducialSearchMission::FiducialSearchMission(const MissionConfig& config,
   }
 }
 
-bool FiducialSearchMission::uses_belief() const {
-  return config_.method == SearchMethod::kBayesian || config_.method == SearchMethod::kBayesian6dof;
-}
+bool FiducialSearchMission::uses_belief() const { return mission::uses_belief(config_.method); }
 
 bool FiducialSearchMission::tilts_tool() const {
   return config_.method == SearchMethod::kBayesian6dof ||

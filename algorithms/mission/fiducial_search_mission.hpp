@@ -28,9 +28,10 @@
 //                the hit implies, z = p_i - R(theta) g, g the tool's ground point in B from the
 //                arm's joints at the edge time (DESIGN.md "Observation").
 //   missed       p_i was passed (left the reach behind the arm), or left it where it cannot
-//                come back, without a hit. A tube put back ahead of the reach by a filter
-//                update (a hit's observation settling) is waited for again, not missed
-//                (kWaitingForReach, then a second kApproach).
+//                come back, without a hit. A tube out of reach ahead of the arm on a line that
+//                will cross the reach (a filter update put it back there, or the line passes
+//                inside the inner reach) is waited for again, not missed (kWaitingForReach,
+//                then a second kApproach when it comes into reach).
 // After the last fiducial the base stops. An abort request stops the base and holds the arm; a
 // sensor on for longer than sensor_stuck_after is a fault that does the same.
 //
@@ -114,7 +115,10 @@ class FiducialSearchMission {
   [[nodiscard]] double believed_heading(const MissionInputs& in) const;
   // The bayesian methods' belief as a base position (W) at time t, for reports: the believed
   // base plus G(t) m_e, covariance G Sigma_e G^T, with m_e and Sigma_e the belief's moments after
-  // the misses it was told (G: ErrorGrowth::map). Nothing while no belief is active.
+  // the misses it was told (G: ErrorGrowth::map). It is the belief as the planner maps it: the
+  // part of the predicted error G's linear map leaves out (P(tau) - C P(tau_b)^-1 C^T, a few
+  // per cent of the variance seconds after the belief started) is not in it. Nothing while no
+  // belief is active.
   [[nodiscard]] std::optional<estimation::PositionMarginal> belief_base_moments(
       double t, const MissionInputs& in) const;
   [[nodiscard]] const estimation::ConstantVelocityFilter& filter() const { return filter_; }

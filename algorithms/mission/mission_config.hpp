@@ -66,6 +66,10 @@ const char* to_string(SearchMethod method);
 [[nodiscard]] constexpr bool uses_filter(SearchMethod method) {
   return method != SearchMethod::kSpiral;
 }
+// Whether the method plans from a belief grid (bayesian, bayesian-6dof) over the filter's.
+[[nodiscard]] constexpr bool uses_belief(SearchMethod method) {
+  return method == SearchMethod::kBayesian || method == SearchMethod::kBayesian6dof;
+}
 
 // What the `bayesian` method (and the spiral-filter control) knows of the base, from the
 // robot's configuration: spec-sheet and calibration figures, never a world's hidden errors.

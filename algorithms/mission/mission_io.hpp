@@ -78,8 +78,9 @@ enum class EventKind : std::uint8_t {
   kForeignReflector,  // the sensor fired far from the fiducial searched for: ignored
   kMissed,            // the fiducial left reach without a hit
   // The fiducial is out of reach ahead of the arm, on a line that crosses the reach as the
-  // base drives on (a hit's observation moved the believed base back): its plan is dropped and
-  // it is waited for, not missed; a second kApproach follows.
+  // base drives on (a hit's observation moved the believed base back, or the line passes inside
+  // the inner reach): its plan is dropped and it is waited for, not missed; a second kApproach
+  // follows when it comes into reach.
   kWaitingForReach,
   kPlanFailed,   // planning failed (status in `code`)
   kSensorStuck,  // the sensor stayed on too long: the run stops

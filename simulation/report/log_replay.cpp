@@ -44,6 +44,7 @@ ReplayedPlan capture_plan(const mission::FiducialSearchMission& m, const Mission
   } else if (const auto belief = m.belief_base_moments(why.time, in)) {
     // The bayesian methods plan from their belief, the filter's prediction after the misses
     // told to it: its mean and the moments of what is left.
+    plan.belief_offset = belief->mean - plan.belief_mean;
     plan.belief_mean = belief->mean;
     plan.has_covariance = true;
     plan.belief_covariance = belief->covariance;

@@ -37,6 +37,9 @@ struct ReplayedPlan {
   // belief's mean and covariance after the misses told to it (not a Gaussian: its moments);
   // the spirals, odometry or the filter's mean (no covariance: the spiral samples nothing).
   Vec2 belief_mean = Vec2::Zero();
+  // belief_mean less the filter's (or odometry's) believed base: G m_e for the bayesian methods,
+  // where the misses have moved the belief's mean; zero for the others.
+  Vec2 belief_offset = Vec2::Zero();
   bool has_covariance = false;
   Mat2 belief_covariance = Mat2::Zero();
   std::vector<ReplayedPoint> points;

@@ -103,7 +103,7 @@ void write_plans_and_points(const std::string& folder, const RunReportInputs& in
       folder + "/plans.dat",
       "plan kind(0 approach,1 search,2 replan) fiducial time_s belief_x_m belief_y_m "
       "ellipse_major_m ellipse_minor_m ellipse_angle_deg fiducial_x_m fiducial_y_m points "
-      "true_base_x_m true_base_y_m");
+      "true_base_x_m true_base_y_m belief_offset_x_m belief_offset_y_m");
   std::ofstream points =
       data_file(folder + "/points.dat",
                 "order plan kind fiducial point reached planned_x_m planned_y_m "
@@ -131,7 +131,8 @@ void write_plans_and_points(const std::string& folder, const RunReportInputs& in
           << ' ' << plan.belief_mean.x() << ' ' << plan.belief_mean.y() << ' ' << e.major << ' '
           << e.minor << ' ' << e.angle_deg << ' ' << fiducial.x() << ' ' << fiducial.y() << ' '
           << plan.points.size() << ' ' << (truth ? truth->x() : kNaN) << ' '
-          << (truth ? truth->y() : kNaN) << '\n';
+          << (truth ? truth->y() : kNaN) << ' ' << plan.belief_offset.x() << ' '
+          << plan.belief_offset.y() << '\n';
     if (p > 0 && in.replay.plans[p - 1].fiducial != plan.fiducial) {
       points << '\n';  // gnuplot's lines join one fiducial's points only
     }
@@ -283,11 +284,13 @@ void write_figures(std::ostream& out, const RunReportInputs& in, const RunFigure
       << "set xrange [-45:45]\nset yrange [-45:45]\nset xtics 15\nset ytics 15\n"
       << "set multiplot layout " << rows << "," << columns << " title \"" << in.log.name
       << ": searches (filled: moved to, in order; pale: planned, not reached; grey: "
-         "compensated; red ring: "
+         "compensated; "
       << (in.replay.config.method == mission::SearchMethod::kStochastic
-              ? "2σ region eq. 6 sampled"
-              : "2σ of the belief planned from")
-      << "; black: aperture; star: hit)\" noenhanced font \",10\"\n";
+              ? "red ring: 2σ region eq. 6 sampled; "
+          : mission::uses_belief(in.replay.config.method)
+              ? "red ring: 2σ of the belief planned from; "
+              : "")
+      << "black: aperture; star: hit)\" noenhanced font \",10\"\n";
   for (const FiducialLine& f : figures.fiducials) {
     const std::string i = std::to_string(f.index);
     // Column `c` (m, W) as mm from p_i along x or y.
@@ -295,8 +298,12 @@ void write_figures(std::ostream& out, const RunReportInputs& in, const RunFigure
       return "(1000*($" + std::to_string(c) + "-" + fixed(y ? f.nominal.y() : f.nominal.x(), 17) +
              "))";
     };
-    out << "set title \"fiducial " << f.index + 1 << ": " << f.state << "\"\n"
-        << "plot \"plans.dat\" using ($3==" << i << "?0:1/0):(0):(1000*$7):(1000*$8):9 with "
+    out << "set title \"fiducial " << f.index + 1 << ": " << f.state
+        << "\"\n"
+        // The ring about p_i - G m_e: the bayesian belief's points aim at p_i less the error
+        // they test (G m_e: plans.dat's belief offset, zero for the stochastic method).
+        << "plot \"plans.dat\" using ($3==" << i
+        << "?-1000*$15:1/0):(-1000*$16):(1000*$7):(1000*$8):9 with "
         << "ellipses lc rgb \"#c00000\", \\\n"
         << "     \"points.dat\" using ($4==" << i << "&&$12==1?" << dxy(7, false)
         << ":1/0):" << dxy(8, true)
@@ -444,12 +451,12 @@ void write_markdown(std::ostream& out, const RunReportInputs& in, const RunFigur
              in.replay.config.sampling == mission::SamplingCovariance::kPredicted) {
     out << "\n(sampling = predicted: the ellipse is the last update's covariance, narrower than "
            "the prediction the sampler drew from)\n";
-  } else if (in.replay.config.method == mission::SearchMethod::kBayesian ||
-             in.replay.config.method == mission::SearchMethod::kBayesian6dof) {
+  } else if (mission::uses_belief(in.replay.config.method)) {
     out << "\n(" << mission::to_string(in.replay.config.method)
         << ": the base and ellipse are the belief's mean and 2σ moments when it planned, after "
-           "the misses told to it; its prior is the filter's prediction widened by the aim error "
-           "and a heavier tail, and what misses leave is no Gaussian)\n";
+           "the misses told to it, as the planner maps them to that time; its prior is the "
+           "filter's prediction widened by the aim error and a heavier tail, and what misses "
+           "leave is no Gaussian)\n";
   }
 
   out << "\n## Simulated world's truth\n\n";

@@ -519,6 +519,7 @@ SCENARIO("a report reads the bayesian belief as a base position with its moments
   Vec2 believed_base = Vec2::Zero();
   fidseek::Mat2 approach_covariance = fidseek::Mat2::Zero();
   fidseek::Mat2 prior = fidseek::Mat2::Zero();
+  double approach_determinant = 0.0;  // of the belief over e itself, before G maps it
   double late_determinant = 0.0;
   static_cast<void>(run(mission, world, 60.0, [&](const MissionEvent& e, const MissionInputs& in) {
     const auto moments = mission.belief_base_moments(e.time, in);
@@ -526,6 +527,7 @@ SCENARIO("a report reads the bayesian belief as a base position with its moments
       seen_approach = true;
       approach_mean = moments->mean;
       approach_covariance = moments->covariance;
+      approach_determinant = mission.belief().covariance().determinant();
       believed_base = mission.believed_base_position(e.time, in);
       fidseek::estimation::ConstantVelocityFilter predicted = mission.filter();
       REQUIRE(predicted.predict(e.time - mission.filter_time()) ==
@@ -536,7 +538,7 @@ SCENARIO("a report reads the bayesian belief as a base position with its moments
     if (e.kind == EventKind::kReplanned && moments && seen_approach && !seen_later_plan &&
         mission.records()[0].points_tried >= 8) {
       seen_later_plan = true;
-      late_determinant = moments->covariance.determinant();
+      late_determinant = mission.belief().covariance().determinant();
     }
   }));
   THEN("at the approach it is the filter's prior, widened by the grid's heavier tail") {
@@ -547,7 +549,7 @@ SCENARIO("a report reads the bayesian belief as a base position with its moments
     // kappa 2.5, on a box +-3 wide sigmas per track axis (belief_grid.hpp). Per axis the core
     // is whole (+-7.5 of its sigmas); the wide part keeps erf(3 / sqrt 2)^2 of its mass and
     // 1 - 6 phi(3) / erf(3 / sqrt 2) = 0.97333 of its variance: the factor is
-    // (0.8 + 0.2 * 0.99461 * 6.25 * 0.97333) / (0.8 + 0.2 * 0.99461) = 2.0126.
+    // (0.8 + 0.2 * 0.99461 * 6.25 * 0.97333) / (0.8 + 0.2 * 0.99461) = 2.0123.
     const double k = 3.0;
     const double kept = std::erf(k / std::sqrt(2.0));
     const double variance = 1.0 - 2.0 * k * std::exp(-0.5 * k * k) / std::sqrt(2.0 * M_PI) / kept;
@@ -561,8 +563,9 @@ SCENARIO("a report reads the bayesian belief as a base position with its moments
   }
   THEN("after eight misses it is no longer the prior: the misses moved mass to its edges") {
     REQUIRE(seen_later_plan);
-    // A hole where the points were, mass pushed outward: wider than the prior it came from.
-    CHECK(late_determinant > approach_covariance.determinant());
+    // The belief over e (no G: the growth with time left out): a hole where the points were,
+    // the mass pushed outward, wider than the prior it came from.
+    CHECK(late_determinant > approach_determinant);
   }
   THEN("a method without a belief has none to report") {
     MissionConfig spiral = one_fiducial(SearchMethod::kSpiral, fiducial, 0.03);

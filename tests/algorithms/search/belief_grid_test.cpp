@@ -379,8 +379,8 @@ SCENARIO("a belief's covariance is the moments of what it holds, not of its prio
     params.min_cell = 1e-4;  // the 1 mm default would widen both axes past +-3 sigma
     REQUIRE(belief->reset(r * track * r.transpose(), heading, params) == SearchStatus::kOk);
     THEN("it is R diag(0.9733 sigma_u^2, 0.9733 sigma_w^2) R^T: the box cuts both axes") {
-      // 1 - 6 phi(3) / erf(3 / sqrt 2) = 0.97333; the cells (0.47 mm, 0.23 mm) add h^2 / 12,
-      // 2e-4 of the variance.
+      // 1 - 6 phi(3) / erf(3 / sqrt 2) = 0.97333. The weights are the density at the cells'
+      // centres (0.47 mm by 0.23 mm cells): the sums' error is far below 1e-3.
       const Mat2 expected = truncated(3.0) * r * track * r.transpose();
       const Mat2 got = belief->covariance();
       CHECK(got(0, 0) == Approx(expected(0, 0)).epsilon(1e-3));

@@ -391,10 +391,10 @@ SCENARIO("the position error's covariance counts every lean class with its own m
       // +-5 sigma leaves 1.5e-5 of the variance out.
       CHECK(untouched == Approx(kSigma * kSigma).epsilon(1e-3));
       // The other classes' lenses are H 0.4 = 26.7 mm apart, more than 2c = 20 mm: empty. The
-      // middle class holds w = 1 / (1 + 2 e^-0.5)^2 = 0.2069 of the prior. In it, r^2 / sigma^2
+      // middle class holds w = 1 / (1 + 2 e^-0.5)^2 = 0.20418 of the prior. In it, r^2 / sigma^2
       // is chi-square(2): P(r <= c) = 1 - e^-a, E[r^2; r <= c] = 2 sigma^2 (1 - e^-a (1 + a)),
       // a = c^2 / (2 sigma^2) = 0.5. Per axis, over what is left:
-      // sigma^2 (1 - w p (1 - e^-a (1 + a))) / (1 - w p (1 - e^-a)) = 1.0785e-4.
+      // sigma^2 (1 - w p (1 - e^-a (1 + a))) / (1 - w p (1 - e^-a)) = 1.0601e-4.
       const double w = 1.0 / std::pow(1.0 + 2.0 * std::exp(-0.5), 2);
       const double a = 0.5;
       const double p = 0.9;

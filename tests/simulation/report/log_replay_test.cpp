@@ -107,6 +107,18 @@ std::string read(const std::string& path) {
   return text.str();
 }
 
+// Writes the run's report into folder/report, as `fidseek-sim report` does with no truth.
+RunReportInputs report_without_truth(const RunLogContents& log, const ReplayResult& replay,
+                                     const std::string& folder) {
+  RunReportInputs inputs;
+  inputs.log = log;
+  inputs.replay = replay;
+  inputs.truth_source = "none in this test";
+  inputs.command = "test";
+  write_run_report(folder + "/report", inputs);
+  return inputs;
+}
+
 SCENARIO("a logged spiral run replays to the mission's own decisions, plans and records") {
   GIVEN("a spiral run whose fiducial lies 15 mm past where it is believed") {
     LoggedRun run;
@@ -186,12 +198,7 @@ SCENARIO("a logged spiral run replays to the mission's own decisions, plans and 
         }
       }
       AND_WHEN("it is reported") {
-        RunReportInputs inputs;
-        inputs.log = log;
-        inputs.replay = replay;
-        inputs.truth_source = "none in this test";
-        inputs.command = "test";
-        write_run_report(run.folder.path() + "/report", inputs);
+        const RunReportInputs inputs = report_without_truth(log, replay, run.folder.path());
         const std::string report = read(run.folder.path() + "/report/report.md");
         THEN("the report is complete, agrees with the replay and draws no ellipse for it") {
           CHECK(report.find("**Complete** run log") != std::string::npos);
@@ -272,6 +279,35 @@ SCENARIO("a logged run with a wait for the reach replays to the same decisions a
           CHECK(std::abs(plan.belief_covariance(0, 1) - plan.belief_covariance(1, 0)) <=
                 1e-12 * plan.belief_covariance.trace());
           CHECK(plan.belief_covariance.determinant() > 0.0);
+        }
+      }
+      AND_WHEN("it is reported") {
+        static_cast<void>(report_without_truth(log, replay, run.folder.path()));
+        const std::string report = read(run.folder.path() + "/report/report.md");
+        const std::string plans = read(run.folder.path() + "/report/plans.dat");
+        const std::string script = read(run.folder.path() + "/report/plots.gp");
+        THEN("every plan has its ellipse, the note says whose, the panels name the belief") {
+          // No ellipse columns left empty (the truth's columns are, with no truth here).
+          CHECK(plans.find(" nan nan nan ") == std::string::npos);
+          // Each row of the plans table ends "| <major> x <minor> |", never "| - |".
+          std::size_t rows = 0;
+          for (std::size_t at = report.find("\n| "); at != std::string::npos;
+               at = report.find("\n| ", at + 1)) {
+            const std::string row = report.substr(at + 1, report.find('\n', at + 1) - at - 1);
+            if (row.find(" | approach | ") != std::string::npos ||
+                row.find(" | search | ") != std::string::npos ||
+                row.find(" | replan | ") != std::string::npos) {
+              ++rows;
+              CHECK(row.find(" x ") != std::string::npos);
+              CHECK(row.find("| - |") == std::string::npos);
+            }
+          }
+          CHECK(rows == replay.plans.size());
+          CHECK(report.find("(bayesian: the base and ellipse are the belief's mean") !=
+                std::string::npos);
+          CHECK(script.find("red ring: 2σ of the belief planned from") != std::string::npos);
+          // The panels' ring sits at p_i less the belief's offset (plans.dat columns 15, 16).
+          CHECK(script.find("?-1000*$15:1/0):(-1000*$16)") != std::string::npos);
         }
       }
     }

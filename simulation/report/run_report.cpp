@@ -282,8 +282,10 @@ void write_figures(std::ostream& out, const RunReportInputs& in, const RunFigure
       << kSearchRowHeight * rows + 40 << "\nset output \"searches.\".ext\nset key off\n"
       << "set xlabel \"x - p_i (mm)\"\nset ylabel \"y - p_i (mm)\"\n"
       << "set xrange [-45:45]\nset yrange [-45:45]\nset xtics 15\nset ytics 15\n"
-      << "set multiplot layout " << rows << "," << columns << " title \"" << in.log.name
-      << ": searches (filled: moved to, in order; pale: planned, not reached; grey: "
+      << "set multiplot layout " << rows << "," << columns << " title \""
+      << in.log.name
+      // Two lines: on one, the key ran past the 1200 px figure and lost the run's name.
+      << ": searches\\n(filled: moved to, in order; pale: planned, not reached; grey: "
          "compensated; "
       << (in.replay.config.method == mission::SearchMethod::kStochastic
               ? "red ring: 2σ region eq. 6 sampled; "

@@ -149,15 +149,14 @@ std::optional<estimation::PositionMarginal> FiducialSearchMission::belief_base_m
   if (!uses_belief() || !belief_active_) {
     return std::nullopt;
   }
-  const double total = tilt_belief_ ? tilt_belief_->total() : belief_.total();
-  if (!(total > 0.0)) {
+  const search::BeliefMoments error =
+      tilt_belief_ ? tilt_belief_->error_moments() : belief_.moments();
+  if (!(error.total > 0.0)) {
     return std::nullopt;  // every hypothesis missed: nothing left to describe
   }
   const Mat2 g = error_growth().map(t - filter_time_);
-  const Vec2 mean_error = tilt_belief_ ? tilt_belief_->mean_error() : Vec2(belief_.mean() / total);
-  const Mat2 covariance = tilt_belief_ ? tilt_belief_->error_covariance() : belief_.covariance();
-  return estimation::PositionMarginal{believed_base_position(t, in) + g * mean_error,
-                                      g * covariance * g.transpose()};
+  return estimation::PositionMarginal{believed_base_position(t, in) + g * error.mean,
+                                      g * error.covariance * g.transpose()};
 }
 
 Vec2 FiducialSearchMission::fiducial_in_base(std::size_t i, double t,

@@ -75,14 +75,27 @@ struct BeliefGridParams {
   double tail_scale = 2.5;     // kappa
 };
 
-// Cov = S / w - m m^T, m = sum(w e) / w, from a belief's total w, sum of w e and sum of w e e^T.
-[[nodiscard]] inline Mat2 moments_covariance(double total, const Vec2& weighted_sum,
-                                             const Mat2& weighted_square) {
-  if (!(total > 0.0)) {
-    return Mat2::Zero();
+// A belief's weights as sums over its cells, for reports: w, sum of w e, sum of w e e^T (W).
+struct WeightSums {
+  double total = 0.0;
+  Vec2 first = Vec2::Zero();
+  Mat2 second = Mat2::Zero();
+};
+// Mean and covariance of what a belief holds, normalised: the moments of what the misses have
+// left, not a Gaussian fitted to it. Zero mean and covariance for a belief with no mass.
+struct BeliefMoments {
+  double total = 0.0;              // sum of the weights (1 for a normalised belief)
+  Vec2 mean = Vec2::Zero();        // E[e], W (m)
+  Mat2 covariance = Mat2::Zero();  // Cov[e] = S / w - m m^T, W (m^2)
+};
+[[nodiscard]] inline BeliefMoments moments_of(const WeightSums& sums) {
+  BeliefMoments m;
+  m.total = sums.total;
+  if (sums.total > 0.0) {
+    m.mean = sums.first / sums.total;
+    m.covariance = sums.second / sums.total - m.mean * m.mean.transpose();
   }
-  const Vec2 m = weighted_sum / total;
-  return weighted_square / total - m * m.transpose();
+  return m;
 }
 
 template <std::size_t N>
@@ -403,21 +416,22 @@ class BeliefGrid {
     }
     return m;
   }
-  // Its second moment about zero, sum of w e e^T (W), for reports.
-  [[nodiscard]] Mat2 second_moment() const {
-    Mat2 m = Mat2::Zero();
+  // Adds its weights' sums to `sums`, one pass over the cells (for reports).
+  void accumulate_sums(WeightSums& sums) const {
     for (std::size_t i = 0; i < N; ++i) {
       for (std::size_t j = 0; j < N; ++j) {
+        const double w = weights_[i * N + j];
         const Vec2 e = cell_error(i, j);
-        m += weights_[i * N + j] * (e * e.transpose());
+        sums.total += w;
+        sums.first += w * e;
+        sums.second += w * (e * e.transpose());
       }
     }
-    return m;
   }
-  // Its covariance (W, m^2) as a normalised distribution, for reports: the moments of what the
-  // misses have left, not a Gaussian fitted to it. Zero for a belief with no mass.
-  [[nodiscard]] Mat2 covariance() const {
-    return moments_covariance(total(), mean(), second_moment());
+  [[nodiscard]] BeliefMoments moments() const {
+    WeightSums sums;
+    accumulate_sums(sums);
+    return moments_of(sums);
   }
   [[nodiscard]] double cell_u() const { return cell_u_; }
   [[nodiscard]] double cell_w() const { return cell_w_; }

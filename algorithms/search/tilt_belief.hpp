@@ -193,24 +193,13 @@ class TiltBelief {
   }
   [[nodiscard]] const Grid& layer(std::size_t k) const { return layers_[k]; }
   [[nodiscard]] double layer_mass(std::size_t k) const { return layers_[k].total(); }
-  // The belief's mean position error and mean lean (W), for reports.
-  [[nodiscard]] Vec2 mean_error() const {
-    Vec2 m = Vec2::Zero();
+  // The position error's moments over every lean, and the mean lean (W), for reports.
+  [[nodiscard]] BeliefMoments error_moments() const {
+    WeightSums sums;
     for (const Grid& layer : layers_) {
-      m += layer.mean();  // sum of w e over the layer
+      layer.accumulate_sums(sums);
     }
-    const double t = total();
-    return t > 0.0 ? Vec2(m / t) : Vec2(Vec2::Zero());
-  }
-  // The position error's covariance over every lean (W, m^2), for reports (belief_grid.hpp).
-  [[nodiscard]] Mat2 error_covariance() const {
-    Vec2 sum = Vec2::Zero();
-    Mat2 square = Mat2::Zero();
-    for (const Grid& layer : layers_) {
-      sum += layer.mean();
-      square += layer.second_moment();
-    }
-    return moments_covariance(total(), sum, square);
+    return moments_of(sums);
   }
   [[nodiscard]] Vec2 mean_lean() const {
     Vec2 m = Vec2::Zero();

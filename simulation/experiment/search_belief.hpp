@@ -22,22 +22,11 @@ struct PredictedBelief {
 [[nodiscard]] PredictedBelief predicted_belief(const mission::FiducialSearchMission& mission,
                                                double t0);
 
-struct GridMoments {
-  double total = 0.0;              // sum of the weights (1 for a normalised grid)
-  Vec2 mean = Vec2::Zero();        // E[e], W (m)
-  Mat2 covariance = Mat2::Zero();  // Cov[e], W (m^2)
-};
-
 // Mean and covariance of a belief grid's weights at the cells' centres (belief_grid.hpp).
+using GridMoments = search::BeliefMoments;
 template <std::size_t N>
 [[nodiscard]] GridMoments grid_moments(const search::BeliefGrid<N>& grid) {
-  GridMoments m;
-  m.total = grid.total();
-  if (m.total > 0.0) {
-    m.mean = grid.mean() / m.total;
-    m.covariance = grid.covariance();
-  }
-  return m;
+  return grid.moments();
 }
 
 }  // namespace fidseek::sim

@@ -527,7 +527,7 @@ SCENARIO("a report reads the bayesian belief as a base position with its moments
       seen_approach = true;
       approach_mean = moments->mean;
       approach_covariance = moments->covariance;
-      approach_determinant = mission.belief().covariance().determinant();
+      approach_determinant = mission.belief().moments().covariance.determinant();
       believed_base = mission.believed_base_position(e.time, in);
       fidseek::estimation::ConstantVelocityFilter predicted = mission.filter();
       REQUIRE(predicted.predict(e.time - mission.filter_time()) ==
@@ -538,7 +538,7 @@ SCENARIO("a report reads the bayesian belief as a base position with its moments
     if (e.kind == EventKind::kReplanned && moments && seen_approach && !seen_later_plan &&
         mission.records()[0].points_tried >= 8) {
       seen_later_plan = true;
-      late_determinant = mission.belief().covariance().determinant();
+      late_determinant = mission.belief().moments().covariance.determinant();
     }
   }));
   THEN("at the approach it is the filter's prior, widened by the grid's heavier tail") {

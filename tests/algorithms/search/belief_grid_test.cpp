@@ -382,7 +382,7 @@ SCENARIO("a belief's covariance is the moments of what it holds, not of its prio
       // 1 - 6 phi(3) / erf(3 / sqrt 2) = 0.97333. The weights are the density at the cells'
       // centres (0.47 mm by 0.23 mm cells): the sums' error is far below 1e-3.
       const Mat2 expected = truncated(3.0) * r * track * r.transpose();
-      const Mat2 got = belief->covariance();
+      const Mat2 got = belief->moments().covariance;
       CHECK(got(0, 0) == Approx(expected(0, 0)).epsilon(1e-3));
       CHECK(got(1, 1) == Approx(expected(1, 1)).epsilon(1e-3));
       CHECK(got(0, 1) == Approx(expected(0, 1)).epsilon(1e-3));
@@ -405,7 +405,7 @@ SCENARIO("a belief's covariance is the moments of what it holds, not of its prio
       const double p = 0.9;
       const double expected =
           1e-4 * (1.0 - p * (1.0 - std::exp(-a) * (1.0 + a))) / (1.0 - p * (1.0 - std::exp(-a)));
-      const Mat2 got = belief->covariance();
+      const Mat2 got = belief->moments().covariance;
       CHECK(got(0, 0) == Approx(expected).epsilon(5e-3));
       CHECK(got(1, 1) == Approx(expected).epsilon(5e-3));
       CHECK(std::abs(got(0, 1)) < 1e-9);
@@ -415,7 +415,7 @@ SCENARIO("a belief's covariance is the moments of what it holds, not of its prio
       static_cast<void>(belief->observe_miss_unnormalised(belief->disc_map(Mat2::Identity()),
                                                           Vec2::Zero(), 1.0, 1.0));
       REQUIRE(belief->total() == 0.0);
-      CHECK(belief->covariance() == Mat2::Zero());
+      CHECK(belief->moments().covariance == Mat2::Zero());
     }
   }
 }

@@ -384,7 +384,7 @@ SCENARIO("the position error's covariance counts every lean class with its own m
     prior.tube_height = kHeight;
     REQUIRE(belief->reset(kSigma * kSigma * Mat2::Identity(), 0.0, params, prior) ==
             SearchStatus::kOk);
-    const double untouched = belief->error_covariance()(0, 0);
+    const double untouched = belief->error_moments().covariance(0, 0);
     static_cast<void>(belief->observe_miss(belief->disc_map(Mat2::Identity()), Vec2::Zero(),
                                            Vec2::Zero(), 0.01, 0.9));
     THEN("before it, sigma^2 in every class; after it, only the middle class has the hole") {
@@ -400,11 +400,11 @@ SCENARIO("the position error's covariance counts every lean class with its own m
       const double p = 0.9;
       const double expected = kSigma * kSigma * (1.0 - w * p * (1.0 - std::exp(-a) * (1.0 + a))) /
                               (1.0 - w * p * (1.0 - std::exp(-a)));
-      const Mat2 got = belief->error_covariance();
+      const Mat2 got = belief->error_moments().covariance;
       CHECK(got(0, 0) == Approx(expected).epsilon(2e-3));
       CHECK(got(1, 1) == Approx(expected).epsilon(2e-3));
       CHECK(std::abs(got(0, 1)) < 1e-9);
-      CHECK(belief->mean_error().norm() < 1e-9);
+      CHECK(belief->error_moments().mean.norm() < 1e-9);
     }
   }
 }

@@ -1,19 +1,18 @@
-// The only translation unit that includes toml++ (it is slow to compile).
+// The firmware's only translation unit that includes toml++ (it is slow to compile).
 #include "firmware/config_file.hpp"
 
 #include <toml++/toml.h>
 
 #include <cmath>
 #include <cstdint>
-#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <sstream>
-#include <utility>
 #include <vector>
 
 #include "algorithms/mission/fiducial_search_mission.hpp"
 #include "drivers/cyton/joint_calibration.hpp"
+#include "drivers/toml_input/table_reader.hpp"
 #include "drivers/toml_input/toml_input_check.hpp"
 #include "firmware/config_limits.hpp"
 #include "firmware/config_source.hpp"
@@ -22,257 +21,14 @@ namespace fidseek::firmware {
 
 namespace {
 
-const char* describe_type(toml::node_type type) {
-  switch (type) {
-    case toml::node_type::none:
-      return "nothing";
-    case toml::node_type::table:
-      return "a table";
-    case toml::node_type::array:
-      return "an array";
-    case toml::node_type::string:
-      return "a string";
-    case toml::node_type::integer:
-      return "an integer";
-    case toml::node_type::floating_point:
-      return "a number";
-    case toml::node_type::boolean:
-      return "a boolean";
-    case toml::node_type::date:
-      return "a date";
-    case toml::node_type::time:
-      return "a time";
-    case toml::node_type::date_time:
-      return "a date-time";
-  }
-  return "an unknown value";
-}
-
-// "found 3", "found \"fast\"", "found a table": what the file holds, for the message.
-std::string found(const toml::node& node) {
-  std::ostringstream out;
-  out << "found ";
-  if (const auto* s = node.as_string()) {
-    out << '"' << s->get() << '"';
-  } else if (const auto* i = node.as_integer()) {
-    out << i->get();
-  } else if (const auto* f = node.as_floating_point()) {
-    out << f->get();
-  } else if (const auto* b = node.as_boolean()) {
-    out << (b->get() ? "true" : "false");
-  } else {
-    out << describe_type(node.type());
-  }
-  return out.str();
-}
-
-struct Bounds {
-  double low = -std::numeric_limits<double>::infinity();
-  double high = std::numeric_limits<double>::infinity();
-  bool low_open = false;  // low itself not allowed
-};
-constexpr Bounds kAny{};
-constexpr Bounds kPositive{0.0, std::numeric_limits<double>::infinity(), true};
-constexpr Bounds kNonNegative{0.0, std::numeric_limits<double>::infinity(), false};
-
-std::string bounds_text(const Bounds& b) {
-  std::ostringstream out;
-  if (std::isinf(b.low) && std::isinf(b.high)) {
-    out << "a finite number";
-  } else if (std::isinf(b.high)) {
-    out << "a number " << (b.low_open ? "> " : ">= ") << b.low;
-  } else {
-    out << "a number from " << b.low << " to " << b.high;
-  }
-  return out.str();
-}
-
-// One table of the file. Remembers the keys it was asked for so the rest can be reported as
-// unknown; every message carries file:line:column and the dotted key.
-class Section {
- public:
-  Section(const std::string& source, std::string prefix, const toml::table& table,
-          const toml::source_region& where)
-      : source_(source), prefix_(std::move(prefix)), table_(table), where_(where) {}
-
-  [[noreturn]] void fail(const toml::source_region& where, std::string_view key,
-                         const std::string& expectation) const {
-    std::ostringstream out;
-    out << source_ << ':' << where.begin.line << ':' << where.begin.column << ": key '" << prefix_
-        << key << "': " << expectation;
-    throw ConfigError(out.str());
-  }
-  [[noreturn]] void fail(const toml::node& node, std::string_view key,
-                         const std::string& expectation) const {
-    fail(node.source(), key, "expected " + expectation + ", " + found(node));
-  }
-
-  const toml::node* find(std::string_view key) {
-    keys_.emplace_back(key);
-    return table_.get(key);
-  }
-
-  std::optional<Section> section(std::string_view key) {
-    const toml::node* node = find(key);
-    if (node == nullptr) {
-      return std::nullopt;
-    }
-    const toml::table* sub = node->as_table();
-    if (sub == nullptr) {
-      fail(*node, key, "a table");
-    }
-    return Section(source_, prefix_ + std::string(key) + ".", *sub, sub->source());
-  }
-
-  double checked_number(const toml::node& node, std::string_view key, const Bounds& b) const {
-    std::optional<double> value;
-    if (const auto* i = node.as_integer()) {
-      value = static_cast<double>(i->get());
-    } else if (const auto* f = node.as_floating_point()) {
-      value = f->get();
-    }
-    const bool ok = value && std::isfinite(*value) &&
-                    (b.low_open ? *value > b.low : *value >= b.low) && *value <= b.high;
-    if (!ok) {
-      fail(node, key, bounds_text(b));
-    }
-    return *value;
-  }
-
-  void number(std::string_view key, double& out, const Bounds& b = kAny) {
-    if (const toml::node* node = find(key)) {
-      out = checked_number(*node, key, b);
-    }
-  }
-
-  std::int64_t checked_integer(const toml::node& node, std::string_view key, std::int64_t low,
-                               std::int64_t high) const {
-    const auto* i = node.as_integer();
-    if (i == nullptr || i->get() < low || i->get() > high) {
-      fail(node, key, "an integer from " + std::to_string(low) + " to " + std::to_string(high));
-    }
-    return i->get();
-  }
-
-  template <typename Int>
-  void integer(std::string_view key, Int& out, std::int64_t low, std::int64_t high) {
-    if (const toml::node* node = find(key)) {
-      out = static_cast<Int>(checked_integer(*node, key, low, high));
-    }
-  }
-
-  void boolean(std::string_view key, bool& out) {
-    if (const toml::node* node = find(key)) {
-      const auto* b = node->as_boolean();
-      if (b == nullptr) {
-        fail(*node, key, "true or false");
-      }
-      out = b->get();
-    }
-  }
-
-  void text(std::string_view key, std::string& out, std::size_t max_length = 4096) {
-    if (const toml::node* node = find(key)) {
-      const auto* s = node->as_string();
-      if (s == nullptr || s->get().empty() || s->get().size() > max_length) {
-        fail(*node, key,
-             "a non-empty string of at most " + std::to_string(max_length) + " characters");
-      }
-      out = s->get();
-    }
-  }
-
-  // One of `choices`; returns its index, or nullopt when the key is absent.
-  std::optional<std::size_t> choice(std::string_view key,
-                                    std::initializer_list<const char*> choices) {
-    const toml::node* node = find(key);
-    if (node == nullptr) {
-      return std::nullopt;
-    }
-    std::string expectation;
-    std::size_t index = 0;
-    for (const char* c : choices) {
-      if (const auto* s = node->as_string(); s != nullptr && s->get() == c) {
-        return index;
-      }
-      expectation += (index == 0 ? "\"" : " or \"") + std::string(c) + "\"";
-      ++index;
-    }
-    fail(*node, key, expectation);
-  }
-
-  // An array of exactly `size` numbers (size 0: one or more).
-  std::optional<std::vector<double>> numbers(std::string_view key, std::size_t size,
-                                             const Bounds& b = kAny,
-                                             const toml::node** where = nullptr) {
-    const toml::node* node = find(key);
-    if (node == nullptr) {
-      return std::nullopt;
-    }
-    if (where != nullptr) {
-      *where = node;
-    }
-    const toml::array* array = node->as_array();
-    const std::string count = size == 0 ? "one or more" : std::to_string(size);
-    if (array == nullptr || array->empty() || (size != 0 && array->size() != size)) {
-      fail(node->source(), key,
-           "expected an array of " + count + " numbers, found " +
-               (array == nullptr ? found(*node).substr(6)
-                                 : std::to_string(array->size()) + " entries"));
-    }
-    std::vector<double> values;
-    for (const toml::node& element : *array) {
-      values.push_back(checked_number(element, key, b));
-    }
-    return values;
-  }
-
-  std::optional<std::vector<std::int64_t>> integers(std::string_view key, std::size_t size,
-                                                    std::int64_t low, std::int64_t high) {
-    const toml::node* node = find(key);
-    if (node == nullptr) {
-      return std::nullopt;
-    }
-    const toml::array* array = node->as_array();
-    if (array == nullptr || array->size() != size) {
-      fail(node->source(), key,
-           "expected an array of " + std::to_string(size) + " integers, found " +
-               (array == nullptr ? found(*node).substr(6)
-                                 : std::to_string(array->size()) + " entries"));
-    }
-    std::vector<std::int64_t> values;
-    for (const toml::node& element : *array) {
-      values.push_back(checked_integer(element, key, low, high));
-    }
-    return values;
-  }
-
-  void reject_unknown_keys() const {
-    for (const auto& [name, node] : table_) {
-      bool known = false;
-      for (const std::string& k : keys_) {
-        known = known || k == name.str();
-      }
-      if (!known) {
-        static_cast<void>(node);
-        fail(name.source(), name.str(), "no such key here (misspelt?)");
-      }
-    }
-  }
-
-  [[nodiscard]] const toml::source_region& where() const { return where_; }
-
- private:
-  const std::string& source_;
-  std::string prefix_;
-  const toml::table& table_;
-  toml::source_region where_;
-  std::vector<std::string> keys_;
-};
+using toml_input::Bounds;
+using toml_input::kNonNegative;
+using toml_input::kPositive;
+using toml_input::TableReader;
 
 // [pioneer.limits]: bounds from ARIA's P3-DX parameters (MaxVelocity 2200 mm/s, MaxRVelocity
 // 500 deg/s, reference/pioneer-arcos.md "CONFIG packet"); accelerations up to 2 m/s^2, 10 rad/s^2.
-void read_pioneer_limits(Section& s, PioneerLimitsConfig& out) {
+void read_pioneer_limits(TableReader& s, PioneerLimitsConfig& out) {
   s.number("max_speed_m_s", out.max_speed_m_s, Bounds{0.0, 2.2, true});
   s.number("max_turn_rate_rad_s", out.max_turn_rate_rad_s, Bounds{0.0, 8.7, true});
   s.number("accel_m_s2", out.accel_m_s2, Bounds{0.0, 2.0, true});
@@ -282,12 +38,12 @@ void read_pioneer_limits(Section& s, PioneerLimitsConfig& out) {
   s.reject_unknown_keys();
 }
 
-void read_pioneer(Section& s, PioneerPortConfig& out) {
+void read_pioneer(TableReader& s, PioneerPortConfig& out) {
   s.text("port", out.port, 127);
   s.integer("baud", out.baud, 9600, 115200);
   // Under the controller's 2 s watchdog (reference/pioneer-arcos.md), with room for the STOP.
   s.number("host_stall_s", out.host_stall_s, Bounds{0.02, 1.9});
-  if (std::optional<Section> limits = s.section("limits")) {
+  if (std::optional<TableReader> limits = s.section("limits")) {
     read_pioneer_limits(*limits, out.limits);
   }
   s.reject_unknown_keys();
@@ -296,7 +52,7 @@ void read_pioneer(Section& s, PioneerPortConfig& out) {
 // [cyton] models: the Model Number register value each servo (ids 0..7) must report (MX-28 29,
 // MX-64 310, MX-106 320, reference/cyton-dynamixel.md "Bus"; 0 = any MX). A bus that answers
 // with another model is refused at start-up, naming the joint, id, expected and found model.
-void read_cyton_models(Section& s, drivers::cyton::CytonConfig& out) {
+void read_cyton_models(TableReader& s, drivers::cyton::CytonConfig& out) {
   if (const auto models = s.integers("models", drivers::cyton::kServoCount, 0, 65535)) {
     for (std::size_t id = 0; id < drivers::cyton::kServoCount; ++id) {
       out.expected_models[id] = static_cast<std::uint16_t>((*models)[id]);
@@ -304,7 +60,7 @@ void read_cyton_models(Section& s, drivers::cyton::CytonConfig& out) {
   }
 }
 
-void read_cyton(Section& s, drivers::cyton::CytonConfig& out) {
+void read_cyton(TableReader& s, drivers::cyton::CytonConfig& out) {
   read_cyton_models(s, out);
   s.text("port", out.device, 127);
   s.integer("baud", out.baud, 9600, 4500000);
@@ -313,7 +69,7 @@ void read_cyton(Section& s, drivers::cyton::CytonConfig& out) {
   s.boolean("require_gripper", out.require_gripper);
   s.integer("reply_timeout_ms", out.reply_timeout_ms, 1, 1000);
   s.integer("retries", out.retries, 0, 10);
-  if (std::optional<Section> cal = s.section("calibration")) {
+  if (std::optional<TableReader> cal = s.section("calibration")) {
     using drivers::cyton::kJointCount;
     // Reference "Bus": init / min / max ticks per joint, 0..4095 (MX, 4096 per turn).
     const auto init = cal->integers("init_ticks", kJointCount, 0, 4095);
@@ -349,7 +105,7 @@ void read_cyton(Section& s, drivers::cyton::CytonConfig& out) {
   s.reject_unknown_keys();
 }
 
-void read_sensor(Section& s, drivers::SensorInputConfig& out) {
+void read_sensor(TableReader& s, drivers::SensorInputConfig& out) {
   if (const auto kind = s.choice("kind", {"gpio", "socket"})) {
     out.kind = *kind == 0 ? drivers::SensorInputKind::kGpio : drivers::SensorInputKind::kSocket;
   }
@@ -357,28 +113,30 @@ void read_sensor(Section& s, drivers::SensorInputConfig& out) {
   s.number("stuck_after_s", stuck, kPositive);
   out.gpio.stuck_after_s = stuck;
   out.socket.stuck_after_s = stuck;
-  if (std::optional<Section> gpio = s.section("gpio")) {
+  if (std::optional<TableReader> gpio = s.section("gpio")) {
     gpio->text("chip", out.gpio.chip_path, 127);
     gpio->integer("line", out.gpio.line_offset, 0, 1023);
     gpio->boolean("active_low", out.gpio.active_low);
     gpio->integer("debounce_us", out.gpio.debounce_us, 0, 1000000);
     gpio->reject_unknown_keys();
   }
-  if (std::optional<Section> socket = s.section("socket")) {
+  if (std::optional<TableReader> socket = s.section("socket")) {
     socket->text("path", out.socket.socket_path, 107);  // sockaddr_un.sun_path holds 108
     socket->reject_unknown_keys();
   }
   s.reject_unknown_keys();
 }
 
-void read_arm(Section& s, mission::MissionConfig& m) {
-  const toml::node* mount_node = nullptr;
-  if (const auto mount = s.numbers("mount_m", 3, kAny, &mount_node)) {
+void read_arm(TableReader& s, mission::MissionConfig& m) {
+  if (const auto mount = s.numbers("mount_m", 3)) {
     m.arm.mount.x = (*mount)[0];
     m.arm.mount.y = (*mount)[1];
     m.arm.mount.plate_height = (*mount)[2];
     if (m.arm.mount.plate_height <= 0.0) {
-      s.fail(*mount_node, "mount_m", "a plate height (third entry) > 0");
+      std::ostringstream found;
+      found << m.arm.mount.plate_height;
+      s.fail(s.location("mount_m"), "mount_m",
+             "expected a plate height (third entry) > 0, found " + found.str());
     }
   }
   s.number("mount_yaw_rad", m.arm.mount.yaw, Bounds{-3.15, 3.15});
@@ -396,20 +154,19 @@ void read_arm(Section& s, mission::MissionConfig& m) {
 
 // Each tube's lean as surveyed (mission_config.hpp TiltConfig::tube_leans): the angle its top
 // leans toward +x and toward +y of W, rad, one per fiducial; the prior takes their tangents.
-void read_surveyed_leans(Section& s, std::size_t fiducials, mission::TiltConfig& t) {
+void read_surveyed_leans(TableReader& s, std::size_t fiducials, mission::TiltConfig& t) {
   // Past any collimator's acceptance: a typing error (mission_config.hpp).
   constexpr Bounds kLean{-mission::kMaxSurveyedLeanRad, mission::kMaxSurveyedLeanRad};
   // One lean per fiducial, each array checked at its own place (without a layout, any length:
   // the missing layout is the error reported).
-  const toml::node* x_where = nullptr;
-  const toml::node* y_where = nullptr;
-  const auto x = s.numbers("lean_x_rad", fiducials, kLean, &x_where);
-  const auto y = s.numbers("lean_y_rad", fiducials, kLean, &y_where);
+  const auto x = s.numbers("lean_x_rad", fiducials, kLean);
+  const auto y = s.numbers("lean_y_rad", fiducials, kLean);
   if (!x && !y) {
     return;
   }
   if (!x || !y) {
-    s.fail((x ? x_where : y_where)->source(), x ? "lean_x_rad" : "lean_y_rad",
+    const char* given = x ? "lean_x_rad" : "lean_y_rad";
+    s.fail(s.location(given), given,
            std::string("expected ") + (x ? "lean_y_rad" : "lean_x_rad") +
                " as well: a survey gives each tube's lean along both axes");
   }
@@ -422,17 +179,15 @@ void read_surveyed_leans(Section& s, std::size_t fiducials, mission::TiltConfig&
   }
 }
 
-void read_fiducials(Section& s, mission::MissionConfig& m) {
-  const toml::node* where = nullptr;
-  const auto x = s.numbers("x_m", 0, kAny, &where);
+void read_fiducials(TableReader& s, mission::MissionConfig& m) {
+  const auto x = s.numbers("x_m", 0);
   const auto y = s.numbers("y_m", 0);
   if (x.has_value() != y.has_value() || (x && x->size() != y->size())) {
-    s.fail(where != nullptr ? where->source() : s.where(), "x_m",
-           "expected x_m and y_m of the same length");
+    s.fail(s.location("x_m"), "x_m", "expected x_m and y_m of the same length");
   }
   if (x) {
     if (x->size() > mission::kMaxFiducials) {
-      s.fail(where->source(), "x_m",
+      s.fail(s.location("x_m"), "x_m",
              "expected at most " + std::to_string(mission::kMaxFiducials) + " fiducials, found " +
                  std::to_string(x->size()));
     }
@@ -447,7 +202,7 @@ void read_fiducials(Section& s, mission::MissionConfig& m) {
 
 // The bayesian method's knowledge of the robot (mission_config.hpp BayesianConfig): spec-sheet
 // and calibration figures.
-void read_bayesian_keys(Section& s, mission::BayesianConfig& b) {
+void read_bayesian_keys(TableReader& s, mission::BayesianConfig& b) {
   s.number("speed_scale_sigma", b.speed_scale_sigma, Bounds{0.0, 0.5});
   s.number("heading_sigma_rad", b.heading_sigma, Bounds{0.0, 0.5});
   s.number("aim_sigma_m", b.aim_sigma, Bounds{0.0, 0.05});
@@ -467,7 +222,7 @@ void read_bayesian_keys(Section& s, mission::BayesianConfig& b) {
 
 // The 6DOF methods' knowledge of the artifact (mission_config.hpp TiltConfig): the tubes'
 // lean per axis (rad; the prior takes its tangent) and the collimator's height.
-void read_tilt_keys(Section& s, mission::TiltConfig& t) {
+void read_tilt_keys(TableReader& s, mission::TiltConfig& t) {
   double lean_sigma = std::atan(t.lean.sigma);
   s.number("tube_tilt_sigma_rad", lean_sigma, Bounds{0.0, 0.5, true});
   t.lean.sigma = std::tan(lean_sigma);
@@ -475,7 +230,7 @@ void read_tilt_keys(Section& s, mission::TiltConfig& t) {
   s.number("spiral_lean", t.spiral_lean, Bounds{0.0, 0.5, true});
 }
 
-void read_mission(Section& s, FirmwareConfig& c) {
+void read_mission(TableReader& s, FirmwareConfig& c) {
   mission::MissionConfig& m = c.mission;
   if (const auto method = s.choice("method", {"stochastic", "spiral", "bayesian", "spiral-filter",
                                               "bayesian-6dof", "spiral-6dof"})) {
@@ -517,7 +272,7 @@ void read_mission(Section& s, FirmwareConfig& c) {
   s.reject_unknown_keys();
 }
 
-void read_control(Section& s, ControlConfig& out) {
+void read_control(TableReader& s, ControlConfig& out) {
   s.number("rate_hz", out.rate_hz, Bounds{1.0, 1000.0});
   s.number("stall_after_s", out.stall_after_s, kPositive);
   s.number("startup_timeout_s", out.startup_timeout_s, kPositive);
@@ -530,7 +285,7 @@ void read_control(Section& s, ControlConfig& out) {
 
 // [realtime] (firmware/realtime.hpp): SCHED_FIFO priority 1 .. 99 (sched(7)); a CPU index
 // the kernel can name (CPU_SETSIZE is 1024).
-void read_realtime(Section& s, RealtimeConfig& out) {
+void read_realtime(TableReader& s, RealtimeConfig& out) {
   s.boolean("enabled", out.enabled);
   s.integer("priority", out.priority, 1, 99);
   s.boolean("lock_memory", out.lock_memory);
@@ -552,9 +307,8 @@ void record_key_sources(const toml::table& table, const std::string& prefix,
   }
 }
 
-}  // namespace
-
-FirmwareConfig load_config_text(std::string_view text, const std::string& source) {
+// load_config_text() with the table reader's errors still TableReadError.
+FirmwareConfig read_config_text(std::string_view text, const std::string& source) {
   if (const std::optional<toml_input::TomlInputDefect> d = toml_input::check_toml_input(text)) {
     throw ConfigError(source + ':' + std::to_string(d->line) + ':' + std::to_string(d->column) +
                       ": not valid TOML: " + d->message);
@@ -574,39 +328,39 @@ FirmwareConfig load_config_text(std::string_view text, const std::string& source
   // 1 is in the example file).
   config.mission.fiducials.clear();
   record_key_sources(root, "", source, config.key_sources);
-  Section top(config.source, "", root, root.source());
-  if (std::optional<Section> s = top.section("pioneer")) {
+  TableReader top(config.source, "", root);
+  if (std::optional<TableReader> s = top.section("pioneer")) {
     read_pioneer(*s, config.pioneer);
   }
-  if (std::optional<Section> s = top.section("cyton")) {
+  if (std::optional<TableReader> s = top.section("cyton")) {
     read_cyton(*s, config.cyton);
   }
-  if (std::optional<Section> s = top.section("sensor")) {
+  if (std::optional<TableReader> s = top.section("sensor")) {
     read_sensor(*s, config.sensor);
   }
-  if (std::optional<Section> s = top.section("arm")) {
+  if (std::optional<TableReader> s = top.section("arm")) {
     read_arm(*s, config.mission);
   }
   // The bayesian plans order their points by the dwell the planner times them with, given or
   // the planner's default.
   config.mission.bayesian.search.settle_time = config.mission.planner.settle_time;
-  if (std::optional<Section> s = top.section("fiducials")) {
+  if (std::optional<TableReader> s = top.section("fiducials")) {
     read_fiducials(*s, config.mission);
   }
-  if (std::optional<Section> s = top.section("mission")) {
+  if (std::optional<TableReader> s = top.section("mission")) {
     read_mission(*s, config);
   }
-  if (std::optional<Section> s = top.section("control")) {
+  if (std::optional<TableReader> s = top.section("control")) {
     read_control(*s, config.control);
   }
   if (config.pioneer.host_stall_s <= 1.0 / config.control.rate_hz) {
     throw ConfigError(source + ":1:1: key 'pioneer.host_stall_s': expected more than one control " +
                       "period (1 / control.rate_hz)");
   }
-  if (std::optional<Section> s = top.section("realtime")) {
+  if (std::optional<TableReader> s = top.section("realtime")) {
     read_realtime(*s, config.realtime);
   }
-  if (std::optional<Section> s = top.section("log")) {
+  if (std::optional<TableReader> s = top.section("log")) {
     s->text("dir", config.log.dir);
     s->reject_unknown_keys();
   }
@@ -616,6 +370,16 @@ FirmwareConfig load_config_text(std::string_view text, const std::string& source
                       "([fiducials] x_m and y_m), found none");
   }
   return config;
+}
+
+}  // namespace
+
+FirmwareConfig load_config_text(std::string_view text, const std::string& source) {
+  try {
+    return read_config_text(text, source);
+  } catch (const toml_input::TableReadError& e) {
+    throw ConfigError(e.what());
+  }
 }
 
 FirmwareConfig load_config_file(const std::string& path) {

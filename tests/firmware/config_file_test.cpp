@@ -73,9 +73,16 @@ SCENARIO("each kind of bad input names file:line:column, the key and the expecta
     CHECK(error_for("[cyton]\nbaud = 12\n" + kLayout) ==
           "bad.toml:2:8: key 'cyton.baud': expected an integer from 9600 to 4500000, found 12");
   }
+  GIVEN("an arm plate below the deck") {
+    // 'mount_m = ' is 10 characters: the array starts in column 11.
+    CHECK(error_for("[arm]\nmount_m = [0.0, 0.10, -0.05]\n" + kLayout) ==
+          "bad.toml:2:11: key 'arm.mount_m': expected a plate height (third entry) > 0, found "
+          "-0.05");
+  }
   GIVEN("a misspelt key") {
     CHECK(error_for("[pioneer]\nbuad = 9600\n" + kLayout) ==
-          "bad.toml:2:1: key 'pioneer.buad': no such key here (misspelt?)");
+          "bad.toml:2:1: key 'pioneer.buad': unknown key (did you mean 'baud'? expected one "
+          "of: port, baud, host_stall_s, limits)");
   }
   GIVEN("a method that does not exist") {
     CHECK(error_for(kLayout + "[mission]\nmethod = \"random\"\n") ==
@@ -216,7 +223,8 @@ SCENARIO("bad real-time values name the file, line, key and the range") {
   CHECK(error_for(kLayout + "[realtime]\nenabled = \"yes\"\n") ==
         "bad.toml:5:11: key 'realtime.enabled': expected true or false, found \"yes\"");
   CHECK(error_for(kLayout + "[realtime]\nprio = 80\n") ==
-        "bad.toml:5:1: key 'realtime.prio': no such key here (misspelt?)");
+        "bad.toml:5:1: key 'realtime.prio': unknown key (did you mean 'priority'? expected "
+        "one of: enabled, priority, lock_memory, cpu)");
   CHECK(error_for(kLayout + "[pioneer]\nhost_stall_s = 2.5\n") ==
         "bad.toml:5:16: key 'pioneer.host_stall_s': expected a number from 0.02 to 1.9, found 2.5");
   // 0.02 s is allowed by the range but is not more than one period at 50 Hz.
@@ -247,7 +255,9 @@ SCENARIO("[pioneer.limits] sets the limits the firmware gives the controller") {
   }
   GIVEN("a misspelt limit") {
     CHECK(error_for("[pioneer.limits]\nmax_sped_m_s = 1.0\n" + kLayout) ==
-          "bad.toml:2:1: key 'pioneer.limits.max_sped_m_s': no such key here (misspelt?)");
+          "bad.toml:2:1: key 'pioneer.limits.max_sped_m_s': unknown key (did you mean "
+          "'max_speed_m_s'? expected one of: max_speed_m_s, max_turn_rate_rad_s, accel_m_s2, "
+          "decel_m_s2, rot_accel_rad_s2, rot_decel_rad_s2)");
   }
 }
 

@@ -113,7 +113,7 @@ SCENARIO("a bad scenario is refused with the file, the line and the key") {
     THEN("the message names bad.toml line 2, base.speed_scale_sigma and what was expected") {
       REQUIRE_THAT(message, Catch::Contains("bad.toml:2:"));
       REQUIRE_THAT(message, Catch::Contains("'base.speed_scale_sigma'"));
-      REQUIRE_THAT(message, Catch::Contains("expected a number, found a string"));
+      REQUIRE_THAT(message, Catch::Contains("expected a number >= 0, found \"small\""));
     }
   }
   WHEN("a key is misspelt") {
@@ -124,6 +124,7 @@ SCENARIO("a bad scenario is refused with the file, the line and the key") {
       REQUIRE_THAT(message, Catch::Contains("'sensor.response_time'"));
       REQUIRE_THAT(message, Catch::Contains("unknown key"));
       REQUIRE_THAT(message, Catch::Contains("response_time_s"));
+      REQUIRE_THAT(message, Catch::Contains("did you mean 'response_time_s'?"));
     }
   }
   WHEN("a sigma is negative") {
@@ -139,7 +140,7 @@ SCENARIO("a bad scenario is refused with the file, the line and the key") {
     THEN("it is refused: the bayesian plans would score the tool's present aim as free") {
       REQUIRE_THAT(message, Catch::Contains("bad.toml:2:"));
       REQUIRE_THAT(message, Catch::Contains("'arm.settle_time_s'"));
-      REQUIRE_THAT(message, Catch::Contains("expected a positive number, found 0"));
+      REQUIRE_THAT(message, Catch::Contains("expected a number > 0, found 0"));
     }
   }
   WHEN("the fiducial arrays differ in length") {
@@ -209,7 +210,7 @@ SCENARIO("a speed range that gives too many speeds is refused, not allocated or 
   }
   THEN("max inf is refused as a number before any count is made") {
     CHECK(error_of("[experiment]\nspeed_max_m_s = inf\n") ==
-          "bad.toml:2:17: key 'experiment.speed_max_m_s': expected a finite number");
+          "bad.toml:2:17: key 'experiment.speed_max_m_s': expected a finite number, found inf");
   }
   THEN("1000 speeds exactly are accepted") {
     const Scenario s = parse_scenario(

@@ -1,11 +1,12 @@
 #include "console/top_down_view.hpp"
 
+#include "algorithms/common/angle.hpp"
+
 #include <cmath>
 
 namespace fidseek::console {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kMinimumExtent = 1e-3;  // m
 
 void include(ViewBounds& b, bool& any, const Vec2& p) {

@@ -8,13 +8,13 @@
 #include <limits>
 #include <stdexcept>
 
+#include "algorithms/common/angle.hpp"
 #include "algorithms/kinematics/forward_kinematics.hpp"
 
 namespace fidseek::kinematics {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kTaskRows = 5;
 
 using TaskVector = Eigen::Matrix<double, kTaskRows, 1>;
@@ -37,15 +37,6 @@ JointVector damped_step(const TaskJacobian& jacobian, const TaskVector& error,
   const TaskVector pull_in_task = jacobian * pull;
   const TaskVector correction = factor.solve(error - pull_in_task);
   return pull + jacobian.transpose() * correction;
-}
-
-// Wraps an angle into (-pi, pi].
-double wrap(double angle) {
-  double wrapped = std::remainder(angle, 2.0 * kPi);
-  if (wrapped <= -kPi) {
-    wrapped += 2.0 * kPi;
-  }
-  return wrapped;
 }
 
 }  // namespace
@@ -110,7 +101,7 @@ JointVector ToolDownIk::ready_seed(const Vec3& target_arm) const {
   // With roll 0, negative pitches (about +x) swing the arm toward +y of A: a target at bearing
   // b about A's z is faced with roll b - pi/2. The pitches sum to -pi so the tool points down.
   JointVector q = JointVector::Zero();
-  q(kShoulderRoll) = wrap(std::atan2(target_arm.y(), target_arm.x()) - 0.5 * kPi);
+  q(kShoulderRoll) = wrap_angle(std::atan2(target_arm.y(), target_arm.x()) - 0.5 * kPi);
   q(kShoulderPitch) = -1.0;
   q(kElbowPitch) = -1.2;
   q(kWristPitch) = -(kPi - 2.2);

@@ -9,6 +9,7 @@
 //
 // With the defaults (pitch 12 mm, dphi = pi/5, R = 40 mm) that is k = 0..33, 34 points.
 
+#include "algorithms/common/angle.hpp"
 #include "algorithms/common/fixed_vector.hpp"
 #include "algorithms/common/geometry.hpp"
 #include "algorithms/search/search_status.hpp"
@@ -18,7 +19,7 @@
 
 namespace fidseek::search {
 
-inline constexpr double kPi = 3.14159265358979323846;
+using ::fidseek::kPi;
 
 struct SpiralParams {
   double pitch = 0.012;           // m between turns (inside the 12.7 mm collimator aperture)

@@ -7,9 +7,11 @@
 
 #include <cstdint>
 
+#include "algorithms/common/angle.hpp"
+
 namespace fidseek::drivers::dynamixel::mx {
 
-inline constexpr double kPi = 3.14159265358979323846;
+using ::fidseek::kPi;
 inline constexpr int kTicksPerTurn = 4096;
 inline constexpr std::uint16_t kMaxPositionTick = 4095;
 inline constexpr double kRadiansPerTick = 2.0 * kPi / kTicksPerTurn;

@@ -8,9 +8,11 @@
 #include <cstring>
 #include <optional>
 
+#include "algorithms/common/angle.hpp"
+
 namespace fidseek::drivers::arcos {
 
-inline constexpr double kPi = 3.14159265358979323846;
+using ::fidseek::kPi;
 
 // AngleConvFactor: 2 pi / 4096 rad per THPOS unit (reference: 0.001534).
 inline constexpr double kAngleRadPerUnit = 2.0 * kPi / 4096.0;
@@ -50,16 +52,7 @@ struct ConversionFactors {
 [[nodiscard]] constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
 [[nodiscard]] constexpr double decivolts_to_volts(double dv) { return dv * 0.1; }
 
-// Wraps an angle to (-pi, pi].
-[[nodiscard]] inline double wrap_angle(double rad) {
-  double a = std::fmod(rad, 2.0 * kPi);
-  if (a <= -kPi) {
-    a += 2.0 * kPi;
-  } else if (a > kPi) {
-    a -= 2.0 * kPi;
-  }
-  return a;
-}
+using ::fidseek::wrap_angle;  // (-pi, pi], algorithms/common/angle.hpp
 
 // XPOS/YPOS (already unwrapped, in controller units) -> metres.
 [[nodiscard]] constexpr double position_units_to_m(std::int64_t units, const ConversionFactors& f) {

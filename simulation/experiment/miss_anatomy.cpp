@@ -1,12 +1,12 @@
 #include "simulation/experiment/miss_anatomy.hpp"
 
+#include "algorithms/common/angle.hpp"
+
 #include "simulation/experiment/report_files.hpp"
 
 namespace fidseek::sim {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 const char* context_name(std::size_t context) {
   switch (static_cast<TubeContext>(context)) {

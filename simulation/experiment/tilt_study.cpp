@@ -1,5 +1,7 @@
 #include "simulation/experiment/tilt_study.hpp"
 
+#include "algorithms/common/angle.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -18,7 +20,6 @@ namespace fidseek::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegree = kPi / 180.0;
 
 template <typename Methods>

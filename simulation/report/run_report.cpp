@@ -1,5 +1,7 @@
 #include "simulation/report/run_report.hpp"
 
+#include "algorithms/common/angle.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -15,7 +17,6 @@ namespace fidseek::sim {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kJitterBinMs = 0.25;  // jitter histogram bin width
 
 // 2-sigma ellipse of a 2x2 covariance as gnuplot's `with ellipses` takes it: full major and

@@ -1,24 +1,10 @@
 #include "simulation/sil/world_link.hpp"
 
+#include "algorithms/common/angle.hpp"
+
 #include <cmath>
 
 namespace fidseek::sim::sil {
-
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-double wrap_angle(double a) {
-  a = std::fmod(a, 2.0 * kPi);
-  if (a <= -kPi) {
-    a += 2.0 * kPi;
-  } else if (a > kPi) {
-    a -= 2.0 * kPi;
-  }
-  return a;
-}
-
-}  // namespace
 
 WorldLink::WorldLink(const WorldConfig& config, const ToolKinematics& kinematics,
                      std::uint64_t seed)

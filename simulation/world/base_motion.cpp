@@ -1,25 +1,10 @@
 #include "simulation/world/base_motion.hpp"
 
+#include "algorithms/common/angle.hpp"
+
 #include <cmath>
 
 namespace fidseek::sim {
-
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-// Angle difference a - b wrapped to (-pi, pi].
-double angle_difference(double a, double b) {
-  double d = std::fmod(a - b, 2.0 * kPi);
-  if (d > kPi) {
-    d -= 2.0 * kPi;
-  } else if (d <= -kPi) {
-    d += 2.0 * kPi;
-  }
-  return d;
-}
-
-}  // namespace
 
 BaseMotion::BaseMotion(const BaseDynamics& dynamics, const BaseErrorModel& errors,
                        const BasePose& nominal_start, std::uint64_t seed)
@@ -65,7 +50,7 @@ void BaseMotion::step(double h) {
   // is the exact integral of the ramp; the heading used for it is the step's mean heading (exact
   // while the heading holds, second order while it turns).
   const Ramp speed = ramp_toward(wheel_speed_, commanded_speed_, dynamics_.acceleration, h);
-  const double heading_gap = angle_difference(commanded_heading_, odometry_.heading);
+  const double heading_gap = wrap_angle(commanded_heading_ - odometry_.heading);
   const double heading_target = odometry_.heading + heading_gap;
   const Ramp heading = ramp_toward(odometry_.heading, heading_target, dynamics_.max_turn_rate, h);
   const double odometry_mid_heading = heading.integral / h;

@@ -1,3 +1,4 @@
+add_subdirectory(common)
 add_subdirectory(estimation)
 add_subdirectory(search)
 add_subdirectory(kinematics)

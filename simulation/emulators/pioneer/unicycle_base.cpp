@@ -1,23 +1,13 @@
 #include "simulation/emulators/pioneer/unicycle_base.hpp"
 
+#include "algorithms/common/angle.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace fidseek::sim {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-double wrap(double a) {
-  a = std::fmod(a, 2.0 * kPi);
-  if (a <= -kPi) {
-    a += 2.0 * kPi;
-  } else if (a > kPi) {
-    a -= 2.0 * kPi;
-  }
-  return a;
-}
 
 // Moves `current` towards `target`, speeding up at `accel` and slowing down at `decel`.
 double ramp(double current, double target, double accel, double decel, double dt) {
@@ -87,7 +77,7 @@ void UnicycleBase::integrate(double dt) {
   if (setpoint_.rotation == BaseSetpoint::Rotation::kRate) {
     w_target = setpoint_.w_rad_s;
   } else {
-    const double error = wrap(setpoint_.heading_rad - state_.theta_rad);
+    const double error = wrap_angle(setpoint_.heading_rad - state_.theta_rad);
     const double stoppable = std::sqrt(2.0 * limits_.rot_decel_rad_s2 * std::abs(error));
     w_target = std::clamp(limits_.heading_gain_per_s * error, -stoppable, stoppable);
   }
@@ -100,11 +90,11 @@ void UnicycleBase::integrate(double dt) {
   const double true_mid = true_theta_ + 0.5 * state_.w_rad_s * dt;
   true_x_ += state_.v_m_s * std::cos(true_mid) * dt;
   true_y_ += state_.v_m_s * std::sin(true_mid) * dt;
-  true_theta_ = wrap(true_theta_ + state_.w_rad_s * dt);
+  true_theta_ = wrap_angle(true_theta_ + state_.w_rad_s * dt);
   const double mid = state_.theta_rad + 0.5 * state_.w_rad_s * dt;
   state_.x_m += state_.v_m_s * std::cos(mid) * dt;
   state_.y_m += state_.v_m_s * std::sin(mid) * dt;
-  state_.theta_rad = wrap(state_.theta_rad + state_.w_rad_s * dt);
+  state_.theta_rad = wrap_angle(state_.theta_rad + state_.w_rad_s * dt);
 }
 
 }  // namespace fidseek::sim

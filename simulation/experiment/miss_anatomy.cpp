@@ -1,7 +1,8 @@
 #include "simulation/experiment/miss_anatomy.hpp"
 
-#include "algorithms/common/angle.hpp"
+#include <initializer_list>
 
+#include "algorithms/common/angle.hpp"
 #include "simulation/experiment/report_files.hpp"
 
 namespace fidseek::sim {
@@ -14,8 +15,10 @@ const char* context_name(std::size_t context) {
       return "the run's first tube";
     case TubeContext::kAfterHit:
       return "after a hit";
-    case TubeContext::kAfterMiss:
-      return "after a miss";
+    case TubeContext::kAfterMissBeforeAnyHit:
+      return "after a miss, no hit yet";
+    case TubeContext::kAfterMissSinceHit:
+      return "after a miss, a hit before";
   }
   return "?";
 }
@@ -32,6 +35,7 @@ MissAnatomy tally_misses(const std::vector<RunResult>& results, mission::SearchM
     }
     ++anatomy.runs;
     TubeContext context = TubeContext::kFirst;
+    bool hit_yet = false;
     for (const FiducialOutcome& tube : run.fiducials) {
       const bool found = tube.record.state == mission::FiducialState::kIntercepted;
       if (!found && tube.record.state != mission::FiducialState::kMissed) {
@@ -41,7 +45,10 @@ MissAnatomy tally_misses(const std::vector<RunResult>& results, mission::SearchM
           anatomy.cells[static_cast<std::size_t>(context)][tube.tube_tilt > acceptance_rad ? 1 : 0];
       ++cell.tubes;
       cell.found += found ? 1 : 0;
-      context = found ? TubeContext::kAfterHit : TubeContext::kAfterMiss;
+      hit_yet = hit_yet || found;
+      context = found     ? TubeContext::kAfterHit
+                : hit_yet ? TubeContext::kAfterMissSinceHit
+                          : TubeContext::kAfterMissBeforeAnyHit;
     }
   }
   return anatomy;
@@ -69,6 +76,28 @@ void write_miss_anatomy(std::ostream& md, const MissAnatomy& anatomy) {
          << " |\n";
     }
   }
+  const auto cells_of = [&](std::initializer_list<TubeContext> contexts) {
+    MissCell sum;
+    for (const TubeContext c : contexts) {
+      for (const MissCell& cell : anatomy.cells[static_cast<std::size_t>(c)]) {
+        sum.tubes += cell.tubes;
+        sum.found += cell.found;
+      }
+    }
+    return sum;
+  };
+  const auto line = [&](const char* when, const MissCell& cell) {
+    md << "- " << when << ": " << cell.found << " / " << cell.tubes << " found, "
+       << (anatomy.runs > 0 ? fixed(static_cast<double>(cell.tubes - cell.found) /
+                                        static_cast<double>(anatomy.runs),
+                                    2)
+                            : std::string("-"))
+       << " fiducials lost per run\n";
+  };
+  md << '\n';
+  line("before the run's first hit",
+       cells_of({TubeContext::kFirst, TubeContext::kAfterMissBeforeAnyHit}));
+  line("after it", cells_of({TubeContext::kAfterHit, TubeContext::kAfterMissSinceHit}));
 }
 
 }  // namespace fidseek::sim

@@ -116,8 +116,8 @@ void write_miss_section(std::ostream& md, const Scenario& tilted, const TiltStud
   md << '\n'
      << heading
      << " Where the 6DOF methods lose fiducials\n\nEach tube of the tilted world's runs by "
-        "what came before it (after a hit the filter has measured the base's error) and by "
-        "its tilt: past "
+        "what came before it (after a hit the filter has measured the base's error; before the "
+        "run's first hit the robot knows only its prior) and by its tilt: past "
      << fixed(acceptance / kDegree, 1)
      << " deg a tool-down beam cannot see it. The fiducials lost per run sum to the layout's count "
         "less n_f.\n";

@@ -46,8 +46,9 @@ RunResult cut_run(SearchMethod method, const std::vector<double>& tilts_deg,
 
 SCENARIO("a method's lost fiducials by what came before each tube and by its tilt") {
   const double acceptance = 9.1 * kDegree;
-  // Run A: 2 (found), 12 (missed), 3 (found after the miss), 10 (found after a hit).
-  // Run B: 11 (missed), 4 (missed after a miss), 1 (found after a miss), 5 (found after a hit).
+  // Run A: 2 (found), 12 (missed), 3 (found after the miss, a hit before it), 10 (found after a
+  // hit). Run B: 11 (missed), 4 (missed after a miss, no hit yet), 1 (found after a miss, no hit
+  // yet), 5 (found after a hit).
   // A spiral-6dof run that must not count: every tube missed.
   const std::vector<RunResult> results = {
       run(SearchMethod::kBayesian6dof, {2, 12, 3, 10}, {true, false, true, true}),
@@ -67,9 +68,12 @@ SCENARIO("a method's lost fiducials by what came before each tube and by its til
     CHECK(cell(TubeContext::kAfterHit, 0).found == 1);
     CHECK(cell(TubeContext::kAfterHit, 1).tubes == 2);  // A's 12 (missed) and 10 (found)
     CHECK(cell(TubeContext::kAfterHit, 1).found == 1);
-    CHECK(cell(TubeContext::kAfterMiss, 0).tubes == 3);  // A's 3, B's 4 and 1
-    CHECK(cell(TubeContext::kAfterMiss, 0).found == 2);
-    CHECK(cell(TubeContext::kAfterMiss, 1).tubes == 0);
+    CHECK(cell(TubeContext::kAfterMissBeforeAnyHit, 0).tubes == 2);  // B's 4 and 1
+    CHECK(cell(TubeContext::kAfterMissBeforeAnyHit, 0).found == 1);
+    CHECK(cell(TubeContext::kAfterMissBeforeAnyHit, 1).tubes == 0);
+    CHECK(cell(TubeContext::kAfterMissSinceHit, 0).tubes == 1);  // A's 3: A's 2 was a hit
+    CHECK(cell(TubeContext::kAfterMissSinceHit, 0).found == 1);
+    CHECK(cell(TubeContext::kAfterMissSinceHit, 1).tubes == 0);
   }
   THEN("a run cut off counts only the tubes it decided, and counts as a run") {
     std::vector<RunResult> with_cut = results;
@@ -81,7 +85,8 @@ SCENARIO("a method's lost fiducials by what came before each tube and by its til
     CHECK(b.cells[0][0].tubes == 2);  // A's and the cut run's first tube
     CHECK(b.cells[1][0].tubes == 2);  // B's 5 deg and the cut run's 3 deg, missed
     CHECK(b.cells[1][0].found == 1);
-    CHECK(b.cells[2][0].tubes == 3);  // unchanged: the cut tube is not "after a miss"
+    CHECK(b.cells[2][0].tubes == 2);  // unchanged: the cut tube is not "after a miss"
+    CHECK(b.cells[3][0].tubes == 1);
   }
   THEN("the table prints found / tubes, the share, and the misses per run (3 over 2 runs)") {
     std::ostringstream md;
@@ -89,7 +94,21 @@ SCENARIO("a method's lost fiducials by what came before each tube and by its til
     const std::string text = md.str();
     CHECK(text.find("| the run's first tube | > 9.1 | 0 / 1 | 0 % | 0.50 |") != std::string::npos);
     CHECK(text.find("| after a hit | > 9.1 | 1 / 2 | 50 % | 0.50 |") != std::string::npos);
-    CHECK(text.find("| after a miss | <= 9.1 | 2 / 3 | 67 % | 0.50 |") != std::string::npos);
-    CHECK(text.find("| after a miss | > 9.1 | 0 / 0 | - | 0.00 |") != std::string::npos);
+    CHECK(text.find("| after a miss, no hit yet | <= 9.1 | 1 / 2 | 50 % | 0.50 |") !=
+          std::string::npos);
+    CHECK(text.find("| after a miss, a hit before | <= 9.1 | 1 / 1 | 100 % | 0.00 |") !=
+          std::string::npos);
+    CHECK(text.find("| after a miss, no hit yet | > 9.1 | 0 / 0 | - | 0.00 |") !=
+          std::string::npos);
+  }
+  THEN("before the run's first hit (first tubes, misses with no hit yet) and after it") {
+    std::ostringstream md;
+    write_miss_anatomy(md, a);
+    const std::string text = md.str();
+    // Before: A's 2 (found), B's 11, 4 (missed) and 1 (found): 2 of 4, 2 lost over 2 runs.
+    CHECK(text.find("- before the run's first hit: 2 / 4 found, 1.00 fiducials lost per run\n") !=
+          std::string::npos);
+    // After: A's 12 (missed), 3 and 10, B's 5 (found): 3 of 4, 1 lost over 2 runs.
+    CHECK(text.find("- after it: 3 / 4 found, 0.50 fiducials lost per run\n") != std::string::npos);
   }
 }

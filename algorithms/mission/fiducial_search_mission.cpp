@@ -470,10 +470,12 @@ void FiducialSearchMission::miss(double t, MissionOutputs& out) {
 }
 
 void FiducialSearchMission::next_fiducial(double t, MissionOutputs& out) {
-  // After a hit the filter has moved on and the next belief starts from it; after a miss the
-  // belief still describes the same base error (carry_belief_past_miss).
+  // After a hit the filter has moved on and the next belief starts from it. After a miss a
+  // belief over position and lean still describes the same base error, and carries on
+  // (carry_belief_past_miss); a tool-down belief starts afresh from the filter instead.
   const bool missed = records_[current_].state == FiducialState::kMissed;
-  belief_active_ = belief_active_ && missed && config_.bayesian.carry_belief_past_miss;
+  belief_active_ = belief_active_ && missed && tilt_belief_ != nullptr &&
+                   config_.bayesian.carry_belief_past_miss;
   if (belief_active_ && tilt_belief_ && current_ + 1 < records_.size()) {
     // The next tube leans on its own.
     belief_active_ =

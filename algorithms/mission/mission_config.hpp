@@ -86,9 +86,15 @@ struct BayesianConfig {
   double aim_sigma = 0.004;
   search::BeliefGridParams grid;
   search::BayesianSearchParams search;
-  // A fiducial missed keeps its belief for the next one: the same base error, carried forward
-  // by the error's growth (belief_grid.hpp ErrorGrowth), with every miss's negative information,
-  // so the next search starts where the last one had not looked instead of repeating it.
+  // A fiducial missed keeps its belief over position and lean (bayesian-6dof) for the next
+  // one: the same base error, carried forward by the error's growth (belief_grid.hpp
+  // ErrorGrowth), with every miss's negative information, so the next search starts where the
+  // last one had not looked; the next tube's lean is its own (TiltBelief::respread_lean).
+  // A tool-down belief (bayesian) is not carried: its misses say where the base is not only
+  // if the tube stood upright, and a tube leaning past the 9.1 deg a tool-down beam can see
+  // hides from it wherever the base is, so carried on, those misses push the next tube's
+  // search off the base's true error (README, Decisions: +0.54 +- 0.18 fiducials in
+  // tilted.toml without the carry, no change in hard.toml).
   bool carry_belief_past_miss = true;
   // Re-plan when the next point's detection probability under the belief has fallen below
   // this share of what the plan expected (the arm did not go where it was sent, or a point

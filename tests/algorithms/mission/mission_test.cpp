@@ -99,6 +99,24 @@ ScriptedWorld world_for(const MissionConfig& config, const Vec2& true_fiducial) 
   return world;
 }
 
+// The prior a belief started at `time` takes (FiducialSearchMission::start_belief, worked
+// here from its parts): the filter's prediction to then, plus the aim's variance per axis.
+fidseek::Mat2 belief_prior_at(const FiducialSearchMission& mission, const MissionConfig& config,
+                              double time) {
+  fidseek::estimation::ConstantVelocityFilter predicted = mission.filter();
+  REQUIRE(predicted.predict(time - mission.filter_time()) ==
+          fidseek::estimation::FilterStatus::kOk);
+  const double aim = config.bayesian.aim_sigma;
+  return predicted.position_marginal().covariance + aim * aim * fidseek::Mat2::Identity();
+}
+
+// The along-track half extent of a tool-down belief started on `prior` at heading 0.
+double fresh_half_extent_u(const fidseek::Mat2& prior, const MissionConfig& config) {
+  fidseek::search::BeliefGrid<fidseek::search::kBayesianGridSide> fresh;
+  REQUIRE(fresh.reset(prior, 0.0, config.bayesian.grid) == fidseek::search::SearchStatus::kOk);
+  return fresh.half_extent_u();
+}
+
 }  // namespace
 
 SCENARIO("a fiducial exactly where it is expected is hit on arrival, without a search") {
@@ -426,6 +444,68 @@ SCENARIO("each tube is searched about its own surveyed lean") {
   }
 }
 
+SCENARIO("past a miss only a belief over position and lean carries on to the next tube") {
+  // Two tubes 0.2 m apart, a sensor that never fires: the first is missed. A belief carried on
+  // keeps the grid it was started on, sized from the filter's prediction at the first tube; a
+  // belief started afresh at the second is sized from the prediction there, wider by the
+  // distance driven since (the velocity's uncertainty grows the position's).
+  const Vec2 first(0.40, 0.34);
+  const Vec2 second(0.60, 0.34);
+  struct Seen {
+    std::vector<double> half_extents;  // the belief's along the track, at each approach
+    double fresh_half_extent = -1.0;   // a belief started at the second approach from the filter
+    fidseek::Mat2 fresh_prior = fidseek::Mat2::Zero();  // that prior, and
+    fidseek::Mat2 covariance = fidseek::Mat2::Zero();   // the belief's moments then
+    FiducialState first_state = FiducialState::kPending;
+  };
+  const auto run_and_watch = [&](SearchMethod method) {
+    MissionConfig config = one_fiducial(method, first, 0.03);
+    static_cast<void>(config.fiducials.push_back(second));
+    FiducialSearchMission mission(config);
+    ScriptedWorld world = world_for(config, first);
+    world.sensor_works = false;
+    Seen seen;
+    static_cast<void>(run(mission, world, 200.0, [&](const MissionEvent& e) {
+      if (e.kind != EventKind::kApproach) {
+        return;
+      }
+      const auto* tilt = mission.tilt_belief();
+      seen.half_extents.push_back(tilt ? tilt->half_extent_u() : mission.belief().half_extent_u());
+      if (e.fiducial != 1) {
+        return;
+      }
+      seen.covariance =
+          tilt ? tilt->error_moments().covariance : mission.belief().moments().covariance;
+      seen.fresh_prior = belief_prior_at(mission, config, e.time);
+      seen.fresh_half_extent = fresh_half_extent_u(seen.fresh_prior, config);
+    }));
+    seen.first_state = mission.records()[0].state;
+    return seen;
+  };
+  GIVEN("bayesian, a tool-down belief") {
+    const Seen seen = run_and_watch(SearchMethod::kBayesian);
+    THEN("the second tube's belief is the filter's prior, none of the first tube's misses in it") {
+      REQUIRE(seen.first_state == FiducialState::kMissed);
+      REQUIRE(seen.half_extents.size() == 2);
+      CHECK(seen.half_extents[1] == Approx(seen.fresh_half_extent).epsilon(1e-12));
+      CHECK(seen.half_extents[1] > 1.05 * seen.half_extents[0]);
+      // The scale mixture's variance factor on the +-3 sigma box, as the report test derives
+      // it: (0.8 + 0.2 * 0.99461 * 6.25 * 0.97333) / (0.8 + 0.2 * 0.99461) = 2.0123.
+      CHECK(seen.covariance(0, 0) == Approx(2.0123 * seen.fresh_prior(0, 0)).epsilon(1e-2));
+      CHECK(seen.covariance(1, 1) == Approx(2.0123 * seen.fresh_prior(1, 1)).epsilon(1e-2));
+    }
+  }
+  GIVEN("bayesian-6dof, a belief over position and lean") {
+    const Seen seen = run_and_watch(SearchMethod::kBayesian6dof);
+    THEN("the second tube's belief is the first's, carried on with its misses") {
+      REQUIRE(seen.first_state == FiducialState::kMissed);
+      REQUIRE(seen.half_extents.size() == 2);
+      CHECK(seen.half_extents[1] == seen.half_extents[0]);
+      CHECK(seen.half_extents[1] < seen.fresh_half_extent / 1.05);
+    }
+  }
+}
+
 SCENARIO("the next fiducial's search starts from the filter with the last hit in it") {
   // The hit's observation waits for the falling edge (the chord's midpoint), which comes only
   // once the arm has left the opening for the next fiducial: that fiducial's approach, and the
@@ -473,15 +553,8 @@ SCENARIO("the next fiducial's search starts from the filter with the last hit in
     if (e.kind == EventKind::kSearchStarted && e.fiducial == 1) {
       variance_at_search = variance;
       search_half_extent = mission.belief().half_extent_u();
-      fidseek::estimation::ConstantVelocityFilter predicted = mission.filter();
-      REQUIRE(predicted.predict(belief_time - mission.filter_time()) ==
-              fidseek::estimation::FilterStatus::kOk);
-      const double aim = config.bayesian.aim_sigma;
-      fidseek::search::BeliefGrid<fidseek::search::kBayesianGridSide> fresh;
-      REQUIRE(fresh.reset(
-                  predicted.position_marginal().covariance + aim * aim * fidseek::Mat2::Identity(),
-                  0.0, config.bayesian.grid) == fidseek::search::SearchStatus::kOk);
-      filter_half_extent = fresh.half_extent_u();
+      filter_half_extent =
+          fresh_half_extent_u(belief_prior_at(mission, config, belief_time), config);
     }
   }));
   THEN("the first approach came before the hit reached the filter; the search came after") {
@@ -529,11 +602,7 @@ SCENARIO("a report reads the bayesian belief as a base position with its moments
       approach_covariance = moments->covariance;
       approach_determinant = mission.belief().moments().covariance.determinant();
       believed_base = mission.believed_base_position(e.time, in);
-      fidseek::estimation::ConstantVelocityFilter predicted = mission.filter();
-      REQUIRE(predicted.predict(e.time - mission.filter_time()) ==
-              fidseek::estimation::FilterStatus::kOk);
-      prior = predicted.position_marginal().covariance +
-              config.bayesian.aim_sigma * config.bayesian.aim_sigma * fidseek::Mat2::Identity();
+      prior = belief_prior_at(mission, config, e.time);
     }
     if (e.kind == EventKind::kReplanned && moments && seen_approach && !seen_later_plan &&
         mission.records()[0].points_tried >= 8) {

@@ -20,14 +20,10 @@ namespace fidseek::sim {
 
 namespace {
 
-using toml_input::TableReader;
-
-// The ranges a scenario's numbers take (toml_input::Bounds), as the sections below name them.
-namespace Range {
 using toml_input::kAny;
 using toml_input::kNonNegative;
 using toml_input::kPositive;
-}  // namespace Range
+using toml_input::TableReader;
 
 // A survey more wrong than the tubes' own lean (~4 deg) tells the robot nothing: 0.1 rad.
 constexpr double kMaxSurveyError = 0.1;
@@ -36,7 +32,7 @@ constexpr double kMaxSurveyError = 0.1;
 // 320: the MX control tables of the ROBOTIS e-manual, reference/cyton-dynamixel.md "Bus").
 void read_servo_models(TableReader& r, ServoModels& out) {
   const std::optional<std::vector<double>> models =
-      r.numbers("servo_models", out.size(), Range::kPositive);
+      r.numbers("servo_models", out.size(), kPositive);
   if (!models) {
     return;
   }
@@ -101,15 +97,15 @@ void read_scenario(std::string_view source, const toml::table& root, Scenario& s
   });
 
   section(top, "collimator", [&](TableReader& r) {
-    r.number("inner_diameter_m", s.world.collimator.inner_diameter, Range::kPositive);
-    r.number("height_m", s.world.collimator.height, Range::kPositive);
+    r.number("inner_diameter_m", s.world.collimator.inner_diameter, kPositive);
+    r.number("height_m", s.world.collimator.height, kPositive);
   });
 
   // Tilted tubes (world.hpp): hidden from the robot, whose [robot] says what it may assume.
   section(top, "artifact", [&](TableReader& r) {
-    r.number("roll_rad", s.world.artifact_roll, Range::kAny);
-    r.number("pitch_rad", s.world.artifact_pitch, Range::kAny);
-    r.number("tube_tilt_sigma_rad", s.world.tube_tilt_sigma, Range::kNonNegative);
+    r.number("roll_rad", s.world.artifact_roll, kAny);
+    r.number("pitch_rad", s.world.artifact_pitch, kAny);
+    r.number("tube_tilt_sigma_rad", s.world.tube_tilt_sigma, kNonNegative);
     const std::pair<const char*, double> angles[] = {
         {"roll_rad", s.world.artifact_roll},
         {"pitch_rad", s.world.artifact_pitch},
@@ -124,45 +120,45 @@ void read_scenario(std::string_view source, const toml::table& root, Scenario& s
   });
 
   section(top, "sensor", [&](TableReader& r) {
-    r.number("beam_radius_m", s.world.beam.radius, Range::kNonNegative);
-    r.number("max_range_m", s.world.beam.max_range, Range::kPositive);
-    r.number("response_time_s", s.world.response_time, Range::kNonNegative);
+    r.number("beam_radius_m", s.world.beam.radius, kNonNegative);
+    r.number("max_range_m", s.world.beam.max_range, kPositive);
+    r.number("response_time_s", s.world.response_time, kNonNegative);
   });
 
   section(top, "base", [&](TableReader& r) {
     BaseErrorModel& e = s.world.base_errors;
-    r.number("acceleration_m_s2", s.world.base.acceleration, Range::kPositive);
-    r.number("max_turn_rate_rad_s", s.world.base.max_turn_rate, Range::kPositive);
-    r.number("start_position_sigma_m", e.start_position_sigma, Range::kNonNegative);
-    r.number("heading_error_sigma_rad", e.heading_error_sigma, Range::kNonNegative);
-    r.number("speed_scale_sigma", e.speed_scale_sigma, Range::kNonNegative);
-    r.number("speed_jitter_sigma_m_s", e.speed_jitter_sigma, Range::kNonNegative);
-    r.number("speed_jitter_tau_s", e.speed_jitter_tau, Range::kPositive);
-    r.number("heading_jitter_sigma_rad", e.heading_jitter_sigma, Range::kNonNegative);
-    r.number("heading_jitter_tau_s", e.heading_jitter_tau, Range::kPositive);
-    r.number("heading_walk_sigma_rad_per_sqrt_m", e.heading_walk_sigma, Range::kNonNegative);
+    r.number("acceleration_m_s2", s.world.base.acceleration, kPositive);
+    r.number("max_turn_rate_rad_s", s.world.base.max_turn_rate, kPositive);
+    r.number("start_position_sigma_m", e.start_position_sigma, kNonNegative);
+    r.number("heading_error_sigma_rad", e.heading_error_sigma, kNonNegative);
+    r.number("speed_scale_sigma", e.speed_scale_sigma, kNonNegative);
+    r.number("speed_jitter_sigma_m_s", e.speed_jitter_sigma, kNonNegative);
+    r.number("speed_jitter_tau_s", e.speed_jitter_tau, kPositive);
+    r.number("heading_jitter_sigma_rad", e.heading_jitter_sigma, kNonNegative);
+    r.number("heading_jitter_tau_s", e.heading_jitter_tau, kPositive);
+    r.number("heading_walk_sigma_rad_per_sqrt_m", e.heading_walk_sigma, kNonNegative);
   });
 
   section(top, "arm", [&](TableReader& r) {
-    r.number("joint_speed_rad_s", s.arm.joint_speed, Range::kPositive);
-    r.number("joint_acceleration_rad_s2", s.arm.joint_acceleration, Range::kPositive);
+    r.number("joint_speed_rad_s", s.arm.joint_speed, kPositive);
+    r.number("joint_acceleration_rad_s2", s.arm.joint_acceleration, kPositive);
     s.world.arm.acceleration = s.arm.joint_acceleration;  // unless [servos] says otherwise
-    r.number("settle_time_s", s.arm.settle_time, Range::kPositive);
-    r.number("joint_offset_sigma_rad", s.world.joint_offset_sigma, Range::kNonNegative);
-    r.number("search_height_m", s.arm.search_height, Range::kPositive);
+    r.number("settle_time_s", s.arm.settle_time, kPositive);
+    r.number("joint_offset_sigma_rad", s.world.joint_offset_sigma, kNonNegative);
+    r.number("search_height_m", s.arm.search_height, kPositive);
     if (const std::optional<std::vector<double>> mount = r.numbers("mount_m", 3)) {
       s.arm.mount = Vec3((*mount)[0], (*mount)[1], (*mount)[2]);
     }
-    r.number("mount_yaw_rad", s.arm.mount_yaw, Range::kAny);
+    r.number("mount_yaw_rad", s.arm.mount_yaw, kAny);
     read_servo_models(r, s.world.servo_models);
   });
 
   // The world's servos and bus (hidden from the robot): the planner's values unless given.
   section(top, "servos", [&](TableReader& r) {
-    r.number("acceleration_rad_s2", s.world.arm.acceleration, Range::kPositive);
-    r.number("max_speed_rad_s", s.world.arm.max_speed, Range::kPositive);
-    r.number("position_lag_s", s.world.arm.position_lag, Range::kNonNegative);
-    r.number("command_latency_s", s.world.arm_command_latency, Range::kNonNegative);
+    r.number("acceleration_rad_s2", s.world.arm.acceleration, kPositive);
+    r.number("max_speed_rad_s", s.world.arm.max_speed, kPositive);
+    r.number("position_lag_s", s.world.arm.position_lag, kNonNegative);
+    r.number("command_latency_s", s.world.arm_command_latency, kNonNegative);
     if (s.world.arm_command_latency > kMaxArmCommandLatency) {
       r.fail(r.location("command_latency_s"), "command_latency_s",
              "expected at most 0.5 s (a bus that slow is a broken bus)");
@@ -177,7 +173,7 @@ void read_scenario(std::string_view source, const toml::table& root, Scenario& s
       r.fail(r.location("lean_error_sigma_rad"), "lean_error_sigma_rad",
              "expected the survey's error per axis (rad; 0 for an exact survey), found none");
     }
-    r.number("lean_error_sigma_rad", s.survey.lean_error_sigma, Range::kNonNegative);
+    r.number("lean_error_sigma_rad", s.survey.lean_error_sigma, kNonNegative);
     if (!(s.survey.lean_error_sigma <= kMaxSurveyError)) {
       r.fail(r.location("lean_error_sigma_rad"), "lean_error_sigma_rad",
              "expected 0 to 0.1 rad (5.7 deg): a survey more wrong than a tube's own lean "
@@ -187,26 +183,26 @@ void read_scenario(std::string_view source, const toml::table& root, Scenario& s
 
   section(top, "robot", [&](TableReader& r) {
     RobotKnowledge& k = s.robot;
-    r.number("start_position_sigma_m", k.start_position_sigma, Range::kPositive);
-    r.number("start_velocity_fraction", k.start_velocity_fraction, Range::kPositive);
-    r.number("speed_scale_sigma", k.speed_scale_sigma, Range::kPositive);
-    r.number("heading_sigma_rad", k.heading_sigma, Range::kPositive);
-    r.number("aim_sigma_m", k.aim_sigma, Range::kNonNegative);
-    r.number("tool_tilt_sigma_rad", k.tool_tilt_sigma, Range::kNonNegative);
-    r.number("tube_tilt_sigma_rad", k.tube_tilt_sigma, Range::kPositive);
+    r.number("start_position_sigma_m", k.start_position_sigma, kPositive);
+    r.number("start_velocity_fraction", k.start_velocity_fraction, kPositive);
+    r.number("speed_scale_sigma", k.speed_scale_sigma, kPositive);
+    r.number("heading_sigma_rad", k.heading_sigma, kPositive);
+    r.number("aim_sigma_m", k.aim_sigma, kNonNegative);
+    r.number("tool_tilt_sigma_rad", k.tool_tilt_sigma, kNonNegative);
+    r.number("tube_tilt_sigma_rad", k.tube_tilt_sigma, kPositive);
     if (!(k.tube_tilt_sigma < 0.5)) {
       r.fail(r.location("tube_tilt_sigma_rad"), "tube_tilt_sigma_rad",
              "expected under 0.5 rad: a tube leaning more is past any collimator's acceptance");
     }
     if (const std::optional<std::vector<double>> q =
-            r.numbers("position_noise_per_m", 2, Range::kNonNegative)) {
+            r.numbers("position_noise_per_m", 2, kNonNegative)) {
       k.position_noise_per_m = Vec2((*q)[0], (*q)[1]);
     }
     if (const std::optional<std::vector<double>> v =
-            r.numbers("velocity_noise_per_m", 2, Range::kNonNegative)) {
+            r.numbers("velocity_noise_per_m", 2, kNonNegative)) {
       k.velocity_noise_per_m = Vec2((*v)[0], (*v)[1]);
     }
-    r.number("detection_probability", k.detection_probability, Range::kPositive);
+    r.number("detection_probability", k.detection_probability, kPositive);
     if (k.detection_probability > 1.0) {
       r.fail(r.location("detection_probability"), "detection_probability",
              "expected a probability in (0, 1]");
@@ -217,18 +213,18 @@ void read_scenario(std::string_view source, const toml::table& root, Scenario& s
     r.integer("planning_iterations", s.search.planning_iterations, 1,
               static_cast<std::int64_t>(search::kMaxRetimingIterations),
               "the retiming passes of alg. 2 a plan holds");
-    r.number("grid_pitch_m", s.search.grid_pitch, Range::kPositive);
+    r.number("grid_pitch_m", s.search.grid_pitch, kPositive);
     if (const std::optional<std::vector<double>> ww =
-            r.numbers("process_noise_diag", 4, Range::kPositive)) {
+            r.numbers("process_noise_diag", 4, kPositive)) {
       s.search.process_noise = Eigen::Vector4d((*ww)[0], (*ww)[1], (*ww)[2], (*ww)[3]);
     }
     if (const std::optional<std::vector<double>> vv =
-            r.numbers("observation_noise_diag", 2, Range::kPositive)) {
+            r.numbers("observation_noise_diag", 2, kPositive)) {
       s.search.observation_noise = Vec2((*vv)[0], (*vv)[1]);
     }
-    r.number("spiral_radius_m", s.search.spiral_radius, Range::kPositive);
-    r.number("spiral_angle_step_rad", s.search.spiral_angle_step, Range::kPositive);
-    r.number("spiral_pitch_m", s.search.spiral_pitch, Range::kPositive);
+    r.number("spiral_radius_m", s.search.spiral_radius, kPositive);
+    r.number("spiral_angle_step_rad", s.search.spiral_angle_step, kPositive);
+    r.number("spiral_pitch_m", s.search.spiral_pitch, kPositive);
   });
 
   section(top, "experiment", [&](TableReader& r) {
@@ -236,9 +232,9 @@ void read_scenario(std::string_view source, const toml::table& root, Scenario& s
     double minimum = current.front();
     double maximum = current.back();
     double step = current.size() > 1 ? current[1] - current[0] : 0.0025;
-    r.number("speed_min_m_s", minimum, Range::kPositive);
-    r.number("speed_max_m_s", maximum, Range::kPositive);
-    r.number("speed_step_m_s", step, Range::kPositive);
+    r.number("speed_min_m_s", minimum, kPositive);
+    r.number("speed_max_m_s", maximum, kPositive);
+    r.number("speed_step_m_s", step, kPositive);
     if (maximum < minimum) {
       r.fail(r.location("speed_max_m_s"), "speed_max_m_s", "must not be below speed_min_m_s");
     }
@@ -251,14 +247,13 @@ void read_scenario(std::string_view source, const toml::table& root, Scenario& s
       r.fail(r.location("speed_step_m_s"), "speed_step_m_s", message.str());
     }
     s.experiment.speeds = speed_range(minimum, maximum, step);
-    r.number("heading_rad", s.experiment.heading, Range::kAny);
+    r.number("heading_rad", s.experiment.heading, kAny);
     r.integer("repetitions", s.experiment.repetitions, 1, 1000000000);
     r.integer("seed", s.experiment.seed, 0, std::numeric_limits<std::int64_t>::max());
   });
 
-  section(top, "simulation", [&](TableReader& r) {
-    r.number("physics_step_s", s.world.physics_step, Range::kPositive);
-  });
+  section(top, "simulation",
+          [&](TableReader& r) { r.number("physics_step_s", s.world.physics_step, kPositive); });
 
   top.reject_unknown_keys();
   s.world.nominal_start.heading = s.experiment.heading;

@@ -6,6 +6,7 @@ target_include_directories(fidseek_console PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fidseek_console PUBLIC fidseek::algorithms fidseek::curses PRIVATE fidseek::warnings)
 target_sources(fidseek_console PRIVATE
   terminal_info.cpp
+  terminal_mode.cpp
   number_text.cpp
   wrap_text.cpp
   fiducial_table.cpp

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "console/console_layout.hpp"
+#include "console/terminal_mode.hpp"
 
 namespace fidseek::console {
 namespace {
@@ -72,6 +73,11 @@ ConsoleScreen::ConsoleScreen(const ScreenOptions& options) : options_(options) {
   }
   set_term(screen_);
   cbreak();  // keys without Enter; Ctrl-C still raises SIGINT for the firmware to handle
+  // Ctrl-S must not stop the terminal taking output: a redraw would block the control loop
+  // (terminal_mode.hpp). curses keeps this as the program's mode; endwin restores the shell's.
+  if (disable_flow_control(STDIN_FILENO)) {
+    def_prog_mode();
+  }
   noecho();
   nodelay(stdscr, TRUE);  // getch() never waits: the control loop is never blocked
   keypad(stdscr, TRUE);

@@ -23,6 +23,8 @@
 #   e2e_console_over_missed_tube the same with the last tube 10 cm from where the robot's
 #                      layout says: the run ends with it missed, and the line on is a FAULT
 #                      at once (console_over_tube_e2e.sh, LAST_TUBE=missed)
+#   e2e_console_flow_control Ctrl-S during a run at 80x24: a key, not XOFF; the screen and
+#                      the run go on (console_flow_control_e2e.sh, ~10 s)
 #   e2e_faults         the simulator killed mid-run, then restarted (fault_e2e.sh)
 #   e2e_fault_injection garbage, byte loss, delays and pauses on the Pioneer and Dynamixel links
 #                      through a pty man-in-the-middle, each fault's outcome and stop time
@@ -44,7 +46,8 @@ set(FIDSEEK_E2E_ENV
   "SCENARIO=${PROJECT_SOURCE_DIR}/simulation/scenarios/short.toml"
   "CONFIG=${CMAKE_CURRENT_SOURCE_DIR}/short.fidseek.toml"
   "LANG=C.UTF-8")
-foreach(script mission console console_latch console_recovery console_over_tube faults)
+foreach(script mission console console_latch console_recovery console_over_tube
+               console_flow_control faults)
   add_test(NAME e2e_${script}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}_e2e.sh)
   set_tests_properties(e2e_${script} PROPERTIES

@@ -476,7 +476,7 @@ void FiducialSearchMission::next_fiducial(double t, MissionOutputs& out) {
   const bool missed = records_[current_].state == FiducialState::kMissed;
   belief_active_ = belief_active_ && missed && tilt_belief_ != nullptr &&
                    config_.bayesian.carry_belief_past_miss;
-  if (belief_active_ && tilt_belief_ && current_ + 1 < records_.size()) {
+  if (belief_active_ && current_ + 1 < records_.size()) {  // only a lean belief carries on
     // The next tube leans on its own.
     belief_active_ =
         tilt_belief_->respread_lean(lean_prior(current_ + 1)) == search::SearchStatus::kOk;

@@ -1,8 +1,8 @@
 #include "console/top_down_view.hpp"
 
-#include "algorithms/common/angle.hpp"
-
 #include <cmath>
+
+#include "algorithms/common/angle.hpp"
 
 namespace fidseek::console {
 namespace {

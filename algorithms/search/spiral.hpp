@@ -19,8 +19,6 @@
 
 namespace fidseek::search {
 
-using ::fidseek::kPi;
-
 struct SpiralParams {
   double pitch = 0.012;           // m between turns (inside the 12.7 mm collimator aperture)
   double angle_step = kPi / 5.0;  // dphi, rad (paper sec. 3)

@@ -11,7 +11,6 @@
 
 namespace fidseek::drivers::dynamixel::mx {
 
-using ::fidseek::kPi;
 inline constexpr int kTicksPerTurn = 4096;
 inline constexpr std::uint16_t kMaxPositionTick = 4095;
 inline constexpr double kRadiansPerTick = 2.0 * kPi / kTicksPerTurn;

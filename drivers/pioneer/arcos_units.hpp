@@ -12,8 +12,6 @@
 
 namespace fidseek::drivers::arcos {
 
-using ::fidseek::kPi;
-
 // AngleConvFactor: 2 pi / 4096 rad per THPOS unit (reference: 0.001534).
 inline constexpr double kAngleRadPerUnit = 2.0 * kPi / 4096.0;
 inline constexpr std::int32_t kAngleUnitsPerTurn = 4096;
@@ -51,8 +49,6 @@ struct ConversionFactors {
 [[nodiscard]] constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
 [[nodiscard]] constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
 [[nodiscard]] constexpr double decivolts_to_volts(double dv) { return dv * 0.1; }
-
-using ::fidseek::wrap_angle;  // (-pi, pi], algorithms/common/angle.hpp
 
 // XPOS/YPOS (already unwrapped, in controller units) -> metres.
 [[nodiscard]] constexpr double position_units_to_m(std::int64_t units, const ConversionFactors& f) {

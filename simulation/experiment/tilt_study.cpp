@@ -1,13 +1,12 @@
 #include "simulation/experiment/tilt_study.hpp"
 
-#include "algorithms/common/angle.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <iterator>
 #include <stdexcept>
 
+#include "algorithms/common/angle.hpp"
 #include "simulation/experiment/confidence.hpp"
 #include "simulation/experiment/method_comparison.hpp"
 #include "simulation/experiment/miss_anatomy.hpp"

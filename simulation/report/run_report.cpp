@@ -1,7 +1,5 @@
 #include "simulation/report/run_report.hpp"
 
-#include "algorithms/common/angle.hpp"
-
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -9,6 +7,7 @@
 #include <iomanip>
 #include <limits>
 
+#include "algorithms/common/angle.hpp"
 #include "simulation/experiment/report_files.hpp"
 #include "simulation/experiment/statistics.hpp"
 

@@ -1,8 +1,8 @@
 #include "simulation/sil/world_link.hpp"
 
-#include "algorithms/common/angle.hpp"
-
 #include <cmath>
+
+#include "algorithms/common/angle.hpp"
 
 namespace fidseek::sim::sil {
 

@@ -1,8 +1,8 @@
 #include "simulation/world/base_motion.hpp"
 
-#include "algorithms/common/angle.hpp"
-
 #include <cmath>
+
+#include "algorithms/common/angle.hpp"
 
 namespace fidseek::sim {
 

@@ -5,6 +5,8 @@
 #include <map>
 #include <utility>
 
+#include "algorithms/common/angle.hpp"
+
 namespace fidseek::bench {
 
 NaiveFilter::NaiveFilter(const Eigen::VectorXd& x0, const Eigen::MatrixXd& p0)
@@ -112,7 +114,7 @@ NaivePlan naive_stochastic_plan(const Vec2& mean, const Mat2& cov, double headin
     ++counts[{static_cast<int>(std::round(scaled.x())), static_cast<int>(std::round(scaled.y()))}];
   }
   const Eigen::MatrixXd cov_inv = dyn_cov.inverse();
-  const double norm = 1.0 / (2.0 * search::kPi * std::sqrt(dyn_cov.determinant()));
+  const double norm = 1.0 / (2.0 * kPi * std::sqrt(dyn_cov.determinant()));
   for (const auto& [index, count] : counts) {
     NaiveCell c;
     c.ix = index.first;
@@ -148,7 +150,7 @@ NaivePlan naive_spiral_plan(const Vec2& centre, const Vec2& base_velocity,
                             const search::SpiralParams& spiral, search::ConstantSpeedMotion& model,
                             std::size_t iterations) {
   std::vector<Vec2> points;
-  const double a = spiral.pitch / (2.0 * search::kPi);
+  const double a = spiral.pitch / (2.0 * kPi);
   for (double phi = 0.0; a * phi <= spiral.outer_radius * (1.0 + 1e-12); phi += spiral.angle_step) {
     points.push_back(centre + a * phi * Vec2(std::cos(phi), std::sin(phi)));
   }

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "algorithms/common/angle.hpp"
 #include "drivers/pioneer/arcos_protocol.hpp"
 #include "drivers/pioneer/battery_info_packet.hpp"
 #include "drivers/pioneer/robot_identity.hpp"
@@ -372,7 +373,7 @@ void ArcosEmulator::handle_session_command(const arcos::DecodedCommand& command)
       }
       ++status_.motion_commands;
       sp.rotation = BaseSetpoint::Rotation::kHeading;
-      sp.heading_rad = arcos::wrap_angle(arcos::head_argument_to_rad(command.value));
+      sp.heading_rad = wrap_angle(arcos::head_argument_to_rad(command.value));
       apply_setpoint();
       return;
     case arcos::Command::kDHead:
@@ -382,7 +383,7 @@ void ArcosEmulator::handle_session_command(const arcos::DecodedCommand& command)
       ++status_.motion_commands;
       sp.rotation = BaseSetpoint::Rotation::kHeading;
       sp.heading_rad =
-          arcos::wrap_angle(base_.state().theta_rad + arcos::head_argument_to_rad(command.value));
+          wrap_angle(base_.state().theta_rad + arcos::head_argument_to_rad(command.value));
       apply_setpoint();
       return;
     case arcos::Command::kRVel: {

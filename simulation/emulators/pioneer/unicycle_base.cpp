@@ -1,9 +1,9 @@
 #include "simulation/emulators/pioneer/unicycle_base.hpp"
 
-#include "algorithms/common/angle.hpp"
-
 #include <algorithm>
 #include <cmath>
+
+#include "algorithms/common/angle.hpp"
 
 namespace fidseek::sim {
 
